@@ -87,23 +87,42 @@ Table2Row table2(const std::vector<SnapshotRecord>& records, const std::string& 
   return t;
 }
 
-std::vector<CorrelationRow> correlations(const std::vector<SnapshotRecord>& records,
-                                         const std::vector<int>& lags) {
-  std::vector<double> mu;
-  std::vector<std::pair<std::string, std::vector<double>>> metrics = {
-      {"F_c", {}}, {"F_c_rel", {}}, {"K_plus_1", {}}, {"spanning_clusters_at_F_c", {}},
-      {"fabric_angle_deg", {}}};
+// The per-snapshot series that the correlations and the friction-drop responses look at, over
+// the selected snapshots in step order.
+struct MeasureSeries {
+  std::vector<double> friction;
+  std::vector<std::pair<std::string, std::vector<double>>> metrics;
+};
+
+MeasureSeries measure_series(const std::vector<SnapshotRecord>& records) {
+  MeasureSeries s;
+  s.metrics = {{"F_c", {}}, {"F_c_rel", {}}, {"K_plus_1", {}}, {"spanning_clusters_at_F_c", {}},
+               {"fabric_angle_deg", {}}};
   for (const auto& r : records) {
     if (!r.selected) continue;
     const auto& a = r.analysis;
     const bool p = a.sweep.percolates();
-    mu.push_back(friction_of(r));
-    metrics[0].second.push_back(a.sweep.F_c);
-    metrics[1].second.push_back(fc_rel(a));
-    metrics[2].second.push_back(p ? double(a.sweep.K_plus_1()) : NAN);
-    metrics[3].second.push_back(p ? double(a.sweep.spanning_sizes_at_F_c.size()) : NAN);
-    metrics[4].second.push_back(a.orientation.fabric_strong.angle_deg);
+    s.friction.push_back(friction_of(r));
+    s.metrics[0].second.push_back(a.sweep.F_c);
+    s.metrics[1].second.push_back(fc_rel(a));
+    s.metrics[2].second.push_back(p ? double(a.sweep.K_plus_1()) : NAN);
+    s.metrics[3].second.push_back(p ? double(a.sweep.spanning_sizes_at_F_c.size()) : NAN);
+    s.metrics[4].second.push_back(a.orientation.fabric_strong.angle_deg);
   }
+  return s;
+}
+
+std::vector<FrictionDropResponse> drop_responses(const MeasureSeries& s) {
+  std::vector<FrictionDropResponse> out;
+  for (const auto& [name, x] : s.metrics)
+    if (name == "F_c" || name == "F_c_rel" || name == "K_plus_1")
+      out.push_back(friction_drop_response(name, s.friction, x));
+  return out;
+}
+
+std::vector<CorrelationRow> correlations(const MeasureSeries& s, const std::vector<int>& lags) {
+  const auto& mu = s.friction;
+  const auto& metrics = s.metrics;
   std::vector<CorrelationRow> out;
   const long n = long(mu.size());
   for (const auto& [name, x] : metrics) {
@@ -173,7 +192,9 @@ RunAnalysis summarize_run(std::vector<AnalysedSnapshot> snapshots, const RunOpti
     run.json_lines.push_back(std::move(s.json_line));
   }
   run.table2 = table2(run.snapshots, run_name);
-  run.correlations = correlations(run.snapshots, options.lags);
+  const MeasureSeries series = measure_series(run.snapshots);
+  run.correlations = correlations(series, options.lags);
+  run.friction_drops = drop_responses(series);
   return run;
 }
 
@@ -311,6 +332,13 @@ void write_run_files(const fs::path& dir, const RunAnalysis& run, const RunOptio
     corr += fmt::format("{},{},{},{},{},{},{}\n", c.metric, c.versus, c.method, c.lag, c.value.n,
                         cell(c.value.r), cell(c.value.p_value));
   write_text_atomically(dir / "correlations.csv", corr);
+
+  std::string drops = "metric,friction_drops,rises,falls,sign_test_p,increments_n,increments_r,increments_p_value\n";
+  for (const auto& d : run.friction_drops)
+    drops += fmt::format("{},{},{},{},{},{},{},{}\n", d.metric, d.drops, d.rises, d.falls,
+                         cell(d.sign_test_p), d.increments.n, cell(d.increments.r),
+                         cell(d.increments.p_value));
+  write_text_atomically(dir / "friction_drops.csv", drops);
 }
 
 }  // namespace gouge::analysis

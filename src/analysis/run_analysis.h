@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "analysis/correlation.h"
+#include "analysis/friction_drops.h"
 #include "analysis/snapshot_analysis.h"
 #include "analysis/timeseries_table.h"
 
@@ -61,6 +62,7 @@ struct RunAnalysis {
   std::vector<std::string> json_lines;  // snapshots.jsonl, one per snapshot
   Table2Row table2;
   std::vector<CorrelationRow> correlations;
+  std::vector<FrictionDropResponse> friction_drops;  // F_c, F_c_rel, K_plus_1
 };
 
 // Analyses the sources (sorted by step in the result). With network_dir, writes
@@ -90,7 +92,8 @@ RunAnalysis summarize_run(std::vector<AnalysedSnapshot> snapshots, const RunOpti
 // RUN_DIR/snapshots/*.h5 (+ timeseries.csv) -> RUN_DIR/analysis/ (docs/analysis-files.md).
 RunAnalysis analyze_run(const std::filesystem::path& run_dir, const RunOptions& options);
 
-// Writes per_snapshot.csv, snapshots.jsonl, summary_table2.{csv,md}, correlations.csv.
+// Writes per_snapshot.csv, snapshots.jsonl, summary_table2.{csv,md}, correlations.csv,
+// friction_drops.csv.
 void write_run_files(const std::filesystem::path& analysis_dir, const RunAnalysis& run,
                      const RunOptions& options);
 

@@ -150,9 +150,14 @@ void print_run(const RunAnalysis& run, const AnalyzeArgs& args, const std::optio
     if (c.lag == 0 && c.method == "pearson")
       fmt::print("  {:<26} r = {:>7}  p = {:<9}  n = {}\n", c.metric, num(c.value.r, "{:.3f}"),
                  num(c.value.p_value, "{:.2g}"), c.value.n);
+  fmt::print("At friction drops (consecutive snapshots; sign test p; increments r with d friction):\n");
+  for (const auto& d : run.friction_drops)
+    fmt::print("  {:<26} rises {:>3}  falls {:>3} of {:>3} drops  p = {:<9}  increments r = {:>7}  p = {}\n",
+               d.metric, d.rises, d.falls, d.drops, num(d.sign_test_p, "{:.2g}"),
+               num(d.increments.r, "{:.3f}"), num(d.increments.p_value, "{:.2g}"));
   if (written)
     fmt::print("Wrote {}/analysis/ (per_snapshot.csv, snapshots.jsonl, network/, summary_table2.csv/.md, "
-               "correlations.csv)\n", written->string());
+               "correlations.csv, friction_drops.csv)\n", written->string());
   else
     fmt::print("No files written (-o DIR writes DIR/snapshots/ and DIR/analysis/).\n");
 }

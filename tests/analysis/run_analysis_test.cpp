@@ -140,6 +140,13 @@ TEST(RunAnalysis, RunFolderGivesEveryFileWithKnownNumbers) {
   // correlations.csv: 5 metrics x 7 lags x 2 methods.
   const std::string corr = slurp(out / "correlations.csv");
   EXPECT_EQ(std::count(corr.begin(), corr.end(), '\n'), 1 + 5 * 7 * 2);
+  // friction_drops.csv: friction 0.40, 0.38, 0.36, 0.34, 0.39 drops three times; K+1 (3, 5, 7,
+  // 9, 4) rises at each, F_c (6, 5, 4, 3, 5.5) falls at each: a 3-0 split, p = 2 / 2^3.
+  const std::string drops = slurp(out / "friction_drops.csv");
+  EXPECT_NE(drops.find("\nF_c,3,0,3,0.25,4,"), std::string::npos) << drops;
+  EXPECT_NE(drops.find("\nK_plus_1,3,3,0,0.25,4,"), std::string::npos) << drops;
+  ASSERT_EQ(result.friction_drops.size(), 3u);
+  EXPECT_GT(result.friction_drops[0].increments.r, 0.9);  // d F_c = -1,-1,-1,+2.5 with d mu
   // Same output for one thread.
   const std::string jsonl_two_threads = slurp(out / "snapshots.jsonl");
   options.threads = 1;
