@@ -363,7 +363,7 @@ int run_campaign(const CampaignSpec& spec, const CampaignOptions& options, std::
     const CampaignTables tables = campaign_tables(outcomes, paper ? &*paper : nullptr, spec.steady_state_strain);
     write_campaign_tables(folder, tables, spec.steady_state_strain);
     const fs::path page = write_campaign_page(folder, spec, tables, outcomes);
-    out << fmt::format("gouge campaign: tables in {} (table1, table2, figs_s1_s2, figs_7_8 .csv/.md), "
+    out << fmt::format("gouge campaign: tables in {} (table1, table2, figs_s1_s2, figs_7_8, statements .csv/.md), "
                        "page {}\n", folder.string(), page.string());
   }
   std::size_t finished = 0;

@@ -68,9 +68,10 @@ std::string plain_page(const CampaignSpec& spec, const CampaignTables& t) {
       "<h1>gouge campaign: {0}</h1><p>This gouge was built without the web front end (npm): "
       "the figures are missing; the tables are below and in the .csv / .md files beside this page.</p>\n"
       "<h2>Table 1</h2>{1}<h2>Table 2</h2>{2}<h2>Figs S1 and S2</h2>{3}<h2>Figs 7 and 8</h2>{4}"
+      "<h2>The paper's statements, run by run</h2>{5}"
       "</body></html>\n",
       html_escape(spec.file.stem().string()), plain_table(t.table1), plain_table(t.table2),
-      plain_table(t.figs_s1_s2), plain_table(t.figs_7_8));
+      plain_table(t.figs_s1_s2), plain_table(t.figs_7_8), plain_table(t.statements));
 }
 
 }  // namespace
@@ -107,6 +108,7 @@ nlohmann::json campaign_page_data(const fs::path& out, const CampaignSpec& spec,
           {"table2", table_json(tables.table2)},
           {"figs_s1_s2", table_json(tables.figs_s1_s2)},
           {"figs_7_8", table_json(tables.figs_7_8)},
+          {"statements", table_json(tables.statements)},
           {"friction_series", series}};
 }
 

@@ -74,6 +74,38 @@ std::vector<std::string> table2_row(const RunOutcome& o, const PaperRow* p) {
           paper_text(p, "Kp1_std"), cell(paper_Fc / paper_Fmean), cell(paper_Fmax / paper_Fmean)};
 }
 
+std::vector<std::string> statements_row(const RunOutcome& o) {
+  const StatementMeasures m = o.statements.value_or(StatementMeasures{});
+  const auto count = [&](std::size_t n) { return o.statements ? std::to_string(n) : std::string(); };
+  std::vector<std::string> row{o.run.name, o.run.paper_row, o.state.state,
+                               o.config ? psd_name(o.config->psd.kind) : "",
+                               cell(mean_diameter_m(o) * 1e6), cell(sigma_pa(o) * 1e-6),
+                               o.config && o.config->loading.shear_velocity_m_per_s <= 0
+                                   ? cell(o.config->loading.inertial_number)
+                                   : "",
+                               count(m.snapshots), count(m.percolating), count(m.fc_above_f_mean),
+                               cell(m.fc_over_f_mean), cell(m.at_fc.linearity),
+                               cell(m.at_fc.planarity), cell(m.below_fc.linearity),
+                               cell(m.below_fc.planarity), cell(m.spanning_below_fc_mean),
+                               cell(m.several_spanning_below_fc)};
+  for (const auto* c : {&m.fc_level, &m.fc_rel_level, &m.kp1_level}) {
+    row.push_back(cell(c->r));
+    row.push_back(cell(c->p_value));
+  }
+  for (const char* metric : {"F_c", "F_c_rel", "K_plus_1"}) {
+    const analysis::FrictionDropResponse* d = nullptr;
+    for (const auto& x : m.drops)
+      if (x.metric == metric) d = &x;
+    row.push_back(d ? std::to_string(d->drops) : "");
+    row.push_back(d ? std::to_string(d->rises) : "");
+    row.push_back(d ? std::to_string(d->falls) : "");
+    row.push_back(d ? cell(d->sign_test_p) : "");
+    row.push_back(d ? cell(d->increments.r) : "");
+    row.push_back(d ? cell(d->increments.p_value) : "");
+  }
+  return row;
+}
+
 // Figs S1 / S2: the paper's rows marked figs_s1_s2; without the paper's tables, every
 // gaussian run at I = 1e-3.
 bool in_figs_s(const RunOutcome& o, const PaperRow* p, bool have_paper) {
@@ -109,11 +141,22 @@ CampaignTables campaign_tables(const std::vector<RunOutcome>& runs, const PaperT
                           "paper_Fc_abs_std", "paper_F_mean", "paper_F_max"};
   t.figs_7_8.columns = {"run", "paper_row", "psd", "shear_strain", "Fc_rel", "Kp1",
                         "paper_Fc_rel_strain1"};
+  t.statements.columns = {"run", "paper_row", "state", "psd", "diameter_um", "sigma_n_mpa",
+                          "inertial_number", "snapshots", "percolating", "Fc_above_F_mean",
+                          "Fc_over_F_mean", "kp1_linearity", "kp1_planarity",
+                          "below_fc_linearity", "below_fc_planarity", "spanning_below_fc_mean",
+                          "several_spanning_below_fc", "Fc_friction_r", "Fc_friction_p",
+                          "Fc_rel_friction_r", "Fc_rel_friction_p", "Kp1_friction_r",
+                          "Kp1_friction_p"};
+  for (const char* metric : {"Fc", "Fc_rel", "Kp1"})
+    for (const char* what : {"drops", "rises", "falls", "sign_p", "increments_r", "increments_p"})
+      t.statements.columns.push_back(fmt::format("{}_{}", metric, what));
   std::vector<std::pair<std::pair<double, double>, std::vector<std::string>>> s_rows;
   for (const auto& o : runs) {
     const PaperRow* p = paper ? paper->find(o.run.paper_row) : nullptr;
     t.table1.rows.push_back(table1_row(o, p));
     t.table2.rows.push_back(table2_row(o, p));
+    t.statements.rows.push_back(statements_row(o));
     if (in_figs_s(o, p, paper != nullptr)) {
       const analysis::Table2Row r = o.table2.value_or(analysis::Table2Row{});
       const double d_um = mean_diameter_m(o) * 1e6, s_mpa = sigma_pa(o) * 1e-6;
@@ -177,6 +220,15 @@ void write_campaign_tables(const std::filesystem::path& out, const CampaignTable
   write("figs_7_8", t.figs_7_8, "Figs 7 and 8: the gaussian / power-law pair at strain 1",
         "F_c/F_max and K+1 of each run's last snapshot (shear strain 1), and the number of "
         "distinct spanning clusters at each named threshold below F_c.");
+  write("statements", t.statements, "The paper's statements, run by run",
+        "Over the same snapshots as Table 2. Fc_above_F_mean: percolating snapshots with F_c > "
+        "F_mean. kp1_*: shape (gyration tensor, analysis.md) of the K+1 cluster; below_fc_*: of "
+        "the largest spanning cluster at 0.9 F_c; spanning_below_fc_mean: distinct spanning "
+        "clusters at 0.9 F_c, several_spanning_below_fc: fraction of snapshots with more than "
+        "one. *_friction_r, _p: Pearson correlation with friction at lag 0. *_drops, rises, falls, "
+        "sign_p: over consecutive snapshots with friction falling, how often the measure rose / "
+        "fell, two-sided sign test; *_increments_r, _p: Pearson of the increments "
+        "(friction_drops.csv, analysis-files.md).");
 }
 
 }  // namespace gouge::campaign

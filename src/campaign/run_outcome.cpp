@@ -31,6 +31,7 @@ void collect_outcome(RunOutcome& o, double steady_state_strain, int analysis_thr
     const analysis::RunAnalysis a = analysis::analyze_run(o.dir, options);
     analysis::write_run_files(o.dir / "analysis", a, options);
     o.table2 = a.table2;
+    o.statements = statement_measures(a);
     std::vector<double> increments;
     const analysis::SnapshotRecord* previous = nullptr;
     const analysis::SnapshotRecord* last = nullptr;

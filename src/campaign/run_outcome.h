@@ -12,6 +12,7 @@
 #include "campaign/campaign_file.h"
 #include "campaign/friction_statistics.h"
 #include "campaign/run_folder_state.h"
+#include "campaign/statement_measures.h"
 #include "model/simulation_config.h"
 
 namespace gouge::campaign {
@@ -31,6 +32,7 @@ struct RunOutcome {
   std::optional<analysis::Table2Row> table2;
   double strain_increment = NAN;  // median shear strain between consecutive analysed snapshots
   std::optional<LastSnapshot> last_snapshot;
+  std::optional<StatementMeasures> statements;
   std::string error;              // why some of the above is missing
 };
 

@@ -146,6 +146,33 @@ TEST(Campaign, RunsResumesSkipsAndTabulatesEveryRun) {
     expect_close(t2.rows[k].at("Kp1_mean"), sum_k / double(n));
     expect_close(t2.rows[k].at("F_mean_n"), sum_f / double(n));
   }
+  // Statements: F_c > F_mean and the friction drops of K+1 recounted from per_snapshot.csv.
+  const Csv st = read_csv(out / "statements.csv");
+  ASSERT_EQ(st.rows.size(), names.size());
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    SCOPED_TRACE(names[k]);
+    const Csv per = read_csv(out / "runs" / names[k] / "analysis" / "per_snapshot.csv");
+    std::size_t above = 0, drops = 0, rises = 0;
+    double previous_mu = NAN, previous_k = NAN;
+    for (const auto& r : per.rows) {
+      if (r.at("stage") != "shear") continue;
+      const double mu = std::stod(r.at("friction")), kp1 = std::stod(r.at("K_plus_1"));
+      above += std::stod(r.at("F_c")) > std::stod(r.at("F_mean"));
+      if (mu < previous_mu) {
+        ++drops;
+        rises += kp1 > previous_k;
+      }
+      previous_mu = mu;
+      previous_k = kp1;
+    }
+    EXPECT_EQ(st.rows[k].at("run"), names[k]);
+    EXPECT_EQ(std::stoul(st.rows[k].at("Fc_above_F_mean")), above);
+    EXPECT_EQ(std::stoul(st.rows[k].at("Kp1_drops")), drops);
+    EXPECT_EQ(std::stoul(st.rows[k].at("Kp1_rises")), rises);
+    const double linearity = std::stod(st.rows[k].at("kp1_linearity"));
+    EXPECT_TRUE(linearity >= 0.0 && linearity <= 1.0) << linearity;
+  }
+  EXPECT_TRUE(fs::exists(out / "statements.md"));
   EXPECT_TRUE(fs::exists(out / "table1.md") && fs::exists(out / "table2.md") &&
               fs::exists(out / "figs_s1_s2.csv") && fs::exists(out / "figs_7_8.csv"));
   const std::string page = read_text(out / "campaign_report.html");

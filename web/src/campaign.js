@@ -196,6 +196,7 @@ function main() {
   drawS2(s);
   renderTable('figs-s1-s2-table', data.figs_s1_s2, 'No run of Figs S1/S2 in this campaign.');
   renderTable('figs-7-8-table', data.figs_7_8, 'No run of Figs 7/8 in this campaign.');
+  if (data.statements) renderTable('statements-table', data.statements, 'No runs.');
   $('footer').textContent = 'gouge campaign page: every figure zooms, shows values on hover and exports PNG/SVG from its mode bar.';
   page.ready = true;
 }
