@@ -8,14 +8,14 @@
 #include "core/error.h"
 #include "physics/material.h"
 #include "engine/spatial_sort.h"
+#include "engine/timestep.h"
 #include "physics/restitution.h"
 
 namespace gouge {
 
 namespace {
 
-ContactLaw make_law(const SimulationConfig& config, double friction, double mean_radius_m,
-                    double mean_mass_kg) {
+ContactLaw make_law(const SimulationConfig& config, double friction, double mean_radius_m) {
   const auto& m = config.material;
   const double youngs = physics::youngs_modulus_pa(m.shear_modulus_pa, m.poisson_ratio);
   if (config.contact.model == ContactModel::hertz_mindlin) {
@@ -29,14 +29,7 @@ ContactLaw make_law(const SimulationConfig& config, double friction, double mean
     return law;
   }
   LinearSpringDashpotLaw law;
-  double kn = config.contact.normal_stiffness_n_per_m;
-  if (kn <= 0.0) {
-    // Hertz stiffness of two mean particles at 1 % of the radius of overlap.
-    const double ystar = physics::effective_youngs_modulus_pa(youngs, m.poisson_ratio);
-    const double rstar = 0.5 * mean_radius_m;
-    kn = 4.0 / 3.0 * ystar * std::sqrt(rstar * 0.01 * mean_radius_m);
-  }
-  (void)mean_mass_kg;
+  const double kn = linear_normal_stiffness_n_per_m(config, mean_radius_m);
   law.params.normal_stiffness_n_per_m = kn;
   law.params.tangential_stiffness_n_per_m = kn * config.contact.tangential_to_normal_stiffness;
   law.params.friction = friction;
@@ -46,33 +39,25 @@ ContactLaw make_law(const SimulationConfig& config, double friction, double mean
 
 }  // namespace
 
-double default_timestep_s(const SimulationConfig& config, double min_radius_m) {
-  if (config.run.timestep_s > 0.0) return config.run.timestep_s;
-  const auto& m = config.material;
-  return config.run.timestep_safety *
-         physics::rayleigh_time_s(min_radius_m, m.density_kg_m3, m.shear_modulus_pa, m.poisson_ratio);
-}
-
 Simulation::Simulation(const SimulationConfig& config, ShearCell shear_cell)
     : cell(std::move(shear_cell)),
       neighbours(config.run.neighbour_skin_diameters * cell.mean_diameter_m) {
-  double r_min = std::numeric_limits<double>::max(), r_mean = 0.0, m_mean = 0.0;
+  double r_min = std::numeric_limits<double>::max(), m_min = r_min, r_mean = 0.0;
   for (std::size_t p = 0; p < cell.gouge_count; ++p) {
     r_min = std::min(r_min, cell.particles.radius_m[p]);
+    m_min = std::min(m_min, cell.particles.mass_kg[p]);
     r_mean += cell.particles.radius_m[p];
-    m_mean += cell.particles.mass_kg[p];
   }
   r_mean /= std::max<std::size_t>(1, cell.gouge_count);
-  m_mean /= std::max<std::size_t>(1, cell.gouge_count);
-  dt_s = default_timestep_s(config, r_min);
+  dt_s = default_timestep_s(config, r_min, m_min, r_mean);
   rayleigh_time_s = physics::rayleigh_time_s(r_min, config.material.density_kg_m3,
                                              config.material.shear_modulus_pa,
                                              config.material.poisson_ratio);
-  law = make_law(config, config.material.friction, r_mean, m_mean);
+  law = make_law(config, config.material.friction, r_mean);
   walls.present = !cell.box.periodic[1];
   walls.y_lo_m = cell.box.lo.y;
   walls.y_hi_m = cell.box.hi.y;
-  walls.law = make_law(config, config.material.wall_friction, r_mean, m_mean);
+  walls.law = make_law(config, config.material.wall_friction, r_mean);
   max_overlap_fraction_limit = config.run.max_overlap_fraction;
   {
     double r_max = 0.0;

@@ -69,7 +69,4 @@ class Simulation {
   void check_overlap(const ForcePassResult& result) const;
 };
 
-// Rayleigh-time step for the smallest particle of the cell, times the safety factor.
-double default_timestep_s(const SimulationConfig& config, double min_radius_m);
-
 }  // namespace gouge

@@ -224,9 +224,11 @@ std::vector<ConfigKey> make_keys() {
                           "compaction)"));
   keys.push_back(real_key(GOUGE_FIELD(run, timestep_s), "s", at_least(0),
                           "time step; 0 = timestep_safety x the Rayleigh time of the smallest "
-                          "particle"));
+                          "particle, for the linear model at most timestep_safety x sqrt(m_min / "
+                          "k_n) (m_min the smallest particle's mass)"));
   keys.push_back(real_key(GOUGE_FIELD(run, timestep_safety), "", interval(0, false, 1, true),
-                          "fraction of the Rayleigh time used as time step when timestep_s = 0"));
+                          "fraction of the Rayleigh time (linear model: also of sqrt(m_min / k_n), "
+                          "the smaller wins) used as time step when timestep_s = 0"));
   keys.push_back(real_key(GOUGE_FIELD(run, neighbour_skin_diameters), "mean diameters", above(0),
                           "Verlet-list skin"));
   keys.push_back(integer_key(GOUGE_FIELD(run, threads), "", interval(0, true, 65536, true),

@@ -73,6 +73,7 @@ struct LoadingConfig {
 struct RunConfig {
   double shear_strain = 0.5;             // stop at this engineering shear strain
   double timestep_s = 0.0;               // 0 = timestep_safety x Rayleigh time of smallest
+                                         // (linear law: or x sqrt(m_min / k_n), if smaller)
   double timestep_safety = 0.2;
   double neighbour_skin_diameters = 0.1; // Verlet skin, in mean diameters
   int threads = 0;                       // 0 = OpenMP default
