@@ -51,6 +51,10 @@ class Runner {
          RunProgress progress, const RunControl& control)
       : m_config(config), m_dir(run_dir), m_sim(std::move(sim)), m_progress(progress),
         m_control(control), m_line(control.progress && config.output.progress) {
+    // A checkpoint holds the state after its step, so the strain of the step before the next
+    // one is the restored strain: a resumed run sees the same crossings as one that never
+    // stopped, and the checkpoint format needs nothing new.
+    m_previous_strain = strain();
     if (config.output.vtk) open_vtk_series();
   }
 
@@ -118,18 +122,30 @@ class Runner {
       case Stage::finished: break;
     }
     if (out.timeseries_every_steps > 0 && step % out.timeseries_every_steps == 0) sample();
-    if (m_progress.stage == Stage::shear && out.snapshot_every_steps > 0 &&
-        step > m_progress.shear_start_step &&
-        (step - m_progress.shear_start_step) % out.snapshot_every_steps == 0 &&
-        strain() >= out.snapshot_from_strain)
+    const double strain_now = strain();
+    if (m_progress.stage == Stage::shear && step > m_progress.shear_start_step &&
+        periodic_snapshot_due(step, strain_now) && strain_now >= out.snapshot_from_strain)
       snapshot();
+    m_previous_strain = strain_now;
     if (m_progress.stage == Stage::finished) {
       sample();
-      if (out.snapshot_every_steps > 0) snapshot();
+      if (out.snapshot_every_steps > 0 || out.snapshot_every_strain > 0) snapshot();
     }
     if (out.checkpoint_every_steps > 0 && step % out.checkpoint_every_steps == 0)
       write_checkpoint(m_dir / "checkpoint.h5", m_sim, m_progress);
     if (step % 200 == 0) show_progress();
+  }
+
+  // Every snapshot_every_strain of strain (at the first step at or after each multiple:
+  // the step whose strain is in a later multiple's interval than the previous step's), else
+  // every snapshot_every_steps steps of shear.
+  bool periodic_snapshot_due(std::int64_t step, double strain_now) const {
+    const auto& out = m_config.output;
+    if (out.snapshot_every_strain > 0)
+      return std::floor(strain_now / out.snapshot_every_strain) >
+             std::floor(m_previous_strain / out.snapshot_every_strain);
+    return out.snapshot_every_steps > 0 &&
+           (step - m_progress.shear_start_step) % out.snapshot_every_steps == 0;
   }
 
   void compaction_step(const Measurement& m) {
@@ -276,6 +292,7 @@ class Runner {
   std::optional<TimeseriesWriter> m_timeseries;
   std::optional<vtk::SeriesWriter> m_vtk;
   double m_last_friction = 0.0, m_last_normal = 0.0;
+  double m_previous_strain = 0.0;  // strain() after the previous step (for snapshot_every_strain)
 };
 
 bool folder_is_empty_or_absent(const fs::path& dir) {

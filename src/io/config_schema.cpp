@@ -240,7 +240,13 @@ std::vector<ConfigKey> make_keys() {
   keys.push_back(integer_key(GOUGE_FIELD(output, timeseries_every_steps), "steps", at_least(1),
                              "one row of timeseries.csv every this many steps"));
   keys.push_back(integer_key(GOUGE_FIELD(output, snapshot_every_steps), "steps", at_least(0),
-                             "one snapshot every this many steps during shear; 0 = none"));
+                             "one snapshot every this many steps during shear; 0 = none; "
+                             "ignored when snapshot_every_strain > 0"));
+  keys.push_back(real_key(GOUGE_FIELD(output, snapshot_every_strain), "", at_least(0),
+                          "one snapshot at the first step at or after each multiple of this shear "
+                          "strain (multiples counted from the start of shear; none before "
+                          "snapshot_from_strain); > 0: replaces snapshot_every_steps, whose "
+                          "meaning changes with the time step; 0 = off"));
   keys.push_back(real_key(GOUGE_FIELD(output, snapshot_from_strain), "", at_least(0),
                           "no snapshots before this shear strain"));
   keys.push_back(boolean_key(GOUGE_FIELD(output, snapshot_after_compaction),

@@ -83,6 +83,7 @@ struct RunConfig {
 struct OutputConfig {
   std::int64_t timeseries_every_steps = 200;
   std::int64_t snapshot_every_steps = 10000;   // during shear; 0 = none
+  double snapshot_every_strain = 0.0;          // > 0: at each multiple of it, replaces the above
   double snapshot_from_strain = 0.0;           // no snapshots before this strain
   bool snapshot_after_compaction = true;
   std::int64_t checkpoint_every_steps = 20000; // 0 = only at the end

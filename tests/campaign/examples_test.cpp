@@ -49,10 +49,14 @@ double shear_steps_per_strain(const gouge::SimulationConfig& c) {
   return d * std::sqrt(c.material.density_kg_m3 / c.loading.normal_stress_pa) / (c.loading.inertial_number * dt);
 }
 
-// Snapshots the engine writes in shear: every k-th step (k = snapshot_every_steps) at strain
-// >= snapshot_from_strain before the end, plus one at the end.
+// Snapshots the engine writes in shear: every k-th step (k = snapshot_every_steps) or every
+// snapshot_every_strain of strain, at strain >= snapshot_from_strain before the end, plus one
+// at the end.
 int snapshot_count(const gouge::SimulationConfig& c) {
-  const double strain_per_snapshot = double(c.output.snapshot_every_steps) / shear_steps_per_strain(c);
+  const double strain_per_snapshot =
+      c.output.snapshot_every_strain > 0
+          ? c.output.snapshot_every_strain
+          : double(c.output.snapshot_every_steps) / shear_steps_per_strain(c);
   int n = 1;
   for (int k = 1; k * strain_per_snapshot < c.run.shear_strain; ++k)
     if (k * strain_per_snapshot >= c.output.snapshot_from_strain) ++n;

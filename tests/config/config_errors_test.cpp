@@ -110,6 +110,7 @@ INSTANTIATE_TEST_SUITE_P(
         ImpossibleValue{"[run]\nthreads = -2\n", "run.threads: must be in [0, 65536], got -2"},
         ImpossibleValue{"[loading]\nnormal_stress_pa = 0\n", "loading.normal_stress_pa: must be > 0"},
         ImpossibleValue{"[output]\nsnapshot_every_steps = -1\n", "output.snapshot_every_steps: must be >= 0"},
+        ImpossibleValue{"[output]\nsnapshot_every_strain = -0.1\n", "output.snapshot_every_strain: must be >= 0, got -0.1"},
         ImpossibleValue{"[output]\ncheckpoint_every_steps = -100\n", "output.checkpoint_every_steps: must be >= 0"},
         ImpossibleValue{"[output]\ntimeseries_every_steps = 0\n", "output.timeseries_every_steps: must be >= 1"},
         ImpossibleValue{"seed = -1\n", "seed: must be >= 0, got -1"},

@@ -39,6 +39,14 @@ TEST(ConfigParse, QuotedAndUnquotedStringOverridesAgree) {
   EXPECT_EQ(unquoted.contact.model, ContactModel::linear);
 }
 
+TEST(ConfigParse, SnapshotEveryStrainFromTheFileAndFromSet) {
+  EXPECT_EQ(SimulationConfig{}.output.snapshot_every_strain, 0.0);
+  EXPECT_EQ(parse_config_text("[output]\nsnapshot_every_strain = 0.05\n", "run.toml").output.snapshot_every_strain,
+            0.05);
+  EXPECT_EQ(parse_config_text("", "<default>", {"output.snapshot_every_strain=0.1"}).output.snapshot_every_strain,
+            0.1);
+}
+
 TEST(ConfigParse, FileValuesReplaceDefaultsAndOverridesReplaceFileValues) {
   const auto config = parse_config_text(R"(
 seed = 3
@@ -132,7 +140,7 @@ TEST(ConfigSchema, EveryKeyNameIsUniqueAndRangesHoldTheirDefaults) {
       EXPECT_TRUE(key.range.contains(static_cast<double>(*integer))) << key.full_name();
     }
   }
-  EXPECT_EQ(names.size(), 50u) << "a field was added: add it to the schema and to same_config.h";
+  EXPECT_EQ(names.size(), 51u) << "a field was added: add it to the schema and to same_config.h";
 }
 
 TEST(ConfigSchema, RangesDescribeThemselvesAsWritten) {

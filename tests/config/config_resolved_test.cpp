@@ -39,7 +39,7 @@ SimulationConfig config_with_every_field_changed(const std::string& psd_file) {
   c.plates = {6e-4, 0.15, 0.25};
   c.loading = {5e6, 1e-4, 0.01, 4.0, 3e9, 500.0, 1.5, 0.01, 1000, 300000};
   c.run = {1.25, 4.9e-8, 0.15, 0.2, 3, 0.05};
-  c.output = {100, 5000, 0.25, false, 10000, true, false};
+  c.output = {100, 5000, 0.1 + 0.05, 0.25, false, 10000, true, false};
   return c;
 }
 

@@ -53,6 +53,7 @@ inline void expect_same_config(const SimulationConfig& a, const SimulationConfig
   EXPECT_EQ(a.run.max_overlap_fraction, b.run.max_overlap_fraction);
   EXPECT_EQ(a.output.timeseries_every_steps, b.output.timeseries_every_steps);
   EXPECT_EQ(a.output.snapshot_every_steps, b.output.snapshot_every_steps);
+  EXPECT_EQ(a.output.snapshot_every_strain, b.output.snapshot_every_strain);
   EXPECT_EQ(a.output.snapshot_from_strain, b.output.snapshot_from_strain);
   EXPECT_EQ(a.output.snapshot_after_compaction, b.output.snapshot_after_compaction);
   EXPECT_EQ(a.output.checkpoint_every_steps, b.output.checkpoint_every_steps);
