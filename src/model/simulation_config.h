@@ -73,6 +73,7 @@ struct LoadingConfig {
 struct RunConfig {
   double shear_strain = 0.5;             // stop at this engineering shear strain
   double timestep_s = 0.0;               // 0 = timestep_safety x Rayleigh time of smallest
+                                         // (linear law: or x sqrt(m_min / k_n), if smaller)
   double timestep_safety = 0.2;
   double neighbour_skin_diameters = 0.1; // Verlet skin, in mean diameters
   int threads = 0;                       // 0 = OpenMP default
@@ -82,6 +83,7 @@ struct RunConfig {
 struct OutputConfig {
   std::int64_t timeseries_every_steps = 200;
   std::int64_t snapshot_every_steps = 10000;   // during shear; 0 = none
+  double snapshot_every_strain = 0.0;          // > 0: at each multiple of it, replaces the above
   double snapshot_from_strain = 0.0;           // no snapshots before this strain
   bool snapshot_after_compaction = true;
   std::int64_t checkpoint_every_steps = 20000; // 0 = only at the end
