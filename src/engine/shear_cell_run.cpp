@@ -131,8 +131,11 @@ class Runner {
       sample();
       if (out.snapshot_every_steps > 0 || out.snapshot_every_strain > 0) snapshot();
     }
-    if (out.checkpoint_every_steps > 0 && step % out.checkpoint_every_steps == 0)
+    if (out.checkpoint_every_steps > 0 && step % out.checkpoint_every_steps == 0) {
       write_checkpoint(m_dir / "checkpoint.h5", m_sim, m_progress);
+      // Where the checkpoint stands, for `gouge campaign --list` and for anyone watching.
+      write_status(m_dir, "running", step, strain());
+    }
     if (step % 200 == 0) show_progress();
   }
 

@@ -127,7 +127,8 @@ void Simulation::check_overlap(const ForcePassResult& result) const {
       << " s): a contact overlap reached " << result.max_overlap_fraction * 100.0
       << " % of the smaller radius (limit run.max_overlap_fraction = "
       << max_overlap_fraction_limit * 100.0 << " %). The time step (" << dt_s << " s, "
-      << dt_s / rayleigh_time_s << " x the Rayleigh time of the smallest particle; 0.2 is safe)"
+      << dt_s / rayleigh_time_s << " x the Rayleigh time of the smallest particle; the default is 0.2 of it, or less for a "
+         "stiff linear spring)"
       << " is too large for the stiffness or the plates move too fast: lower "
          "run.timestep_safety (or run.timestep_s), loading.approach_velocity_m_per_s, "
          "loading.servo_max_velocity_m_per_s or the shear rate";

@@ -251,6 +251,41 @@ TEST(Campaign, SigtermStopsTheRunsWithACheckpointAndTheyResume) {
   EXPECT_GT(double(again["shear_strain"]), strain);
 }
 
+// A killed run (no chance to write its status) still says where its last checkpoint stands,
+// which is what `gouge campaign --list` shows.
+TEST(Campaign, AKilledRunsStatusIsItsLastCheckpoint) {
+  TempFolder tmp;
+  const fs::path dir = tmp.path() / "long", log = tmp.path() / "log.txt";
+  std::vector<std::string> args{"run", (examples_dir / "om015.toml").string(), "-o", dir.string()};
+  for (const char* s : {"cell.particles=200", "cell.length_x_diameters=6", "cell.width_y_diameters=4",
+                        "cell.initial_solid_fraction=0.35", "output.snapshot_every_steps=0",
+                        "output.checkpoint_every_steps=1000", "run.shear_strain=5"}) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  const pid_t run = spawn_gouge(args, log);
+  const fs::path status_file = dir / "run_status.json";
+  const auto strain_now = [&] {
+    try {
+      return double(read_json(status_file).value("shear_strain", 0.0));
+    } catch (...) {  // not written yet
+      return 0.0;
+    }
+  };
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < deadline && strain_now() <= 0.0)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ::kill(run, SIGKILL);  // no handler runs: the status is what the last checkpoint wrote
+  EXPECT_EQ(wait_exit_code(run), 128 + SIGKILL) << read_text(log);
+  const auto status = read_json(status_file);
+  EXPECT_EQ(status["state"], "running");
+  const std::int64_t step = status["step"];
+  EXPECT_GT(step, 0);
+  EXPECT_EQ(step % 1000, 0) << "a checkpoint step (checkpoint_every_steps = 1000)";
+  EXPECT_GT(double(status["shear_strain"]), 0.0);
+  EXPECT_LT(double(status["shear_strain"]), 5.0);
+}
+
 TEST(Campaign, BadCampaignFilesNameTheFileLineAndKey) {
   TempFolder tmp;
   const fs::path log = tmp.path() / "log.txt";

@@ -153,9 +153,14 @@ TEST(Examples, SnapshotSchedulesOfThePaper) {
 }
 
 TEST(Examples, CampaignFilesReferToParsableConfigurations) {
-  for (const char* file : {"campaign.toml", "campaign_quick.toml"}) {
-    SCOPED_TRACE(file);
-    const auto entries = campaign_entries(examples / file);
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(examples))
+    if (e.path().extension() == ".toml" && e.path().stem().string().rfind("campaign", 0) == 0)
+      files.push_back(e.path());
+  EXPECT_GE(files.size(), 4u);  // campaign, campaign_quick, campaign_contact_law, campaign_rate
+  for (const auto& file : files) {
+    SCOPED_TRACE(file.string());
+    const auto entries = campaign_entries(file);
     EXPECT_FALSE(entries.empty());
     std::set<std::string> names;
     for (const auto& e : entries) {
