@@ -76,6 +76,7 @@ json snapshot_json(const SnapshotAnalysis& a, const std::optional<TimeseriesRow>
   j["time_s"] = a.time_s;
   j["shear_strain"] = number_or_null(a.shear_strain);
   j["source"] = a.source;
+  j["force_measure"] = force_measure_name(a.force);
   j["shear_axis"] = a.shear_axis;
   j["normal_axis"] = a.normal_axis;
   if (ts) {

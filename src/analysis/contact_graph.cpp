@@ -50,7 +50,11 @@ enum class End : std::uint8_t { gouge, top, bottom, ignored };
 
 }  // namespace
 
-ContactGraph build_contact_graph(const Snapshot& s) {
+const char* force_measure_name(ForceMeasure m) {
+  return m == ForceMeasure::normal ? "normal" : "total";
+}
+
+ContactGraph build_contact_graph(const Snapshot& s, ForceMeasure measure) {
   const auto& p = s.particles;
   const auto& c = s.contacts;
   ContactGraph g;
@@ -96,7 +100,8 @@ ContactGraph build_contact_graph(const Snapshot& s) {
     std::uint32_t ni = 0, nj = 0;
     const End ei = resolve(c.id_i[k], k, ni);
     const End ej = resolve(c.id_j[k], k, nj);
-    const Vec3 f = c.force_normal_n[k] + c.force_tangential_n[k];
+    const Vec3 f = measure == ForceMeasure::normal ? c.force_normal_n[k]
+                                                   : c.force_normal_n[k] + c.force_tangential_n[k];
     const double magnitude = norm(f);
     if (!std::isfinite(magnitude))
       throw Error("snapshot step " + std::to_string(s.step) + ": contact " + std::to_string(k) +

@@ -16,6 +16,14 @@ inline constexpr std::uint32_t bottom_boundary = top_boundary - 1;
 
 inline bool is_boundary_end(std::uint32_t b) { return b >= bottom_boundary; }
 
+// Which force a contact's magnitude F is: |f_n + f_t| (the total contact force, gouge's default
+// and the paper's), or |f_n| (the normal force alone, as in much of the force-chain literature
+// and in codes that dump only normal forces).
+enum class ForceMeasure { total, normal };
+
+// "total" / "normal"; nothing for another name.
+const char* force_measure_name(ForceMeasure m);
+
 // "Force contacts": the contacts that count in F_mean and F_max and can enter the network.
 struct ContactGraph {
   std::uint32_t n_nodes = 0;                    // gouge particles
@@ -24,11 +32,11 @@ struct ContactGraph {
 
   // One entry per force contact, in snapshot order.
   std::vector<std::uint32_t> contact_index;  // -> index into Snapshot::contacts
-  std::vector<double> force_n;               // F = |f_n + f_t|
+  std::vector<double> force_n;               // F = |f_n + f_t| (or |f_n|: ForceMeasure)
   std::vector<std::uint32_t> node_a;         // a gouge node
   std::vector<std::uint32_t> node_b;         // a gouge node, or top_boundary / bottom_boundary
   std::vector<Vec3> branch_m;                // from a to b (for boundary: to the wall mirror or plate particle)
-  std::vector<Vec3> force_vector_n;          // f_n + f_t on the particle of the snapshot's id_i
+  std::vector<Vec3> force_vector_n;          // f_n + f_t (or f_n) on the particle of the snapshot's id_i
 
   std::size_t n_contacts_total = 0;  // every contact of the snapshot
   std::size_t n_edges = 0, n_top = 0, n_bottom = 0, n_ignored = 0;
@@ -37,6 +45,6 @@ struct ContactGraph {
 
 // Throws gouge::Error for a contact naming an unknown particle id, a particle in contact with
 // itself, a duplicate particle id or a negative force magnitude (NaN).
-ContactGraph build_contact_graph(const Snapshot& snapshot);
+ContactGraph build_contact_graph(const Snapshot& snapshot, ForceMeasure measure = ForceMeasure::total);
 
 }  // namespace gouge::analysis

@@ -61,7 +61,8 @@ SnapshotAnalysis analyze_snapshot(const Snapshot& s, const AnalysisOptions& opti
   out.normal_axis = s.normal_axis;
   out.box = s.box;
   out.n_particles = s.particles.size();
-  out.graph = build_contact_graph(s);
+  out.force = options.force;
+  out.graph = build_contact_graph(s, options.force);
   out.n_gouge_particles = out.graph.n_nodes;
   out.order = order_by_force_descending(out.graph.force_n);
   out.forces = force_statistics(out.graph, out.order);

@@ -20,6 +20,7 @@ struct AnalysisOptions {
   // Named thresholds, 1Fc first (with_F_c_first): clusters, labels and geometry at each.
   std::vector<ThresholdSpec> thresholds = with_F_c_first(default_thresholds());
   std::size_t max_spanning_events = 10000;
+  ForceMeasure force = ForceMeasure::total;  // what F is (--force)
 };
 
 struct ThresholdResult {
@@ -33,6 +34,7 @@ struct SnapshotAnalysis {
   std::int64_t step = 0;
   double time_s = 0.0, shear_strain = 0.0;
   std::string source;
+  ForceMeasure force = ForceMeasure::total;  // what F is in every number below
   int shear_axis = 0, normal_axis = 2;
   Box box;
   std::size_t n_particles = 0, n_gouge_particles = 0;

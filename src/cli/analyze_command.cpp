@@ -31,6 +31,7 @@ using namespace gouge::analysis;
 struct AnalyzeArgs {
   std::vector<std::string> paths;
   std::vector<std::string> thresholds;
+  std::string force = "total";
   bool json = false;
   bool quiet = false;
   int threads = 0;
@@ -266,6 +267,10 @@ void add_analyze_command(CLI::App& app) {
                   "repeatable. Forms: 0.9Fc (times the percolation threshold F_c), 0.3Fmax (times the "
                   "largest force), 2Fmean (times the mean force), 1.5e-3 or 1.5e-3N (newtons). "
                   "1Fc is always included first. Default: 1Fc 0.95Fc 0.9Fc 0.8Fc 0.7Fc 0.6Fc 0.5Fc");
+  cmd->add_option("--force", args->force,
+                  "what a contact's force F is: total = |f_n + f_t| (default; the paper's), normal = "
+                  "|f_n| (the normal force alone, as in much of the force-chain literature)")
+      ->check(CLI::IsMember({"total", "normal"}));
   cmd->add_flag("--json", args->json,
                 "print one JSON object per snapshot (the snapshots.jsonl object: F_mean, F_max, F_c, "
                 "F_c_rel, K_plus_1, spanning_clusters_at_F_c, n_contacts, n_particles, ...) instead of the table");
@@ -296,6 +301,7 @@ void add_analyze_command(CLI::App& app) {
     o->trigger_on_parse()->each([paths](const std::string&) { paths->required(false); });
   cmd->callback([args, foreign] {
     AnalysisOptions options;
+    options.force = args->force == "normal" ? ForceMeasure::normal : ForceMeasure::total;
     if (!args->thresholds.empty()) {
       std::vector<ThresholdSpec> specs;
       for (const auto& t : args->thresholds) specs.push_back(parse_threshold(t));

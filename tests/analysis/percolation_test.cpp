@@ -217,5 +217,43 @@ TEST(Percolation, InconsistentArraysAreAnError) {
   EXPECT_THROW(analyze_snapshot(b.snapshot), Error);
 }
 
+// --force normal: F = |f_n|. Chain A carries its load as normal force (3 N in every link),
+// chain B (three links) with a large tangential part: f_n 2 N and f_t 2.5 N at right angles,
+// |f_n + f_t| = 3.20 N. The total force makes B the percolating chain; the normal force makes A.
+TEST(Percolation, NormalForceMeasureChangesWhichChainPercolates) {
+  NetworkBuilder b;
+  const auto a1 = b.particle({2, 5, 4}), a2 = b.particle({2, 5, 6});
+  const auto b1 = b.particle({6, 5, 3}), b2 = b.particle({6, 5, 5}), b3 = b.particle({6, 5, 7});
+  const auto link = [&](std::int64_t i, std::int64_t j, double normal, double tangential) {
+    b.contact(i, j, 1.0);
+    auto& c = b.snapshot.contacts;
+    const Vec3 along = c.branch_m.back() / norm(c.branch_m.back());
+    c.force_normal_n.back() = along * normal;
+    c.force_tangential_n.back() = Vec3{1, 0, 0} * tangential;  // branches are along z
+  };
+  link(a1, wall_id::bottom, 3.0, 0.0);
+  link(a1, a2, 3.0, 0.0);
+  link(a2, wall_id::top, 3.0, 0.0);
+  link(b1, wall_id::bottom, 2.0, 2.5);
+  link(b1, b2, 2.0, 2.5);
+  link(b2, b3, 2.0, 2.5);
+  link(b3, wall_id::top, 2.0, 2.5);
+  AnalysisOptions options = thresholds({"1Fc"});
+  const auto total = analyze_snapshot(b.snapshot, options);
+  EXPECT_EQ(total.force, ForceMeasure::total);
+  EXPECT_NEAR(total.sweep.F_c, std::sqrt(2.0 * 2.0 + 2.5 * 2.5), 1e-12);
+  EXPECT_EQ(total.sweep.K_plus_1(), 3u);
+  EXPECT_NEAR(total.forces.F_mean, (3 * 3.0 + 4 * std::sqrt(10.25)) / 7.0, 1e-12);
+  options.force = ForceMeasure::normal;
+  const auto normal = analyze_snapshot(b.snapshot, options);
+  EXPECT_EQ(normal.force, ForceMeasure::normal);
+  EXPECT_DOUBLE_EQ(normal.sweep.F_c, 3.0);
+  EXPECT_EQ(normal.sweep.K_plus_1(), 2u);
+  EXPECT_NEAR(normal.forces.F_mean, (3 * 3.0 + 4 * 2.0) / 7.0, 1e-12);
+  // The orientation analysis sees the normal force's direction: along z, so the fabric of the
+  // strong (F > F_mean) contacts is vertical.
+  EXPECT_NEAR(normal.orientation.fabric_strong.angle_deg, 90.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace gouge::analysis
