@@ -28,3 +28,8 @@ add_test(NAME h5py_snapshot_analyzed
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/h5py_snapshot_test.py)
 set_tests_properties(h5py_snapshot_analyzed PROPERTIES LABELS "scripts;interop" SKIP_RETURN_CODE 77
   TIMEOUT 120 ENVIRONMENT "GOUGE_BINARY=$<TARGET_FILE:gouge>")
+# docs/data/validation_tables.py (docs/validation.md's tables) on the quick campaign's files.
+add_test(NAME validation_tables_script
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation_tables_test.py)
+set_tests_properties(validation_tables_script PROPERTIES LABELS "scripts;campaign"
+  TIMEOUT 300 ENVIRONMENT "GOUGE_SOURCE_DIR=${PROJECT_SOURCE_DIR};GOUGE_BINARY=$<TARGET_FILE:gouge>")
