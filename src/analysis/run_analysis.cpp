@@ -145,9 +145,8 @@ std::vector<CorrelationRow> correlations(const MeasureSeries& s, const std::vect
 std::string cell(double x) { return std::isfinite(x) ? fmt::format("{:.10g}", x) : std::string(); }
 
 const ThresholdResult* kp1_threshold(const SnapshotAnalysis& a) {
-  for (const auto& t : a.thresholds)
-    if (t.spec.name == "1Fc" && !t.spanning_geometry.empty()) return &t;
-  return nullptr;
+  const ThresholdResult* t = find_threshold(a, "1Fc");
+  return t && !t->spanning_geometry.empty() ? t : nullptr;
 }
 
 }  // namespace

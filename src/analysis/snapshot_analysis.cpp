@@ -85,4 +85,10 @@ SnapshotAnalysis analyze_snapshot(const Snapshot& s, const AnalysisOptions& opti
   return out;
 }
 
+const ThresholdResult* find_threshold(const SnapshotAnalysis& a, const std::string& name) {
+  for (const auto& t : a.thresholds)
+    if (t.spec.name == name) return &t;
+  return nullptr;
+}
+
 }  // namespace gouge::analysis

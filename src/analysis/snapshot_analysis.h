@@ -54,6 +54,9 @@ struct SnapshotAnalysis {
 // Throws gouge::Error when the snapshot is inconsistent (array lengths, axes, unknown ids).
 SnapshotAnalysis analyze_snapshot(const Snapshot& snapshot, const AnalysisOptions& options = {});
 
+// The result at the named threshold ("1Fc", "0.9Fc", ...), or null when the analysis has none.
+const ThresholdResult* find_threshold(const SnapshotAnalysis& analysis, const std::string& name);
+
 // The checks analyze_snapshot makes before it starts; throws gouge::Error.
 void check_snapshot(const Snapshot& snapshot);
 

@@ -1,6 +1,5 @@
 #include "campaign/statement_measures.h"
 
-#include <string>
 
 namespace gouge::campaign {
 
@@ -27,12 +26,6 @@ struct ShapeMean {
   ClusterShape value() const { return {linearity.value(), planarity.value(), isotropy.value()}; }
 };
 
-const analysis::ThresholdResult* threshold(const analysis::SnapshotAnalysis& a, const std::string& name) {
-  for (const auto& t : a.thresholds)
-    if (t.spec.name == name) return &t;
-  return nullptr;
-}
-
 }  // namespace
 
 StatementMeasures statement_measures(const analysis::RunAnalysis& run, const char* below_name) {
@@ -47,9 +40,9 @@ StatementMeasures statement_measures(const analysis::RunAnalysis& run, const cha
     ++m.percolating;
     if (a.sweep.F_c > a.forces.F_mean) ++m.fc_above_f_mean;
     if (a.forces.F_mean > 0) ratio.add(a.sweep.F_c / a.forces.F_mean);
-    if (const auto* t = threshold(a, "1Fc"); t && !t->spanning_geometry.empty())
+    if (const auto* t = analysis::find_threshold(a, "1Fc"); t && !t->spanning_geometry.empty())
       at_fc.add(t->spanning_geometry[0]);
-    if (const auto* t = threshold(a, below_name); t && t->F_t) {
+    if (const auto* t = analysis::find_threshold(a, below_name); t && t->F_t) {
       const double count = double(t->clusters.spanning_clusters);
       spanning_below.add(count);
       several_below.add(count > 1 ? 1.0 : 0.0);

@@ -25,6 +25,15 @@ try {
   process.exit(SKIP);
 }
 
+// Point count and name of every trace of the plotly figure with this element id (x values, or
+// theta for polar plots); null when the figure is not drawn.
+export function plotTraces(page, id) {
+  return page.evaluate((i) => {
+    const gd = document.getElementById(i);
+    return gd && gd.data ? gd.data.map((t) => ({ n: (t.x || t.theta || []).length, name: t.name })) : null;
+  }, id);
+}
+
 // Opens `htmlFile` and waits until `readyExpression` (evaluated in the page) is true.
 // Returns { browser, page, problems }: problems collects errors and non-file requests.
 export async function openPage(htmlFile, readyExpression) {

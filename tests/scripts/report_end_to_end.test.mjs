@@ -11,7 +11,7 @@ import { mkdtempSync, readFileSync, readdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
-import { GOUGE, SOURCE, openPage } from './browser_page.mjs';
+import { GOUGE, SOURCE, openPage, plotTraces } from './browser_page.mjs';
 
 // 300 particles, a few thousand steps: about 2 s of simulation, four snapshots.
 const TINY_CELL = ['cell.particles=300', 'cell.length_x_diameters=8', 'cell.width_y_diameters=5',
@@ -41,10 +41,7 @@ after(async () => {
   if (dir) rmSync(dir, { recursive: true, force: true });
 });
 
-const traces = (id) => page.evaluate((i) => {
-  const gd = document.getElementById(i);
-  return gd && gd.data ? gd.data.map((t) => ({ n: (t.x || []).length, name: t.name })) : null;
-}, id);
+const traces = (id) => plotTraces(page, id);
 
 test('the page loads without console errors', async () => {
   assert.equal(await page.evaluate(() => window.gougeReport.error || null), null);

@@ -8,7 +8,7 @@ import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
-import { GOUGE, SOURCE, openPage } from './browser_page.mjs';
+import { GOUGE, SOURCE, openPage, plotTraces } from './browser_page.mjs';
 
 let dir, expected, browser, page;
 let problems = [];
@@ -28,10 +28,7 @@ after(async () => {
   if (dir) rmSync(dir, { recursive: true, force: true });
 });
 
-const traces = (id) => page.evaluate((i) => {
-  const gd = document.getElementById(i);
-  return gd && gd.data ? gd.data.map((t) => ({ n: (t.x || t.theta || []).length, name: t.name })) : null;
-}, id);
+const traces = (id) => plotTraces(page, id);
 
 test('page loads from file:// without errors or network requests', async () => {
   assert.equal(await page.evaluate(() => window.gougeReport.error || null), null);
