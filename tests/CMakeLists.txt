@@ -1,5 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Real ESyS-Particle 2.3.5 output (a slab of a sheared cell, tests/data/readers/esys_real),
+# unpacked into the build tree for the reader tests; again whenever the archive changes.
+set(GOUGE_ESYS_REAL_ARCHIVE ${CMAKE_CURRENT_SOURCE_DIR}/data/readers/esys_real/om015_like_slab.tar.xz)
+set(GOUGE_ESYS_REAL_DIR ${CMAKE_CURRENT_BINARY_DIR}/data/esys_real)
+file(REMOVE_RECURSE ${GOUGE_ESYS_REAL_DIR})
+file(ARCHIVE_EXTRACT INPUT ${GOUGE_ESYS_REAL_ARCHIVE} DESTINATION ${GOUGE_ESYS_REAL_DIR})
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GOUGE_ESYS_REAL_ARCHIVE})
 # One test executable per folder of tests/, named after it; every *.cpp in it is globbed.
 file(GLOB test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${test_dirs})
@@ -10,7 +17,8 @@ foreach(dir ${test_dirs})
       target_link_libraries(test_${dir} PRIVATE gouge_engine gouge_analysis gouge_report gouge_campaign gouge_bench
                             GTest::gtest_main GTest::gmock)
       target_compile_definitions(test_${dir} PRIVATE
-        GOUGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GOUGE_BINARY="$<TARGET_FILE:gouge>")
+        GOUGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GOUGE_BINARY="$<TARGET_FILE:gouge>"
+        GOUGE_ESYS_REAL_DIR="${GOUGE_ESYS_REAL_DIR}")
       add_dependencies(test_${dir} gouge)
       gtest_discover_tests(test_${dir} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir})
     endif()

@@ -16,6 +16,7 @@
 #include "analysis/streamed_run_analysis.h"
 #include "cli/commands.h"
 #include "cli/foreign_input_options.h"
+#include "cli/input_rows_ledger.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "io/readers/plate_force_file.h"
@@ -95,7 +96,7 @@ void print_header() {
 }
 
 void analyze_files(const AnalyzeArgs& args, const AnalysisOptions& options) {
-  if (!args.json) print_header();
+  bool header_printed = false;  // only once there is a line under it, not before an error
   for (const auto& path : args.paths) {
     const Snapshot s = read_snapshot_hdf5(path);
     SnapshotAnalysis a;
@@ -105,7 +106,11 @@ void analyze_files(const AnalyzeArgs& args, const AnalysisOptions& options) {
       throw Error(path + ": " + e.what());
     }
     if (args.json) std::cout << snapshot_json(a, std::nullopt, path).dump() << "\n";
-    else print_snapshot_line(a, NAN);
+    else {
+      if (!header_printed) print_header();
+      header_printed = true;
+      print_snapshot_line(a, NAN);
+    }
   }
 }
 
@@ -213,11 +218,14 @@ void analyze_foreign(const AnalyzeArgs& args, const AnalysisOptions& analysis) {
   }
   StreamedRunAnalysis stream(timeseries, options, network_dir);
   std::map<std::int64_t, std::string> files_by_step;  // a step twice is two runs mixed up
-  const auto read_and_analyze = [&](Snapshot&& s, const fs::path& contact_file) {
+  InputRowsLedger ledger;
+  const auto read_and_analyze = [&](Snapshot&& s, const ForeignSnapshotInfo& info) {
+    const fs::path& contact_file = info.contact_file;
     const auto [seen, fresh] = files_by_step.emplace(s.step, contact_file.string());
     if (!fresh)
       throw Error(fmt::format("--contacts: step {} is in both {} and {}: give the contact files of "
                               "one run", s.step, seen->second, contact_file.string()));
+    ledger.add(s.step, info);
     join_plate_strain(s, series);
     std::string name = contact_file.string();
     if (out) {
@@ -237,7 +245,11 @@ void analyze_foreign(const AnalyzeArgs& args, const AnalysisOptions& analysis) {
   end_progress_line();
   const RunAnalysis& run = *analysed;
   if (run.snapshots.empty()) throw Error("--contacts: the contact files hold no snapshot");
-  if (out) write_run_files(*out / "analysis", run, options);
+  if (out) {
+    write_run_files(*out / "analysis", run, options);
+    ledger.write(*out);
+  }
+  if (!args.quiet) ledger.print_summary();
   print_run(run, args, out);
 }
 

@@ -9,6 +9,7 @@
 
 #include "cli/commands.h"
 #include "cli/foreign_input_options.h"
+#include "cli/input_rows_ledger.h"
 #include "core/atomic_file.h"
 #include "io/foreign_input.h"
 #include "io/readers/plate_force_file.h"
@@ -29,7 +30,9 @@ void run_convert(const ConvertOptions& o) {
   std::filesystem::create_directories(snapshots);
   const std::vector<TimeseriesRow> series = read_plate_forces(o.input);
   std::size_t count = 0, contacts = 0;
-  for_each_foreign_snapshot(in, [&](Snapshot&& s) {
+  InputRowsLedger ledger;
+  for_each_foreign_snapshot(in, [&](Snapshot&& s, const ForeignSnapshotInfo& info) {
+    ledger.add(s.step, info);
     join_plate_strain(s, series);
     const auto path = snapshots / snapshot_file_name(s.step);
     write_snapshot_hdf5(path, s);
@@ -39,9 +42,12 @@ void run_convert(const ConvertOptions& o) {
                              s.particles.size(), s.contacts.size(), path.string());
   });
   if (!series.empty()) write_text_atomically(run / "timeseries.csv", readers::timeseries_csv_text(series));
+  ledger.write(run);
+  ledger.print_summary();
   std::cout << fmt::format("converted {} snapshot(s), {} contacts, from {} into {}{}\n", count,
                            contacts, foreign_format_name(in.format), run.string(),
                            series.empty() ? "" : fmt::format(" (+ timeseries.csv, {} rows)", series.size()));
+  std::cout << fmt::format("what became of every contact row: {}\n", (run / "input_rows.csv").string());
 }
 
 }  // namespace

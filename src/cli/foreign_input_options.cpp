@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <iostream>
 #include <set>
 
 #include "core/error.h"
@@ -76,13 +77,21 @@ ForeignInputOptionSet add_foreign_input_options(CLI::App* cmd, ForeignInputOptio
                       "the run's time step in s: time = step * dt (LAMMPS dumps have no time); MercuryDPM: "
                       "step = time / dt"));
   add(cmd->add_option("--esys-steps", o.esys_steps,
-                      "ESyS field savers number their files by save count n: step = FIRST + n * INTERVAL, "
-                      "given as FIRST:INTERVAL (default 0:1)"));
+                      "ESyS field-saver files are numbered n: step = FIRST + n * INTERVAL, given as "
+                      "FIRST:INTERVAL (default: the one mapping that sends the files' numbers onto the "
+                      "checkpoints' steps, printed when it is not the identity)"));
   add(cmd->add_option("--position-tolerance", o.position_tolerance_m,
-                      "ESyS RAW2: how far (m) a saved position may be from the particle's (default 1e-6 "
-                      "of the smallest radius)"));
+                      "ESyS RAW2: how far (m) a saved position may be from the particle's, per axis, "
+                      "modulo the periodic box (default: what the printed digits of both files may "
+                      "round away)"));
   add(cmd->add_flag("--allow-step-mismatch", o.allow_step_mismatch,
-                    "with a single particle frame, use it for contacts of other steps (approximate)"));
+                    "with a single particle frame, use it for contacts of other steps (approximate: the "
+                    "geometry is not the one the forces came from; usually needs --drop-untouching-forces "
+                    "too; input_rows.csv records the particle step used)"));
+  add(cmd->add_flag("--drop-untouching-forces", o.drop_untouching_forces,
+                    "drop, and count, rows whose particles do not touch but which carry a force (by default "
+                    "they are an error: the positions given are not those the forces came from). The "
+                    "network then lacks those forces, so F_c and K+1 may be too low"));
   add(cmd->add_flag("--csv-native-walls", o.csv_native_walls,
                     "CSV: a negative j is -(w+1) of native wall number w (map them with --top-wall/"
                     "--bottom-wall) instead of gouge's wall ids -1 bottom, -2 top"));
@@ -137,11 +146,12 @@ ForeignInput to_foreign_input(const ForeignInputOptions& o) {
         !readers::try_parse_double(o.esys_steps.substr(colon + 1), d) || d <= 0) {
       throw Error(fmt::format("--esys-steps '{}': expected FIRST:INTERVAL, e.g. 0:1000", o.esys_steps));
     }
-    in.esys_first_step = static_cast<std::int64_t>(a);
-    in.esys_step_interval = static_cast<std::int64_t>(d);
+    in.esys_steps = std::array<std::int64_t, 2>{static_cast<std::int64_t>(a), static_cast<std::int64_t>(d)};
   }
   in.position_tolerance_m = o.position_tolerance_m;
   in.allow_step_mismatch = o.allow_step_mismatch;
+  in.assembly.drop_untouching_forces = o.drop_untouching_forces;
+  in.on_note = [](const std::string& note) { std::cerr << "note: " << note << "\n"; };
   in.csv_native_walls = o.csv_native_walls;
   const bool csv_roles = in.format == ForeignFormat::csv;  // a role column may name them
   if (b.empty() && !csv_roles) {

@@ -25,7 +25,7 @@ struct ForeignInputOptions {
   double timestep_s = 0.0;
   std::string esys_steps;
   double position_tolerance_m = 0.0;
-  bool allow_step_mismatch = false, csv_native_walls = false;
+  bool allow_step_mismatch = false, csv_native_walls = false, drop_untouching_forces = false;
   std::string plate_forces, plate_force_columns;
 };
 

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <regex>
+#include <set>
 
 #include "core/error.h"
 #include "io/readers/csv_reader.h"
@@ -102,13 +103,19 @@ std::vector<ForeignParticles> load_particles(const ForeignInput& in) {
     case ForeignFormat::esys_raw_with_pos_id:
     case ForeignFormat::esys_raw2: {
       std::map<std::int64_t, std::vector<std::filesystem::path>> by_step;
-      for (const auto& p : in.particle_files) {
-        static const std::regex re(R"(t=(\d+))");
-        std::smatch m;
-        const std::string name = p.filename().string();
-        by_step[std::regex_search(name, m, re) ? std::stoll(m[1].str()) : -1].push_back(p);
+      for (const auto& p : in.particle_files) by_step[readers::esys_checkpoint_step(p)].push_back(p);
+      for (auto& [step, files] : by_step) {
+        frames.push_back(readers::read_esys_checkpoint(files));
+        const ForeignParticles& f = frames.back();
+        if (f.box && in.on_note && std::none_of(files.begin(), files.end(), readers::is_esys_master_file))
+          in.on_note(fmt::format("{}: box and periodic axes from the master file beside the worker files", f.file));
+        if (!f.box && !in.assembly.periodic) {
+          throw Error(fmt::format(
+              "{}: no checkpoint master file (<prefix>_t=<step>_0.txt) was given or found beside the worker "
+              "files, so the box and the periodic axes are unknown: give the master file as --particles, or "
+              "say --periodic (e.g. x, or none) and --box", f.file));
+        }
       }
-      for (auto& [step, files] : by_step) frames.push_back(readers::read_esys_checkpoint(files));
       break;
     }
     case ForeignFormat::mercury:
@@ -141,8 +148,9 @@ std::vector<RawContacts> load_contact_file(const ForeignInput& in, const std::fi
     case ForeignFormat::esys_raw_with_pos_id:
     case ForeignFormat::esys_raw2: {
       const std::int64_t n = readers::step_from_file_name(p);
-      if (n < 0) throw Error(fmt::format("{}: expected the field saver's file number at the end of the name (force.<n>)", p.string()));
-      const std::int64_t step = in.esys_first_step + n * in.esys_step_interval;
+      if (n < 0) throw Error(fmt::format("{}: expected the field saver's file number in the name (<name>.<n>[.dat])", p.string()));
+      const std::array<std::int64_t, 2> map = in.esys_steps.value_or(std::array<std::int64_t, 2>{0, 1});
+      const std::int64_t step = map[0] + n * map[1];
       const auto fmt_kind = in.format == ForeignFormat::esys_raw_with_id ? readers::EsysFieldFormat::raw_with_id
                             : in.format == ForeignFormat::esys_raw_with_pos_id ? readers::EsysFieldFormat::raw_with_pos_id
                                                                                : readers::EsysFieldFormat::raw2;
@@ -150,8 +158,11 @@ std::vector<RawContacts> load_contact_file(const ForeignInput& in, const std::fi
       for (const auto& f : particles) {
         if (f.step == step) match = &f;
       }
-      if (!match && particles.size() == 1) match = &particles.front();
-      RawContacts raw = readers::read_esys_field(p, fmt_kind, match, in.position_tolerance_m);
+      if (!match && particles.size() == 1 && (particles.front().step < 0 || in.allow_step_mismatch))
+        match = &particles.front();
+      std::optional<Box> box = in.assembly.box ? in.assembly.box : match ? match->box : std::nullopt;
+      if (box && in.assembly.periodic) box->periodic = *in.assembly.periodic;
+      RawContacts raw = readers::read_esys_field(p, fmt_kind, match, box, in.position_tolerance_m);
       raw.step = step;
       frames.push_back(std::move(raw));
       break;
@@ -197,6 +208,41 @@ const ForeignParticles& match_particles(const ForeignInput& in, const RawContact
                           particles.size() == 1 ? " (or --allow-step-mismatch to use the one there is)" : ""));
 }
 
+// ESyS names field-saver files by a number n that need not be the step. Without --esys-steps,
+// find the one mapping step = first + n * interval that sends the files' numbers onto the
+// checkpoints' steps; refuse to guess when there is none.
+std::array<std::int64_t, 2> infer_esys_steps(const ForeignInput& in, const std::vector<ForeignParticles>& particles) {
+  std::set<std::int64_t> numbers, steps;
+  for (const auto& f : in.contact_files) numbers.insert(readers::step_from_file_name(f));
+  for (const auto& p : particles)
+    if (p.step >= 0) steps.insert(p.step);
+  const auto list = [](const std::set<std::int64_t>& v) {
+    std::string s;
+    for (auto x : v) s += fmt::format("{}{}", s.empty() ? "" : ", ", x);
+    return s;
+  };
+  if (steps.empty() || std::includes(steps.begin(), steps.end(), numbers.begin(), numbers.end())) return {0, 1};
+  const std::vector<std::int64_t> n(numbers.begin(), numbers.end()), t(steps.begin(), steps.end());
+  std::optional<std::array<std::int64_t, 2>> map;
+  if (n.size() == t.size()) {
+    const std::int64_t rise = n.size() == 1 ? 1 : t[1] - t[0], run = n.size() == 1 ? 1 : n[1] - n[0];
+    const std::int64_t interval = rise % run == 0 ? rise / run : 0;
+    bool all = interval > 0;
+    for (std::size_t k = 0; all && k < n.size(); ++k) all = t[0] - interval * n[0] + interval * n[k] == t[k];
+    if (all) map = std::array<std::int64_t, 2>{t[0] - interval * n[0], interval};
+  }
+  if (!map) {
+    throw Error(fmt::format("the ESyS field-saver files are numbered {} and the checkpoints are of steps {}: no "
+                            "step = FIRST + n * INTERVAL matches them one to one; give --esys-steps FIRST:INTERVAL",
+                            list(numbers), list(steps)));
+  }
+  if (in.on_note)
+    in.on_note(fmt::format("ESyS field-saver files numbered {} .. {} matched to the checkpoints of steps {} .. {} "
+                           "(step = {} + {} n; --esys-steps says otherwise)",
+                           n.front(), n.back(), t.front(), t.back(), (*map)[0], (*map)[1]));
+  return *map;
+}
+
 }  // namespace
 
 ForeignFormat parse_foreign_format(const std::string& name) {
@@ -239,9 +285,8 @@ std::vector<std::filesystem::path> expand_file_pattern(const std::string& patter
   return {names.begin(), names.end()};
 }
 
-void for_each_foreign_snapshot(
-    const ForeignInput& input,
-    const std::function<void(Snapshot&&, const std::filesystem::path& contact_file)>& consume) {
+void for_each_foreign_snapshot(const ForeignInput& input,
+                               const std::function<void(Snapshot&&, const ForeignSnapshotInfo&)>& consume) {
   ForeignInput in = input;
   if (in.assembly.source.empty()) {
     in.assembly.source = is_esys(in.format) ? "esys" : in.format == ForeignFormat::mercury ? "mercurydpm"
@@ -256,18 +301,62 @@ void for_each_foreign_snapshot(
   }
   if (in.contact_files.empty()) throw Error("no contact file given (--contacts)");
   const std::vector<ForeignParticles> particles = load_particles(in);
+  if (is_esys(in.format) && !in.esys_steps) in.esys_steps = infer_esys_steps(in, particles);
   // One contact file in memory at a time: a long run's dumps need not fit together.
   for (const auto& file : in.contact_files) {
     for (const RawContacts& c : load_contact_file(in, file, particles)) {
       const ForeignParticles& p = match_particles(in, c, particles);
-      consume(readers::assemble_snapshot(p, c, in.assembly), file);
+      ForeignSnapshotInfo info;
+      info.contact_file = file;
+      info.particle_file = p.file;
+      info.particle_step = p.step;
+      Snapshot s = readers::assemble_snapshot(p, c, in.assembly, &info.rows);
+      consume(std::move(s), info);
     }
   }
 }
 
+void for_each_foreign_snapshot(
+    const ForeignInput& input,
+    const std::function<void(Snapshot&&, const std::filesystem::path& contact_file)>& consume) {
+  for_each_foreign_snapshot(input, [&](Snapshot&& s, const ForeignSnapshotInfo& info) { consume(std::move(s), info.contact_file); });
+}
+
 void for_each_foreign_snapshot(const ForeignInput& input,
                                const std::function<void(Snapshot&&)>& consume) {
-  for_each_foreign_snapshot(input, [&](Snapshot&& s, const std::filesystem::path&) { consume(std::move(s)); });
+  for_each_foreign_snapshot(input, [&](Snapshot&& s, const ForeignSnapshotInfo&) { consume(std::move(s)); });
+}
+
+std::string input_rows_csv_header() {
+  return "step,contact_file,particle_file,particle_step,rows,contacts,duplicates,boundary_boundary,zero_force,"
+         "not_touching,not_touching_with_force_dropped,forces_flipped\n";
+}
+
+std::string input_rows_csv_line(std::int64_t step, const ForeignSnapshotInfo& info) {
+  const auto quoted = [](const std::string& text) {
+    std::string q = "\"";
+    for (char ch : text) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    return q + "\"";
+  };
+  const auto& r = info.rows;
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", step, quoted(info.contact_file.string()),
+                     quoted(info.particle_file), info.particle_step, r.rows, r.kept, r.duplicates,
+                     r.boundary_boundary, r.zero_force, r.not_touching, r.not_touching_with_force,
+                     r.flipped_orientation ? 1 : 0);
+}
+
+std::string input_rows_summary(const readers::AssemblyReport& t, std::size_t snapshots) {
+  std::string s = fmt::format("input rows: {} in {} snapshot(s): {} contacts", t.rows, snapshots, t.kept);
+  const auto add = [&](std::size_t count, const char* what) {
+    if (count > 0) s += fmt::format(", {} {}", count, what);
+  };
+  add(t.zero_force, "zero-force (listed pairs that do not touch)");
+  add(t.not_touching, "not touching (no force)");
+  add(t.boundary_boundary, "boundary-boundary");
+  add(t.duplicates, "duplicates");
+  add(t.not_touching_with_force, "NOT TOUCHING BUT WITH A FORCE, dropped (--drop-untouching-forces)");
+  if (t.flipped_orientation) s += "; forces turned to act on the first particle";
+  return s;
 }
 
 std::vector<Snapshot> read_foreign(const ForeignInput& input) {

@@ -13,6 +13,7 @@
 
 #include "core/snapshot.h"
 #include "io/readers/boundary_spec.h"
+#include "io/readers/snapshot_assembly.h"
 
 namespace gouge {
 
@@ -39,18 +40,33 @@ struct ForeignInput {
   std::string lammps_pair_style = "granular";
   readers::AssemblyOptions assembly;  // boundaries, axes, periodicity, box, time step
   double position_tolerance_m = 0.0;  // ESyS RAW2 position matching (0: automatic)
-  // ESyS field savers number their files by save count: step = first + n * interval.
-  std::int64_t esys_first_step = 0;
-  std::int64_t esys_step_interval = 1;
+  // ESyS field-saver files are numbered n: step = first + n * interval. Not given: inferred
+  // from the checkpoints' steps (reported through on_note), or an error when it cannot be.
+  std::optional<std::array<std::int64_t, 2>> esys_steps;  // {first, interval}
   bool csv_native_walls = false;  // CSV j < 0 are -(w+1) of native wall numbers w
   // With one particle frame and contacts at other steps: use it anyway (approximate).
   bool allow_step_mismatch = false;
+  // Told what the reading inferred or assumed (a step mapping, a master file found beside the
+  // workers), for the command to print.
+  std::function<void(const std::string&)> on_note;
+};
+
+// What one snapshot was made of: the files, and what became of every contact row.
+struct ForeignSnapshotInfo {
+  std::filesystem::path contact_file;
+  std::string particle_file;
+  std::int64_t particle_step = -1;  // the step of the particle frame used (differs from the
+                                    // snapshot's only with allow_step_mismatch)
+  readers::AssemblyReport rows;
 };
 
 // Each snapshot, one at a time, with the contact file it came from: a long run need not fit
 // in memory (the particle frames are read first; then one contact file at a time). The order
 // is that of contact_files (expand_file_pattern's natural order, i.e. step order for dumps
 // named by step), each file's frames by step. read_foreign collects them in step order.
+void for_each_foreign_snapshot(
+    const ForeignInput& input,
+    const std::function<void(Snapshot&&, const ForeignSnapshotInfo& info)>& consume);
 void for_each_foreign_snapshot(
     const ForeignInput& input,
     const std::function<void(Snapshot&&, const std::filesystem::path& contact_file)>& consume);
@@ -61,5 +77,11 @@ std::vector<Snapshot> read_foreign(const ForeignInput& input);
 // Shell-style pattern ('dump/contacts_*.dump') -> matching files, in natural order
 // (contacts_200 before contacts_1000). A name without wildcards is returned as is.
 std::vector<std::filesystem::path> expand_file_pattern(const std::string& pattern);
+
+// input_rows.csv: one line per snapshot saying what became of every contact row (docs/readers.md).
+std::string input_rows_csv_header();
+std::string input_rows_csv_line(std::int64_t step, const ForeignSnapshotInfo& info);
+// One line for a person: the rows of all snapshots, by what became of them.
+std::string input_rows_summary(const readers::AssemblyReport& total, std::size_t snapshots);
 
 }  // namespace gouge

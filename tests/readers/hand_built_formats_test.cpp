@@ -27,8 +27,7 @@ ForeignInput esys_input(ForeignFormat format, const std::string& file) {
   in.format = format;
   in.contact_files = {reader_data("esys/" + file)};
   in.particle_files = {reader_data("esys/snap_t=1000_1.txt"), reader_data("esys/snap_t=1000_2.txt")};
-  in.esys_first_step = 0;
-  in.esys_step_interval = 1000;
+  in.esys_steps = std::array<std::int64_t, 2>{0, 1000};
   in.assembly.boundaries.bottom_types = {2};
   in.assembly.boundaries.top_types = {3};
   in.assembly.periodic = std::array<bool, 3>{true, false, false};

@@ -114,7 +114,7 @@ TEST(MalformedInput, EsysFilesNameFileAndLine) {
   expect_error_mentions([&] { readers::read_esys_checkpoint({path}); },
                         {"snap_t=5_1.txt:2:", "1 of the 2 particles"});
   auto field = dir.write("force.3", "1 2 0 0 0 1 0 0\n1 2 0 0 0 1 0\n");
-  expect_error_mentions([&] { readers::read_esys_field(field, readers::EsysFieldFormat::raw_with_id, nullptr, 0); },
+  expect_error_mentions([&] { readers::read_esys_field(field, readers::EsysFieldFormat::raw_with_id, nullptr, std::nullopt, 0); },
                         {"force.3:2:", "expected 8 values"});
 }
 

@@ -33,3 +33,9 @@ add_test(NAME validation_tables_script
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation_tables_test.py)
 set_tests_properties(validation_tables_script PROPERTIES LABELS "scripts;campaign"
   TIMEOUT 300 ENVIRONMENT "GOUGE_SOURCE_DIR=${PROJECT_SOURCE_DIR};GOUGE_BINARY=$<TARGET_FILE:gouge>")
+# gouge analyze on real ESyS-Particle output in its three formats against an independent
+# computation from the raw files (numpy).
+add_test(NAME esys_real_output_analyzed
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/esys_real_output_test.py)
+set_tests_properties(esys_real_output_analyzed PROPERTIES LABELS "scripts;interop" SKIP_RETURN_CODE 77
+  TIMEOUT 120 ENVIRONMENT "GOUGE_BINARY=$<TARGET_FILE:gouge>;GOUGE_ESYS_REAL_DIR=${GOUGE_ESYS_REAL_DIR}")

@@ -48,6 +48,9 @@ struct AssemblyOptions {
   // A contact is dropped as "not touching" when r_i + r_j - distance is below
   // -touch_tolerance * (r_i + r_j): dumps round positions to ~6 digits.
   double touch_tolerance = 1e-3;
+  // A row whose particles do not touch but which carries a force is an error (the positions are
+  // not those the forces came from); with this set it is dropped and counted instead.
+  bool drop_untouching_forces = false;
 };
 
 }  // namespace gouge::readers

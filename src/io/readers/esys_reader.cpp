@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <regex>
+#include <set>
 #include <unordered_map>
 
 #include "core/error.h"
@@ -13,123 +16,271 @@
 namespace gouge::readers {
 namespace {
 
-std::int64_t step_from_name(const std::filesystem::path& p) {
-  static const std::regex re(R"(t=(\d+))");
+namespace fs = std::filesystem;
+
+// "snap_t=129000_1.txt" -> ("snap_t=129000", 1); no match: rank -1.
+std::pair<std::string, int> split_checkpoint_name(const fs::path& p) {
+  static const std::regex re(R"(^(.*_t=\d+)_(\d+)\.txt$)");
   std::smatch m;
   const std::string name = p.filename().string();
-  if (std::regex_search(name, m, re)) return std::stoll(m[1].str());
-  return -1;
+  if (std::regex_match(name, m, re)) return {m[1].str(), std::stoi(m[2].str())};
+  return {name, -1};
 }
 
-// Grid of particle positions for RAW2 matching.
+std::string file_list(const std::vector<fs::path>& files) {
+  std::string s;
+  for (const auto& f : files) s += (s.empty() ? "" : ", ") + f.string();
+  return s;
+}
+
+// Particle positions on a grid, for RAW2 matching modulo the periodic box.
 class PositionIndex {
  public:
-  PositionIndex(const ForeignParticles& p, double cell) : m_p(p), m_cell(cell) {
-    for (std::size_t k = 0; k < p.size(); ++k) m_cells[key(p.position_m[k])].push_back(k);
+  PositionIndex(const ForeignParticles& p, const std::optional<Box>& box, double cell) : m_p(p), m_cell(cell) {
+    if (box) m_box = *box;
+    for (int a = 0; a < 3; ++a) {
+      m_periodic[a] = box && box->periodic[a];
+      if (m_periodic[a]) m_cells[a] = std::max<long>(1, static_cast<long>(std::floor(m_box.length()[a] / cell)));
+    }
+    for (std::size_t k = 0; k < p.size(); ++k) m_grid[pack(cell_of(p.position_m[k]))].push_back(k);
   }
-  // The particle within `tol` of x (and radius within tol of r); -1 if none, -2 if several.
-  long find(const Vec3& x, double r, double tol) const {
+
+  // The particle whose position matches x within tol[axis] on every axis (modulo the periodic
+  // box) and whose radius matches r within r_tol; -1 if none, -2 if several.
+  long find(const Vec3& x, const Vec3& tol, double r, double r_tol) const {
     long found = -1;
     const auto c = cell_of(x);
+    std::set<std::uint64_t> visited;  // a periodic axis of 1 or 2 cells wraps onto itself
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
-          auto it = m_cells.find(pack(c[0] + dx, c[1] + dy, c[2] + dz));
-          if (it == m_cells.end()) continue;
+          const std::uint64_t key = pack(wrap({c[0] + dx, c[1] + dy, c[2] + dz}));
+          if (!visited.insert(key).second) continue;
+          auto it = m_grid.find(key);
+          if (it == m_grid.end()) continue;
           for (std::size_t k : it->second) {
-            if (norm(m_p.position_m[k] - x) <= tol && std::fabs(m_p.radius_m[k] - r) <= tol) {
-              if (found >= 0) return -2;
-              found = static_cast<long>(k);
-            }
+            if (std::fabs(m_p.radius_m[k] - r) > r_tol) continue;
+            bool near = true;
+            // + what the checkpoint's 9 printed digits may round away (relative 5e-9 at most)
+            for (int a = 0; a < 3 && near; ++a)
+              near = std::fabs(difference(m_p.position_m[k][a], x[a], a)) <= tol[a] + 1e-8 * std::fabs(m_p.position_m[k][a]);
+            if (!near) continue;
+            if (found >= 0) return -2;
+            found = static_cast<long>(k);
           }
         }
     return found;
   }
 
  private:
+  double difference(double a, double b, int axis) const {
+    double d = a - b;
+    if (m_periodic[axis]) {
+      const double length = m_box.length()[axis];
+      d -= length * std::nearbyint(d / length);
+    }
+    return d;
+  }
   std::array<long, 3> cell_of(const Vec3& x) const {
-    return {static_cast<long>(std::floor(x.x / m_cell)), static_cast<long>(std::floor(x.y / m_cell)),
-            static_cast<long>(std::floor(x.z / m_cell))};
+    std::array<long, 3> c{};
+    for (int a = 0; a < 3; ++a) {
+      c[a] = m_periodic[a] ? static_cast<long>(std::floor((x[a] - m_box.lo[a]) / m_box.length()[a] * static_cast<double>(m_cells[a])))
+                           : static_cast<long>(std::floor(x[a] / m_cell));
+    }
+    return wrap(c);
   }
-  static std::uint64_t pack(long a, long b, long c) {
-    return (static_cast<std::uint64_t>(a & 0x1fffff) << 42) |
-           (static_cast<std::uint64_t>(b & 0x1fffff) << 21) | static_cast<std::uint64_t>(c & 0x1fffff);
+  std::array<long, 3> wrap(std::array<long, 3> c) const {
+    for (int a = 0; a < 3; ++a)
+      if (m_periodic[a]) c[a] = ((c[a] % m_cells[a]) + m_cells[a]) % m_cells[a];
+    return c;
   }
-  std::uint64_t key(const Vec3& x) const {
-    auto c = cell_of(x);
-    return pack(c[0], c[1], c[2]);
+  static std::uint64_t pack(const std::array<long, 3>& c) {
+    return (static_cast<std::uint64_t>(c[0] & 0x1fffff) << 42) |
+           (static_cast<std::uint64_t>(c[1] & 0x1fffff) << 21) | static_cast<std::uint64_t>(c[2] & 0x1fffff);
   }
   const ForeignParticles& m_p;
   double m_cell;
-  std::unordered_map<std::uint64_t, std::vector<std::size_t>> m_cells;
+  Box m_box;
+  std::array<bool, 3> m_periodic{false, false, false};
+  std::array<long, 3> m_cells{1, 1, 1};
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> m_grid;
 };
+
+void read_worker_file(const fs::path& path, ForeignParticles& out) {
+  TextFile file(path);
+  std::string_view line;
+  if (!file.next_nonblank_line(line)) file.fail("the file is empty: expected an ESyS-Particle checkpoint worker file");
+  const auto first = split_whitespace(line);
+  double count_d = 0.0;
+  if (first.size() != 1 || !try_parse_double(first[0], count_d) || count_d < 0 || count_d != std::floor(count_d)) {
+    file.fail(fmt::format("expected the number of particles (one whole number) on the first line of an "
+                          "ESyS-Particle checkpoint worker file, got '{}'", trim(line).substr(0, 60)));
+  }
+  const auto count = static_cast<std::int64_t>(count_d);
+  for (std::int64_t k = 0; k < count; ++k) {
+    if (!file.next_line(line)) {
+      file.fail(fmt::format("the file ends after {} of the {} particles its first line announces (truncated?)", k, count));
+    }
+    const auto t = split_whitespace(line);
+    if (t.size() < 22) {
+      file.fail(fmt::format("expected a particle line of at least 22 values (x y z radius id tag mass x0 y0 z0 "
+                            "xold yold zold vx vy vz fx fy fz shift(3) ...), got {}", t.size()));
+    }
+    out.position_m.push_back({parse_double(t[0], file, 1, "x"), parse_double(t[1], file, 2, "y"),
+                              parse_double(t[2], file, 3, "z")});
+    out.radius_m.push_back(parse_double(t[3], file, 4, "radius"));
+    out.id.push_back(parse_int(t[4], file, 5, "particle id"));
+    out.type.push_back(static_cast<int>(parse_int(t[5], file, 6, "tag")));
+    out.velocity_m_per_s.push_back({parse_double(t[13], file, 14, "vx"), parse_double(t[14], file, 15, "vy"),
+                                    parse_double(t[15], file, 16, "vz")});
+    out.force_n.push_back({parse_double(t[16], file, 17, "fx"), parse_double(t[17], file, 18, "fy"),
+                           parse_double(t[18], file, 19, "fz")});
+    // Rotational particles: ... shift(3) [inertia] quaternion(4) angular velocity(3) [flag]
+    Vec3 w{};
+    if (t.size() == 29 || t.size() == 31) {
+      const std::size_t o = t.size() == 29 ? 26 : 27;
+      w = {parse_double(t[o], file, o + 1, "wx"), parse_double(t[o + 1], file, o + 2, "wy"),
+           parse_double(t[o + 2], file, o + 3, "wz")};
+    }
+    out.angular_velocity_rad_per_s.push_back(w);
+    out.line.push_back(file.line_number());
+  }
+}
 
 }  // namespace
 
-ForeignParticles read_esys_checkpoint(const std::vector<std::filesystem::path>& worker_files) {
-  if (worker_files.empty()) throw Error("ESyS-Particle checkpoint: no files given");
-  ForeignParticles out;
-  out.file = worker_files.front().string();
-  out.step = step_from_name(worker_files.front());
-  std::size_t particle_files = 0;
-  for (const auto& path : worker_files) {
-    TextFile file(path);
-    std::string_view line;
-    if (!file.next_nonblank_line(line)) file.fail("the file is empty: expected an ESyS-Particle checkpoint file");
-    auto first = split_whitespace(line);
-    double count_d = 0.0;
-    if (first.size() != 1 || !try_parse_double(first[0], count_d) || count_d < 0 ||
-        count_d != std::floor(count_d)) {
-      // The master file (rank 0) starts with a version/header line, not a particle count.
-      if (path.stem().string().size() >= 2 && path.stem().string().substr(path.stem().string().size() - 2) == "_0") continue;
-      file.fail(fmt::format("expected the number of particles (one whole number) on the first "
-                            "line of an ESyS-Particle checkpoint file, got '{}'", trim(line).substr(0, 60)));
-    }
-    ++particle_files;
-    const auto count = static_cast<std::int64_t>(count_d);
-    for (std::int64_t k = 0; k < count; ++k) {
-      if (!file.next_line(line)) {
-        file.fail(fmt::format("the file ends after {} of the {} particles its first line announces "
-                              "(truncated?)", k, count));
+double printed_half_unit(std::string_view token) {
+  token = trim(token);
+  std::size_t e = token.find_first_of("eE");
+  const std::string_view mantissa = token.substr(0, e);
+  long exponent = 0;
+  if (e != std::string_view::npos) {
+    double x = 0.0;
+    if (try_parse_double(token.substr(e + 1), x)) exponent = static_cast<long>(x);
+  }
+  const std::size_t dot = mantissa.find('.');
+  const long decimals = dot == std::string_view::npos ? 0 : static_cast<long>(mantissa.size() - dot - 1);
+  return 0.5 * std::pow(10.0, static_cast<double>(exponent - decimals));
+}
+
+std::int64_t esys_checkpoint_step(const fs::path& path) {
+  static const std::regex re(R"(t=(\d+))");
+  std::smatch m;
+  const std::string name = path.filename().string();
+  if (std::regex_search(name, m, re)) return std::stoll(m[1].str());
+  return -1;
+}
+
+bool is_esys_master_file(const fs::path& path) {
+  TextFile file(path);
+  std::string_view line;
+  if (!file.next_nonblank_line(line)) return false;
+  const auto t = split_whitespace(line);
+  double version = 0.0;
+  return t.size() == 2 && t[0] == "V" && try_parse_double(t[1], version);
+}
+
+EsysCheckpointHeader read_esys_master(const fs::path& path) {
+  TextFile file(path);
+  EsysCheckpointHeader h;
+  h.file = file.name();
+  std::string_view line;
+  const auto number_line = [&](const char* what) {
+    if (!file.next_nonblank_line(line)) file.fail(fmt::format("the master file ends before {}", what));
+    const auto t = split_whitespace(line);
+    double x = 0.0;
+    if (t.size() != 1 || !try_parse_double(t[0], x))
+      file.fail(fmt::format("expected {} (one number) in an ESyS-Particle checkpoint master file, got '{}'", what,
+                            trim(line).substr(0, 60)));
+    return x;
+  };
+  if (!file.next_nonblank_line(line) || split_whitespace(line).empty() || split_whitespace(line)[0] != "V")
+    file.fail("expected 'V <version>' on the first line of an ESyS-Particle checkpoint master file");
+  h.total_steps = static_cast<std::int64_t>(number_line("the total number of time steps"));
+  h.timestep_s = number_line("the time step");
+  h.step = static_cast<std::int64_t>(number_line("the time step number of the checkpoint"));
+  if (!file.next_nonblank_line(line)) file.fail("the master file ends before the version string");
+  h.code_version = std::string(trim(line));
+  bool have_box = false, have_periodic = false;
+  std::string_view last;
+  while (file.next_nonblank_line(line)) {
+    const auto t = split_whitespace(line);
+    if (t[0] == "BoundingBox") {
+      if (t.size() != 7) file.fail(fmt::format("expected 'BoundingBox xlo ylo zlo xhi yhi zhi' (6 numbers), got {}", t.size() - 1));
+      for (int a = 0; a < 3; ++a) {
+        h.box.lo[a] = parse_double(t[1 + a], file, 2 + a, "box lower corner");
+        h.box.hi[a] = parse_double(t[4 + a], file, 5 + a, "box upper corner");
       }
-      auto t = split_whitespace(line);
-      if (t.size() < 22) {
-        file.fail(fmt::format("expected a particle line of at least 22 values (x y z radius id tag "
-                              "mass x0 y0 z0 xold yold zold vx vy vz fx fy fz shift(3) ...), got {}",
-                              t.size()));
-      }
-      Vec3 x{parse_double(t[0], file, 1, "x"), parse_double(t[1], file, 2, "y"),
-             parse_double(t[2], file, 3, "z")};
-      out.position_m.push_back(x);
-      out.radius_m.push_back(parse_double(t[3], file, 4, "radius"));
-      out.id.push_back(parse_int(t[4], file, 5, "particle id"));
-      out.type.push_back(static_cast<int>(parse_int(t[5], file, 6, "tag")));
-      out.velocity_m_per_s.push_back({parse_double(t[13], file, 14, "vx"),
-                                      parse_double(t[14], file, 15, "vy"),
-                                      parse_double(t[15], file, 16, "vz")});
-      out.force_n.push_back({parse_double(t[16], file, 17, "fx"), parse_double(t[17], file, 18, "fy"),
-                             parse_double(t[18], file, 19, "fz")});
-      // Rotational particles: ... shift(3) [inertia] quaternion(4) angular velocity(3) [flag]
-      Vec3 w{};
-      if (t.size() == 29 || t.size() == 31) {
-        const std::size_t o = t.size() == 29 ? 26 : 27;
-        w = {parse_double(t[o], file, o + 1, "wx"), parse_double(t[o + 1], file, o + 2, "wy"),
-             parse_double(t[o + 2], file, o + 3, "wz")};
-      }
-      out.angular_velocity_rad_per_s.push_back(w);
-      out.line.push_back(file.line_number());
+      have_box = true;
+    } else if (t[0] == "PeriodicBoundaries") {
+      if (t.size() != 4) file.fail(fmt::format("expected 'PeriodicBoundaries px py pz' (3 flags), got {}", t.size() - 1));
+      for (int a = 0; a < 3; ++a) h.box.periodic[a] = parse_int(t[1 + a], file, 2 + a, "periodic flag") != 0;
+      have_periodic = true;
+    } else if (t[0] == "Dimension") {
+      if (t.size() != 2 || t[1] != "3D") file.fail(fmt::format("expected 'Dimension 3D' (gouge reads 3D runs), got '{}'", trim(line)));
+    } else {
+      last = line;
     }
   }
-  if (particle_files == 0) {
-    throw Error(fmt::format("{}: none of the checkpoint files holds particles (give the worker "
-                            "files <prefix>_t=<step>_<rank>.txt with rank >= 1)", out.file));
+  if (!have_box) file.fail("the master file has no 'BoundingBox' line");
+  if (!have_periodic) file.fail("the master file has no 'PeriodicBoundaries' line");
+  for (int a = 0; a < 3; ++a)
+    if (h.box.periodic[a] && !(h.box.hi[a] > h.box.lo[a]))
+      file.fail(fmt::format("axis {} is periodic but the BoundingBox has no extent along it", "xyz"[a]));
+  for (auto name : split_whitespace(last)) h.worker_files.push_back(path.parent_path() / std::string(name));
+  if (h.worker_files.empty()) file.fail("the master file names no worker files (expected them on its last line)");
+  return h;
+}
+
+ForeignParticles read_esys_checkpoint(const std::vector<fs::path>& files) {
+  if (files.empty()) throw Error("ESyS-Particle checkpoint: no files given");
+  std::vector<fs::path> masters, workers;
+  for (const auto& f : files) (is_esys_master_file(f) ? masters : workers).push_back(f);
+  if (masters.empty()) {
+    // Worker files alone: the master beside them holds the box and the periodic axes.
+    const auto [prefix, rank] = split_checkpoint_name(workers.front());
+    if (rank >= 1) {
+      const fs::path beside = workers.front().parent_path() / (prefix + "_0.txt");
+      if (fs::exists(beside) && is_esys_master_file(beside)) masters.push_back(beside);
+    }
+  }
+  if (masters.size() > 1) throw Error(fmt::format("several checkpoint master files for one time step: {}", file_list(masters)));
+  ForeignParticles out;
+  std::vector<fs::path> to_read;
+  const auto key = [](const fs::path& p) { return fs::weakly_canonical(p).string(); };
+  if (!masters.empty()) {
+    const EsysCheckpointHeader h = read_esys_master(masters.front());
+    std::set<std::string> listed;
+    for (const auto& w : h.worker_files) listed.insert(key(w));
+    for (const auto& w : workers)
+      if (!listed.count(key(w)))
+        throw Error(fmt::format("{}: this worker file is not one of those the master file {} names ({})", w.string(),
+                                h.file, file_list(h.worker_files)));
+    to_read = h.worker_files;
+    out.file = h.file;
+    out.step = h.step;
+    out.time_s = static_cast<double>(h.step) * h.timestep_s;
+    out.box = h.box;
+  } else {
+    to_read = workers;
+    out.file = workers.front().string();
+    out.step = esys_checkpoint_step(workers.front());
+  }
+  for (const auto& w : to_read) {
+    if (!fs::exists(w)) {
+      throw Error(fmt::format("{}: the worker file {} that the master file names does not exist", out.file, w.string()));
+    }
+    read_worker_file(w, out);
+  }
+  if (out.size() == 0) {
+    throw Error(fmt::format("{}: the checkpoint holds no particles (files read: {})", out.file, file_list(to_read)));
   }
   out.build_index();
   return out;
 }
 
-RawContacts read_esys_field(const std::filesystem::path& path, EsysFieldFormat format,
-                            const ForeignParticles* particles, double tolerance) {
+RawContacts read_esys_field(const fs::path& path, EsysFieldFormat format, const ForeignParticles* particles,
+                            const std::optional<Box>& box, double position_tolerance_m) {
   TextFile file(path);
   RawContacts raw;
   raw.file = file.name();
@@ -144,19 +295,15 @@ RawContacts read_esys_field(const std::filesystem::path& path, EsysFieldFormat f
   std::unique_ptr<PositionIndex> index;
   if (format == EsysFieldFormat::raw2) {
     if (!particles) throw Error(fmt::format("{}: RAW2 has no particle ids: give the checkpoint files as particles", raw.file));
-    double rmin = std::numeric_limits<double>::max(), rmax = 0.0;
-    for (double r : particles->radius_m) {
-      rmin = std::min(rmin, r);
-      rmax = std::max(rmax, r);
-    }
-    if (tolerance <= 0.0) tolerance = 1e-6 * rmin;
-    index = std::make_unique<PositionIndex>(*particles, std::max(rmax, 4 * tolerance));
+    double rmax = 0.0;
+    for (double r : particles->radius_m) rmax = std::max(rmax, r);
+    index = std::make_unique<PositionIndex>(*particles, box, std::max(rmax, 4 * position_tolerance_m));
   }
   std::size_t width = 0;
   std::string_view line;
   while (file.next_line(line)) {
     if (trim(line).empty()) continue;
-    auto t = split_whitespace(line);
+    const auto t = split_whitespace(line);
     if (width == 0) {
       width = t.size();
       if (width != base + 1 && width != base + 3) {
@@ -173,14 +320,26 @@ RawContacts read_esys_field(const std::filesystem::path& path, EsysFieldFormat f
     if (format == EsysFieldFormat::raw2) {
       std::int64_t ids[2];
       for (int p = 0; p < 2; ++p) {
-        const Vec3 x{v[4 * p], v[4 * p + 1], v[4 * p + 2]};
-        const long k = index->find(x, v[4 * p + 3], tolerance);
-        if (k == -1) {
-          file.fail(fmt::format("no particle of {} is at ({}, {}, {}) with radius {} (tolerance {} "
-                                "m): is it the checkpoint of the same time step?",
-                                particles->file, x.x, x.y, x.z, v[4 * p + 3], tolerance));
+        const std::size_t o = 4 * static_cast<std::size_t>(p);
+        const Vec3 x{v[o], v[o + 1], v[o + 2]};
+        // The field saver prints fewer digits than the checkpoint: match within what its
+        // printing may round away (the index adds the checkpoint's share).
+        Vec3 tol;
+        for (int a = 0; a < 3; ++a) {
+          tol[a] = position_tolerance_m > 0.0 ? position_tolerance_m
+                                               : 1.01 * printed_half_unit(t[o + static_cast<std::size_t>(a)]);
         }
-        if (k == -2) file.fail(fmt::format("several particles are within the tolerance {} m of ({}, {}, {})", tolerance, x.x, x.y, x.z));
+        const double r_tol = position_tolerance_m > 0.0 ? position_tolerance_m
+                                                        : 1.01 * printed_half_unit(t[o + 3]) + 1e-8 * std::fabs(v[o + 3]);
+        const long k = index->find(x, tol, v[o + 3], r_tol);
+        if (k == -1) {
+          file.fail(fmt::format("particle {} of the row: no particle of {} is at ({}, {}, {}) with radius {} "
+                                "(modulo the periodic box, within the printed digits): is it the checkpoint "
+                                "of the same time step?{}",
+                                p + 1, particles->file, t[o], t[o + 1], t[o + 2], t[o + 3],
+                                box ? "" : " (no box is known: give the checkpoint master file or --box/--periodic)"));
+        }
+        if (k == -2) file.fail(fmt::format("several particles match ({}, {}, {}) within the printed digits", t[o], t[o + 1], t[o + 2]));
         ids[p] = particles->id[static_cast<std::size_t>(k)];
       }
       c.id_i = ids[0];

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string>
 #include <unordered_set>
 
 #include "core/error.h"
@@ -61,7 +63,71 @@ Box resolve_box(const ForeignParticles& particles, const RawContacts& contacts,
   return box;
 }
 
+// The row's force as normal and tangential parts (normal: unit, i towards j or the wall).
+template <class Fail>
+void split_force(const RawContact& c, const Vec3& normal, Vec3& fn, Vec3& ft, const Fail& fail) {
+  if (c.force_normal && c.force_tangential) {
+    fn = *c.force_normal;
+    ft = *c.force_tangential;
+  } else if (c.force_total) {
+    // Only the total force: its normal part is its projection on the centre-centre line.
+    fn = c.force_normal ? *c.force_normal : normal * dot(*c.force_total, normal);
+    ft = *c.force_total - fn;
+  } else if (c.force_normal) {
+    fn = *c.force_normal;
+    ft = c.force_tangential ? *c.force_tangential : Vec3{};
+  } else if (c.normal_force_magnitude) {
+    fn = normal * (-std::fabs(*c.normal_force_magnitude));  // repulsive: on i, away from j
+    ft = c.force_tangential ? *c.force_tangential : Vec3{};
+  } else {
+    fail(c, "the row has no force (expected total, normal or tangential force columns)");
+  }
+}
+
+bool row_force_is_zero(const RawContact& c) {
+  const auto zero = [](const std::optional<Vec3>& f) { return !f || norm2(*f) == 0.0; };
+  return zero(c.force_total) && zero(c.force_normal) && zero(c.force_tangential) &&
+         (!c.normal_force_magnitude || *c.normal_force_magnitude == 0.0);
+}
+
+// Why a pair that carries a force but does not touch is refused, and what to do about it.
+std::string untouching_force_message(const Box& box, const ForeignParticles& p, std::size_t i, std::size_t j,
+                                     double force_n) {
+  const Vec3 branch = minimum_image(box, p.position_m[i], p.position_m[j]);
+  const double gap = norm(branch) - p.radius_m[i] - p.radius_m[j];
+  std::string hint;
+  for (int a = 0; a < 3; ++a) {
+    if (box.periodic[a]) continue;
+    Box trial = box;
+    trial.periodic[a] = true;
+    // The box may be only the particles' extent here: "near" rather than "touching".
+    if (norm(minimum_image(trial, p.position_m[i], p.position_m[j])) <= 2.0 * (p.radius_m[i] + p.radius_m[j])) {
+      hint = fmt::format(" They would be neighbours across a periodic boundary along {}: if the cell is periodic "
+                         "there, say so (--periodic, --box, or for ESyS-Particle the checkpoint's master file "
+                         "<prefix>_t=<step>_0.txt, which holds both).", "xyz"[a]);
+      break;
+    }
+  }
+  return fmt::format("particles {} and {} carry a force of {:.6g} N but do not touch (gap {:.6g} m between their "
+                     "surfaces): the particle positions are not those the forces came from.{} If that is "
+                     "expected (particles of another step), --drop-untouching-forces drops such rows and "
+                     "counts them; the network then lacks those forces.",
+                     p.id[i], p.id[j], force_n, gap, hint);
+}
+
 }  // namespace
+
+AssemblyReport& AssemblyReport::operator+=(const AssemblyReport& o) {
+  rows += o.rows;
+  kept += o.kept;
+  duplicates += o.duplicates;
+  boundary_boundary += o.boundary_boundary;
+  zero_force += o.zero_force;
+  not_touching += o.not_touching;
+  not_touching_with_force += o.not_touching_with_force;
+  flipped_orientation = flipped_orientation || o.flipped_orientation;
+  return *this;
+}
 
 std::vector<Role> assign_roles(const ForeignParticles& particles, const AssemblyOptions& options) {
   const BoundarySpec& b = options.boundaries;
@@ -148,6 +214,7 @@ Snapshot assemble_snapshot(const ForeignParticles& particles, const RawContacts&
     const double ri = particles.radius_m[i];
     Built b;
     b.i = c.id_i;
+    std::optional<std::size_t> j_index;  // the partner, for a particle pair
     Vec3 normal;  // unit, from i towards j (or towards the wall)
     if (c.j_is_wall) {
       const BoundarySpec& bs = options.boundaries;
@@ -180,8 +247,12 @@ Snapshot assemble_snapshot(const ForeignParticles& particles, const RawContacts&
         ++report.duplicates;
         continue;
       }
+      if (contacts.zero_force_is_no_contact && row_force_is_zero(c)) {
+        ++report.zero_force;
+        continue;
+      }
       if (s.particles.role[i] != Role::gouge && s.particles.role[j] != Role::gouge) {
-        ++report.plate_plate;
+        ++report.boundary_boundary;
         continue;
       }
       const double rj = particles.radius_m[j];
@@ -189,36 +260,26 @@ Snapshot assemble_snapshot(const ForeignParticles& particles, const RawContacts&
       const double d = norm(b.branch);
       if (!(d > 0.0)) fail(c, fmt::format("particles {} and {} are at the same position", c.id_i, c.id_j));
       b.overlap = ri + rj - d;
-      if (b.overlap < -options.touch_tolerance * (ri + rj)) {
+      normal = b.branch / d;
+      b.point = c.contact_point ? *c.contact_point : xi + normal * (ri - 0.5 * b.overlap);
+      j_index = j;
+    }
+    split_force(c, normal, b.fn, b.ft, fail);
+    const bool has_force = norm2(b.fn) + norm2(b.ft) > 0.0;
+    if (contacts.zero_force_is_no_contact && !has_force) {
+      ++report.zero_force;
+      continue;
+    }
+    if (j_index && b.overlap < -options.touch_tolerance * (ri + particles.radius_m[*j_index])) {
+      if (!has_force) {
         ++report.not_touching;
         continue;
       }
-      normal = b.branch / d;
-      b.point = c.contact_point ? *c.contact_point : xi + normal * (ri - 0.5 * b.overlap);
-    }
-    if (c.force_normal && c.force_tangential) {
-      b.fn = *c.force_normal;
-      b.ft = *c.force_tangential;
-    } else if (c.force_total) {
-      if (c.force_normal) {
-        b.fn = *c.force_normal;
-      } else {
-        // Only the total force: its normal part is its projection on the centre-centre line.
-        b.fn = normal * dot(*c.force_total, normal);
+      if (options.drop_untouching_forces) {
+        ++report.not_touching_with_force;
+        continue;
       }
-      b.ft = *c.force_total - b.fn;
-    } else if (c.force_normal) {
-      b.fn = *c.force_normal;
-      b.ft = c.force_tangential ? *c.force_tangential : Vec3{};
-    } else if (c.normal_force_magnitude) {
-      b.fn = normal * (-std::fabs(*c.normal_force_magnitude));  // repulsive: on i, away from j
-      b.ft = c.force_tangential ? *c.force_tangential : Vec3{};
-    } else {
-      fail(c, "the row has no force (expected total, normal or tangential force columns)");
-    }
-    if (contacts.zero_force_is_no_contact && norm2(b.fn) + norm2(b.ft) == 0.0) {
-      ++report.zero_force;
-      continue;
+      fail(c, untouching_force_message(s.box, particles, i, *j_index, norm(b.fn + b.ft)));
     }
     const double fn_along = dot(b.fn, normal);
     if (fn_along > 0.0) ++toward_j;
@@ -244,6 +305,8 @@ Snapshot assemble_snapshot(const ForeignParticles& particles, const RawContacts&
     out.overlap_m.push_back(b.overlap);
   }
   report.kept = out.size();
+  if (report.accounted() != report.rows)
+    throw Error(fmt::format("{}: internal error: {} rows read but {} accounted for", contacts.file, report.rows, report.accounted()));
   if (report_out) *report_out = report;
   return s;
 }
