@@ -287,6 +287,14 @@ PSD_PAIRS = [("tn021g", "tn032f"), ("tn021g", "tn014f")]           # gaussian ->
 # kind: diff = mean of the second run minus the first, per pair; drops / incr / level = per run
 # against friction; strain = per run against shear strain.
 TESTS = [
+    ("1", "friction higher at 5 than at 30 MPa, fixed I (paper's Table 1)", "diff", "friction",
+     -1, STRESS_PAIRS, 0.2),
+    ("1", "friction higher at 5 than at 30 MPa, V = 13.7 m/s", "diff", "friction", -1,
+     [("V13.7_5MPa", "V13.7_30MPa")], 1.0),
+    ("1", "friction higher at 5 than at 30 MPa, V = 68.5 m/s", "diff", "friction", -1,
+     [("V68.5_5MPa", "V68.5_30MPa")], 1.0),
+    ("1", "friction higher at 5 than at 30 MPa, V = 137 m/s", "diff", "friction", -1,
+     [("V137_5MPa", "V137_30MPa")], 1.0),
     ("1", "friction 10 x slower lower than at the base rate", "diff", "friction", -1,
      SLOW_PAIRS, 0.2),
     ("2", "friction at 100 x the base rate (I = 0.1) higher, strain 1", "diff", "friction", +1,
