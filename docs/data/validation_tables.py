@@ -231,7 +231,7 @@ def table(header, body):
 
 
 def short(x):
-    return f"{x:.0f}" if abs(x) >= 100 else f"{x:.3g}"
+    return f"{x:.0f}" if abs(x) >= 100 else f"{x:.3g}" if abs(x) >= 1 else f"{x:.3f}"
 
 
 def pstr(p):
@@ -408,7 +408,7 @@ class Campaigns:
                     return None
                 d = sb[0] - sa[0]
                 p = welch(sa[0], sa[1], sa[2], sb[0], sb[1], sb[2])
-                mark = "" if sa[3] == sb[3] == "snapshots" else " (n_eff bound)"
+                mark = "" if sa[3] == sb[3] == "snapshots" else ", n_eff bound"
                 out.append((f"{b} - {a}", f"{short(sa[0])} -> {short(sb[0])}{mark}",
                             (d * side > 0) - (d * side < 0), p))
             return out
