@@ -66,7 +66,7 @@ double rel(double F, double F_max) { return F_max > 0 ? F / F_max : NAN; }
 
 }  // namespace
 
-json snapshot_json(const SnapshotAnalysis& a, const std::optional<TimeseriesRow>& ts,
+json snapshot_json(const SnapshotAnalysis& a, const std::optional<FrictionSample>& ts,
                    const std::string& file) {
   const auto& f = a.forces;
   const auto& sw = a.sweep;

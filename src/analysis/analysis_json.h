@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/snapshot_analysis.h"
-#include "analysis/timeseries_table.h"
+#include "analysis/friction_series.h"
 
 namespace gouge::analysis {
 
@@ -15,7 +15,7 @@ inline constexpr int percolation_curve_samples = 401;
 
 // Needs the per-contact data (call before release_per_contact_data).
 nlohmann::json snapshot_json(const SnapshotAnalysis& analysis,
-                             const std::optional<TimeseriesRow>& timeseries,
+                             const std::optional<FrictionSample>& timeseries,
                              const std::string& file);
 
 // network/snapshot_<step>.json; needs the per-contact data and the snapshot it came from.

@@ -1,5 +1,5 @@
 #pragma once
-// The contact network of one snapshot as the analysis sees it (DESIGN.md section 3): gouge
+// The contact network of one snapshot as the analysis sees it (docs/analysis.md): gouge
 // particles are nodes, gouge-gouge contacts are edges, contacts with a top/bottom plate particle
 // or wall are boundary contacts (flags, not nodes). Side walls and other walls are ignored.
 #include <cstdint>

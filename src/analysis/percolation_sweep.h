@@ -1,5 +1,5 @@
 #pragma once
-// The percolation sweep (DESIGN.md section 3): contacts are added strongest first to a
+// The percolation sweep (docs/analysis.md): contacts are added strongest first to a
 // union-find over the gouge particles; all contacts of equal F are added before the state is
 // read (the network at F_t holds the contacts with F >= F_t). One pass gives F_c, the spanning
 // clusters at F_c and the whole step curve below it.

@@ -11,6 +11,7 @@
 #include "analysis/axis_angle.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/snapshot_file_name.h"
 #include "io/snapshot_hdf5.h"
 
 namespace gouge::analysis {
@@ -21,7 +22,7 @@ SnapshotSource hdf5_snapshot_source(const fs::path& path, const std::string& nam
   return {name, [path] { return read_snapshot_hdf5(path); }};
 }
 
-std::string network_file_name(std::int64_t step) { return fmt::format("snapshot_{:012d}.json", step); }
+std::string network_file_name(std::int64_t step) { return snapshot_file_stem(step) + ".json"; }
 
 namespace {
 
@@ -152,7 +153,7 @@ const ThresholdResult* kp1_threshold(const SnapshotAnalysis& a) {
 }  // namespace
 
 AnalysedSnapshot analyze_run_snapshot(const Snapshot& snapshot, const std::string& name,
-                                      const std::optional<TimeseriesTable>& timeseries,
+                                      const std::optional<FrictionSeries>& timeseries,
                                       const RunOptions& options,
                                       const std::optional<fs::path>& network_dir) {
   AnalysedSnapshot out;
@@ -198,7 +199,7 @@ RunAnalysis summarize_run(std::vector<AnalysedSnapshot> snapshots, const RunOpti
 }
 
 RunAnalysis analyze_snapshots(const std::vector<SnapshotSource>& sources,
-                              const std::optional<TimeseriesTable>& timeseries,
+                              const std::optional<FrictionSeries>& timeseries,
                               const RunOptions& options, const std::string& run_name,
                               const std::optional<fs::path>& network_dir) {
   const std::size_t n = sources.size();
@@ -239,8 +240,8 @@ RunAnalysis analyze_run(const fs::path& run_dir, const RunOptions& options) {
   std::vector<SnapshotSource> sources;
   for (const auto& f : files)
     sources.push_back(hdf5_snapshot_source(f, (fs::path("snapshots") / f.filename()).string()));
-  std::optional<TimeseriesTable> timeseries;
-  if (fs::exists(run_dir / "timeseries.csv")) timeseries = TimeseriesTable::read(run_dir / "timeseries.csv");
+  std::optional<FrictionSeries> timeseries;
+  if (fs::exists(run_dir / "timeseries.csv")) timeseries = FrictionSeries::read(run_dir / "timeseries.csv");
   const fs::path out_dir = run_dir / "analysis";
   fs::create_directories(out_dir / "network");
   const fs::path absolute = fs::absolute(run_dir).lexically_normal();

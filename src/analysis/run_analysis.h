@@ -10,7 +10,7 @@
 #include "analysis/correlation.h"
 #include "analysis/friction_drops.h"
 #include "analysis/snapshot_analysis.h"
-#include "analysis/timeseries_table.h"
+#include "analysis/friction_series.h"
 
 namespace gouge::analysis {
 
@@ -38,7 +38,7 @@ struct RunOptions {
 struct SnapshotRecord {
   std::string file;
   SnapshotAnalysis analysis;            // after release_per_contact_data
-  std::optional<TimeseriesRow> timeseries;
+  std::optional<FrictionSample> timeseries;
   bool selected = true;                 // in the summary and the correlations
 };
 
@@ -68,7 +68,7 @@ struct RunAnalysis {
 // Analyses the sources (sorted by step in the result). With network_dir, writes
 // network/snapshot_<step>.json files there as it goes.
 RunAnalysis analyze_snapshots(const std::vector<SnapshotSource>& sources,
-                              const std::optional<TimeseriesTable>& timeseries,
+                              const std::optional<FrictionSeries>& timeseries,
                               const RunOptions& options, const std::string& run_name,
                               const std::optional<std::filesystem::path>& network_dir);
 
@@ -81,7 +81,7 @@ struct AnalysedSnapshot {
   std::string json_line;
 };
 AnalysedSnapshot analyze_run_snapshot(const Snapshot& snapshot, const std::string& name,
-                                      const std::optional<TimeseriesTable>& timeseries,
+                                      const std::optional<FrictionSeries>& timeseries,
                                       const RunOptions& options,
                                       const std::optional<std::filesystem::path>& network_dir);
 // Whether the index-th snapshot of a run (step order) gets a network file (--network-every).

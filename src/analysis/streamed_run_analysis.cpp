@@ -7,7 +7,7 @@
 
 namespace gouge::analysis {
 
-StreamedRunAnalysis::StreamedRunAnalysis(std::optional<TimeseriesTable> timeseries, RunOptions options,
+StreamedRunAnalysis::StreamedRunAnalysis(std::optional<FrictionSeries> timeseries, RunOptions options,
                                          std::optional<std::filesystem::path> network_dir)
     : m_timeseries(std::move(timeseries)), m_options(std::move(options)), m_network_dir(std::move(network_dir)) {
   m_batch_size = std::size_t(m_options.threads > 0 ? m_options.threads : omp_get_max_threads());

@@ -15,7 +15,7 @@ namespace gouge::analysis {
 class StreamedRunAnalysis {
  public:
   // network_dir: where network/snapshot_<step>.json files go (none when not given).
-  StreamedRunAnalysis(std::optional<TimeseriesTable> timeseries, RunOptions options,
+  StreamedRunAnalysis(std::optional<FrictionSeries> timeseries, RunOptions options,
                       std::optional<std::filesystem::path> network_dir);
 
   // Takes one snapshot; `name` is its "file" in the outputs and in messages. Analyses the
@@ -29,7 +29,7 @@ class StreamedRunAnalysis {
  private:
   void analyze_batch();
 
-  std::optional<TimeseriesTable> m_timeseries;
+  std::optional<FrictionSeries> m_timeseries;
   RunOptions m_options;
   std::optional<std::filesystem::path> m_network_dir;
   std::size_t m_batch_size = 1;

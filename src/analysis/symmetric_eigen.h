@@ -1,6 +1,6 @@
 #pragma once
-// Eigen-decomposition of a symmetric 3x3 matrix (cyclic Jacobi: exact to rounding, no
-// dependency): the gyration and fabric tensors.
+// Eigen-decomposition of a symmetric 3x3 matrix (Eigen's SelfAdjointEigenSolver): the
+// gyration and fabric tensors.
 #include <array>
 
 #include "core/vec3.h"

@@ -15,6 +15,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "engine/resolved_config.h"
 #include "engine/shear_cell_run.h"
 #include "io/config_toml.h"
 
@@ -40,8 +41,12 @@ double process_cpu_seconds() {
 }
 
 bool holds_benchmark_run(const fs::path& run_dir) {
-  return fs::exists(run_dir / "checkpoint.h5") &&
-         read_text(run_dir / "config.toml") == benchmark_config_toml();
+  if (!fs::exists(run_dir / "checkpoint.h5") || !fs::exists(run_dir / "config.toml")) return false;
+  try {
+    return same_run_configuration(benchmark_config(), parse_config_toml(run_dir / "config.toml"));
+  } catch (const Error&) {
+    return false;  // an older format: made again
+  }
 }
 
 // Mean of the `contacts` column over the rows with first_step < step <= last_step.
@@ -88,8 +93,6 @@ SimulationConfig benchmark_config() {
                             "output.checkpoint_every_steps=0"});
 }
 
-std::string benchmark_config_toml() { return config_to_toml(benchmark_config()); }
-
 bool prepared_state_is_usable(const fs::path& run_dir, double target_strain) {
   if (!fs::exists(run_dir / kMarkerName) || !holds_benchmark_run(run_dir)) return false;
   try {
@@ -114,7 +117,7 @@ void prepare_sheared_state(const fs::path& run_dir, double target_strain) {
   control.progress = false;
   control.stop_after_steps = kChunkSteps;
   RunSummary s = resumable ? resume_run(config, run_dir, control)
-                           : start_run(config, benchmark_config_toml(), run_dir, control);
+                           : start_run(config, run_dir, control);
   RunSummary previous = s;
   std::int64_t last_report = 0;
   while (s.shear_strain < target_strain) {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "bench/throughput_sample.h"
-#include "model/simulation_config.h"
+#include "core/simulation_config.h"
 
 namespace gouge::bench {
 
@@ -15,7 +15,6 @@ namespace gouge::bench {
 // no snapshots, a checkpoint only when a call ends, and a target strain it never reaches.
 // The time series (every output.timeseries_every_steps) stays: it gives the contact count.
 SimulationConfig benchmark_config();
-std::string benchmark_config_toml();
 
 // True when `run_dir` holds a finished preparation to `target_strain` with the current
 // benchmark configuration.

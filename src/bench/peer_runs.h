@@ -1,15 +1,15 @@
 #pragma once
 // The peers' half of the benchmark: LIGGGHTS (and optionally LAMMPS) on their own decks of
-// the same shear cell (shared/peers/README.md), run as they were run for peers/RESULTS.md,
-// and timed by their own "Loop time" line.
+// the same shear cell (bench/peers/README.md), run as they were run for its reference
+// numbers, and timed by their own "Loop time" line.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "bench/child_process.h"
 #include "bench/throughput_sample.h"
+#include "core/child_process.h"
 
 namespace gouge::bench {
 

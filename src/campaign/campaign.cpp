@@ -23,6 +23,7 @@
 #include "campaign/run_outcome.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "engine/resolved_config.h"
 #include "io/config_toml.h"
 #include "io/readers/text_file.h"
 
@@ -93,11 +94,11 @@ std::string duration_text(double s) {
                    : fmt::format("{}m{:02d}s", t / 60, t % 60);
 }
 
-// The configuration the campaign asks for, against the one the run folder was started with.
+// The configuration the campaign asks for, against the one the run folder was started with
+// (which holds the values the run derived).
 bool same_configuration(const CampaignRun& run, const fs::path& dir) {
-  const std::string wanted = config_to_toml(parse_config_toml(run.config, run.overrides));
-  const std::string stored = config_to_toml(parse_config_toml(dir / "config.toml"));
-  return wanted == stored;
+  return same_run_configuration(parse_config_toml(run.config, run.overrides),
+                                parse_config_toml(dir / "config.toml"));
 }
 
 Planned plan(const CampaignRun& run, const fs::path& dir, bool retry_failed) {
@@ -188,12 +189,13 @@ std::string where_is(const fs::path& dir) {
   return fmt::format("strain {:.3f}", strain);
 }
 
-// The last "gouge: error: ..." line of a run's log, for a run that left no status behind.
+// The last "gouge run: error: ..." line of a run's log, for a run that left no status behind.
 std::string last_error_line(const fs::path& log) {
+  static const std::string prefix = "gouge run: error: ";
   std::ifstream in(log);
   std::string line, found;
   while (std::getline(in, line))
-    if (line.rfind("gouge: error: ", 0) == 0) found = line.substr(14);
+    if (line.rfind(prefix, 0) == 0) found = line.substr(prefix.size());
   return found;
 }
 

@@ -6,22 +6,15 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "io/readers/text_file.h"
 
 namespace gouge::campaign {
 
 namespace {
 
 std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::size_t start = 0;
-  while (true) {
-    const auto comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  if (!fields.back().empty() && fields.back().back() == '\r') fields.back().pop_back();
-  return fields;
+  const auto fields = readers::split_csv(line);
+  return {fields.begin(), fields.end()};
 }
 
 bool parses_as_number(const std::string& s) {

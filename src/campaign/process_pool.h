@@ -1,15 +1,17 @@
 #pragma once
 // Child processes of the campaign: each a `gouge run` of the same binary (/proc/self/exe),
 // its output appended to a log file, OMP_NUM_THREADS set, and SIGTERM sent to it if the
-// campaign itself dies (so that no orphan keeps writing a run folder).
+// campaign itself dies (so that no orphan keeps writing a run folder). Started and reaped by
+// core/child_process, as every child of gouge is.
 #include <sys/types.h>
 
-#include <chrono>
 #include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "core/child_process.h"
 
 namespace gouge::campaign {
 
@@ -35,7 +37,7 @@ class ProcessPool {
   ProcessPool& operator=(const ProcessPool&) = delete;
   ~ProcessPool();  // sends SIGTERM to the children still running and waits for them
 
-  // Starts a child; throws gouge::Error when it cannot (log not writable, fork failed).
+  // Starts a child; throws gouge::Error when it cannot (log not writable, exec failed).
   pid_t start(const ChildSpec& spec);
   // Reaps one child that has ended, if any, without blocking.
   std::optional<ChildExit> reap();
@@ -46,7 +48,7 @@ class ProcessPool {
  private:
   struct Child {
     std::string name;
-    std::chrono::steady_clock::time_point started;
+    ChildProcess process;
   };
   std::filesystem::path m_program;
   std::map<pid_t, Child> m_children;

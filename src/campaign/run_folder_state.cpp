@@ -1,12 +1,11 @@
 #include "campaign/run_folder_state.h"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
-#include <fstream>
 #include <set>
 
 #include "core/error.h"
+#include "io/run_status_json.h"
 
 namespace gouge::campaign {
 
@@ -29,16 +28,10 @@ RunFolderState inspect_run_folder(const fs::path& run_dir) {
   if (!fs::exists(run_dir, ec) || (fs::is_directory(run_dir, ec) && fs::is_empty(run_dir, ec))) return s;
   const fs::path status = run_dir / "run_status.json";
   if (fs::is_regular_file(status, ec)) {
-    std::ifstream in(status);
-    nlohmann::json j;
-    try {
-      in >> j;
-      s.state = j.value("state", "");
-      s.message = j.value("message", "");
-      s.shear_strain = j.value("shear_strain", 0.0);
-    } catch (const nlohmann::json::exception& e) {
-      throw Error(fmt::format("{}: not a run status file: {}", status.string(), e.what()));
-    }
+    const RunStatus stored = read_run_status(status);
+    s.state = stored.state;
+    s.message = stored.message;
+    s.shear_strain = stored.shear_strain;
   }
   if (s.state == "finished") s.kind = RunFolderKind::finished;
   else if (s.state == "failed") s.kind = RunFolderKind::failed;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "engine/resolved_config.h"
 #include "io/config_toml.h"
 
 namespace gouge::campaign {
@@ -20,7 +21,10 @@ double median(std::vector<double> v) {
 
 void collect_outcome(RunOutcome& o, double steady_state_strain, int analysis_threads) {
   try {
-    o.config = parse_config_toml(o.dir / "config.toml");
+    // The run's configuration as the campaign gives it (auto values left at 0, so that the
+    // tables can tell an inertial-number run from a set-velocity one).
+    o.config = undo_derived_values(parse_config_toml(o.dir / "config.toml"),
+                                   parse_config_toml(o.run.config, o.run.overrides));
     o.friction = friction_statistics(o.dir / "timeseries.csv", steady_state_strain);
     if (!std::filesystem::is_directory(o.dir / "snapshots")) {
       o.error = "no snapshots";

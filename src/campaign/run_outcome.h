@@ -1,6 +1,6 @@
 #pragma once
 // What the campaign knows about one of its runs once it has run: its folder's state, its
-// resolved configuration, Table 1's friction from timeseries.csv and the analysis summary.
+// configuration (as given), Table 1's friction from timeseries.csv and the analysis summary.
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -13,7 +13,7 @@
 #include "campaign/friction_statistics.h"
 #include "campaign/run_folder_state.h"
 #include "campaign/statement_measures.h"
-#include "model/simulation_config.h"
+#include "core/simulation_config.h"
 
 namespace gouge::campaign {
 

@@ -194,14 +194,14 @@ void analyze_foreign(const AnalyzeArgs& args, const AnalysisOptions& analysis) {
     if (progress_shown) std::cerr << "\n";
     progress_shown = false;
   };
-  const std::vector<gouge::TimeseriesRow> series = read_plate_forces(args.foreign);  // not analysis::
+  const std::vector<gouge::TimeseriesRow> series = read_plate_forces(args.foreign);
   // The friction is joined through the very timeseries.csv text `gouge convert` writes, so
   // that the two ways give the same numbers.
   const std::string timeseries_csv = series.empty() ? "" : readers::timeseries_csv_text(series);
-  std::optional<analysis::TimeseriesTable> timeseries;
+  std::optional<analysis::FrictionSeries> timeseries;
   if (!series.empty()) {
     std::istringstream text(timeseries_csv);
-    timeseries = analysis::TimeseriesTable::read(text, args.foreign.plate_forces);
+    timeseries = analysis::FrictionSeries::read(text, args.foreign.plate_forces);
   }
   std::optional<fs::path> out, network_dir;
   if (!args.output_dir.empty()) {

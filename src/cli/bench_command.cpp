@@ -13,11 +13,11 @@
 #include <sstream>
 
 #include "bench/bench_report.h"
-#include "bench/child_process.h"
 #include "bench/gouge_steady_shear.h"
 #include "bench/peer_runs.h"
 #include "cli/commands.h"
 #include "core/atomic_file.h"
+#include "core/child_process.h"
 #include "core/error.h"
 
 namespace gouge::cli {
@@ -35,8 +35,8 @@ struct BenchArgs {
   double prepare_strain = 0.2;
   std::string work;
   std::string json;
-  // shared/ sits beside the checkout (../shared/peers from the repository root)
-  std::string peers_dir = (std::filesystem::path(GOUGE_SOURCE_DIR) / ".." / "shared" / "peers").lexically_normal().string();
+  // The decks are part of the source tree (bench/peers/README.md).
+  std::string peers_dir = (std::filesystem::path(GOUGE_SOURCE_DIR) / "bench" / "peers").lexically_normal().string();
   std::string liggghts_state;
   bool no_peers = false;
   bool with_lammps = false;

@@ -52,8 +52,10 @@ void add_campaign_command(CLI::App& app) {
       "Exit status: 0 all finished, 1 some run failed or is unfinished, 130 interrupted.");
   cmd->add_option("file", args->file, "campaign file (see docs/campaign.md, examples/campaign.toml)")->required();
   cmd->add_option("-o,--output", args->output, "campaign folder (default: campaign.output of the file, else its name)");
-  cmd->add_option("-j,--jobs", args->jobs, "runs at the same time (default: campaign.jobs, else 1)");
-  cmd->add_option("--threads-per-job", args->threads_per_job, "OpenMP threads of each run (default: campaign.threads_per_job, else 1)");
+  cmd->add_option("-j,--jobs", args->jobs, "runs at the same time (default: campaign.jobs, else 1)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads-per-job", args->threads_per_job, "OpenMP threads of each run (default: campaign.threads_per_job, else 1)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--only", args->only, "run only this run (repeatable); the tables still cover every finished run");
   cmd->add_option("--stop-after-steps", args->stop_after_steps, "every run started or resumed now checkpoints and stops after this many steps (for tests)");
   cmd->add_flag("--retry-failed", args->retry_failed, "start failed runs again from scratch (their folders are removed)");

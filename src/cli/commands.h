@@ -4,6 +4,9 @@
 
 namespace gouge::cli {
 
+// A run stopped by Ctrl-C or SIGTERM (checkpointed, resumable); the other exit codes are in main.cpp.
+inline constexpr int kExitInterrupted = 130;
+
 void add_run_command(CLI::App& app);         // run_command.cpp: simulate a shear cell
 void add_analyze_command(CLI::App& app);     // analyze_command.cpp: force networks of snapshots
 void add_report_command(CLI::App& app);      // report_command.cpp: the HTML report

@@ -42,10 +42,16 @@ void execute(const DemoArgs& a) {
         "gouge demo: 1/3 simulating {} grains at {:.3g} MPa to shear strain {} in {}\n",
         config.cell.particles, config.loading.normal_stress_pa * 1e-6, config.run.shear_strain,
         dir.string());
-    summary = start_run(config, config_to_toml(config), dir, control);
+    summary = start_run(config, dir, control);
   }
-  if (summary.state != "finished")
-    throw Error("the run stopped before its end; continue it with: gouge demo -o " + dir.string());
+  if (summary.state != "finished") {
+    const std::string how = "continue it with: gouge demo -o " + dir.string();
+    if (stop_was_requested()) {
+      std::cerr << "gouge demo: interrupted; " << how << "\n";
+      throw CLI::RuntimeError(kExitInterrupted);
+    }
+    throw Error("the run stopped before its end; " + how);
+  }
   std::cerr << "gouge demo: 2/3 analysing the force networks\n";
   analysis::RunOptions analysis_options;
   const analysis::RunAnalysis run = analysis::analyze_run(dir, analysis_options);

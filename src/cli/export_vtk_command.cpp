@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "analysis/run_analysis.h"
 #include "core/error.h"
 #include "io/snapshot_hdf5.h"
 #include "io/vtk/vtk_writer.h"
@@ -115,7 +116,7 @@ void add_export_vtk_command(CLI::App& app) {
       if (!wanted.empty() && !wanted.count(step)) continue;
       if (index++ % args->every != 0) continue;
       const Snapshot s = read_snapshot_hdf5(path);
-      const fs::path network = run / "analysis" / "network" / fmt::format("snapshot_{:012d}.json", step);
+      const fs::path network = run / "analysis" / "network" / analysis::network_file_name(step);
       const auto labels = fs::exists(network) ? labels_at_fc(network, s) : std::vector<std::int32_t>{};
       writer.write(s, labels, args->min_force);
       ++written;

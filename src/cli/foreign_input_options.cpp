@@ -163,6 +163,4 @@ void join_plate_strain(Snapshot& snapshot, const std::vector<TimeseriesRow>& ser
   if (std::isfinite(strain)) snapshot.shear_strain = strain;
 }
 
-std::string snapshot_file_name(std::int64_t step) { return fmt::format("snapshot_{:012d}.h5", step); }
-
 }  // namespace gouge::cli

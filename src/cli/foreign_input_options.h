@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/snapshot.h"
+#include "core/snapshot_file_name.h"  // snapshot_file_name, for the converted snapshots
 #include "io/foreign_input.h"
 #include "io/timeseries_csv.h"
 
@@ -49,8 +50,5 @@ std::vector<TimeseriesRow> read_plate_forces(const ForeignInputOptions& options)
 
 // Gives `snapshot` the shear strain of the series at its step, when the series covers it.
 void join_plate_strain(Snapshot& snapshot, const std::vector<TimeseriesRow>& series);
-
-// The name of a converted snapshot in RUN_DIR/snapshots/ (as gouge's own runs name theirs).
-std::string snapshot_file_name(std::int64_t step);
 
 }  // namespace gouge::cli

@@ -62,11 +62,12 @@ void execute(const RunArgs& a) {
     dir = a.output.empty() ? free_default_folder() : fs::path(a.output);
     set_threads(a.threads, config);
     if (!a.quiet) std::cerr << "gouge run: writing " << dir.string() << "\n";
-    summary = start_run(config, config_to_toml(config), dir, control);
+    summary = start_run(config, dir, control);
   }
   std::cout << fmt::format("{} {} steps={} shear_strain={:.4f} particle_steps_per_s={:.4g}\n",
                            summary.state, dir.string(), summary.steps, summary.shear_strain,
                            summary.particle_steps_per_second);
+  if (summary.state == "stopped" && stop_was_requested()) throw CLI::RuntimeError(kExitInterrupted);
 }
 
 }  // namespace
@@ -78,12 +79,15 @@ void add_run_command(CLI::App& app) {
       "Simulate a sheared granular layer: loose packing between rough plates, servo compaction "
       "to the target normal stress, then shear at constant velocity. Writes a run folder "
       "(config.toml, timeseries.csv, snapshots/, checkpoint.h5). Without CONFIG, runs the "
-      "built-in default (the paper's om015 cell: gaussian d = 500 +- 44 um, 15 MPa, I = 1e-3).");
+      "built-in default (the paper's om015 cell: gaussian d = 500 +- 44 um, 15 MPa, I = 1e-3). "
+      "Exit status: 0 finished or stopped by --stop-after-steps, 1 error, 2 usage error, "
+      "130 stopped by Ctrl-C / SIGTERM (resumable).");
   cmd->add_option("config", args->config, "TOML configuration file (keys: gouge run --print-config-reference)");
   cmd->add_option("-o,--output", args->output, "run folder to create (default: ./gouge_run, or the next free gouge_run_N)");
   cmd->add_option("--set", args->overrides, "override a key: --set loading.normal_stress_pa=30e6 (repeatable)");
   cmd->add_option("--resume", args->resume, "continue the stopped or killed run in this folder from its checkpoint");
-  cmd->add_option("--threads", args->threads, "OpenMP threads (default: run.threads, else all cores); results are the same bits for any count");
+  cmd->add_option("--threads", args->threads, "OpenMP threads (default: run.threads, else all cores); results are the same bits for any count")
+      ->check(CLI::Range(0, 65536));
   cmd->add_flag("-q,--quiet", args->quiet, "no progress line");
   cmd->add_option("--stop-after-steps", args->stop_after_steps,
                   "checkpoint and stop after this many steps of this call (state \"stopped\"; "

@@ -1,5 +1,5 @@
 #pragma once
-// The content of one snapshot (DESIGN.md section 4): the only thing the analysis reads.
+// The content of one snapshot (docs/run-folder.md): the only thing the analysis reads.
 // The engine fills it from its state; the HDF5 reader and the foreign-dump readers fill it
 // from files. Structure of arrays, SI units throughout.
 #include <array>

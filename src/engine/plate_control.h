@@ -2,6 +2,9 @@
 // How the top plate moves: x at the shear velocity, y fixed, z either at a set approach
 // velocity or from the normal-stress servo. The bottom plate never moves.
 #include <algorithm>
+#include <cmath>
+
+#include "core/simulation_config.h"
 
 namespace gouge {
 
@@ -12,6 +15,14 @@ struct ServoParams {
   double gain_m_per_s_per_n = 0.0;  // H / (M A tau): a layer of modulus M relaxes in tau
   double max_velocity_m_per_s = 2.0;
 };
+
+// The layer modulus M the servo assumes: loading.servo_layer_modulus_pa, or when that is 0
+// a rough estimate for a sheared layer, 2 GPa x (sigma_n / 15 MPa)^(1/3) (only the servo's
+// speed depends on it, not the stress it holds).
+inline double servo_layer_modulus_pa(const LoadingConfig& loading) {
+  return loading.servo_layer_modulus_pa > 0 ? loading.servo_layer_modulus_pa
+                                            : 2e9 * std::cbrt(loading.normal_stress_pa / 15e6);
+}
 
 // v_z = clamp(gain (F_z - F_target), +-v_max): the plate backs off when pushed harder than the
 // target and advances when pushed less.

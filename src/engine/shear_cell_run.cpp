@@ -11,11 +11,15 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/snapshot_file_name.h"
 #include "engine/checkpoint.h"
 #include "engine/progress_line.h"
+#include "engine/resolved_config.h"
 #include "engine/run_progress.h"
 #include "engine/simulation.h"
 #include "engine/state_snapshot.h"
+#include "io/config_toml.h"
+#include "io/run_status_json.h"
 #include "io/snapshot_hdf5.h"
 #include "io/timeseries_csv.h"
 #include "io/vtk/vtk_writer.h"
@@ -30,19 +34,21 @@ namespace {
 
 std::atomic<bool> g_stop_requested{false};
 
-std::string snapshot_name(std::int64_t step) { return fmt::format("snapshot_{:012d}.h5", step); }
-
 void write_status(const fs::path& run_dir, const std::string& state, std::int64_t step,
                   double strain, const std::string& message = "") {
-  std::string escaped;
-  for (char c : message) {
-    if (c == '"' || c == '\\') escaped += '\\';
-    escaped += c == '\n' ? ' ' : c;
-  }
-  write_text_atomically(run_dir / "run_status.json",
-                        fmt::format("{{\"state\": \"{}\", \"step\": {}, \"shear_strain\": {:.17g}, "
-                                    "\"message\": \"{}\"}}\n",
-                                    state, step, strain, escaped));
+  write_run_status(run_dir / "run_status.json", RunStatus{state, step, strain, message});
+}
+
+// Engineering shear strain: x displacement of the top plate since shear began / the thickness
+// then; 0 before shear.
+double shear_strain(const Simulation& sim, const RunProgress& progress) {
+  if (progress.stage < Stage::shear || progress.shear_start_thickness_m <= 0) return 0.0;
+  return (sim.top_plate_displacement_x_m - progress.shear_start_displacement_x_m) /
+         progress.shear_start_thickness_m;
+}
+
+void write_resolved_config(const fs::path& run_dir, const SimulationConfig& resolved) {
+  write_text_atomically(run_dir / "config.toml", config_to_toml(resolved));
 }
 
 class Runner {
@@ -50,7 +56,8 @@ class Runner {
   Runner(const SimulationConfig& config, const fs::path& run_dir, Simulation sim,
          RunProgress progress, const RunControl& control)
       : m_config(config), m_dir(run_dir), m_sim(std::move(sim)), m_progress(progress),
-        m_control(control), m_line(control.progress && config.output.progress) {
+        m_control(control), m_line(control.progress && config.output.progress),
+        m_resolved(resolved_config(config, m_sim)) {
     // A checkpoint holds the state after its step, so the strain of the step before the next
     // one is the restored strain: a resumed run sees the same crossings as one that never
     // stopped, and the checkpoint format needs nothing new.
@@ -97,11 +104,7 @@ class Runner {
   }
 
  private:
-  double strain() const {
-    if (m_progress.stage < Stage::shear || m_progress.shear_start_thickness_m <= 0) return 0.0;
-    return (m_sim.top_plate_displacement_x_m - m_progress.shear_start_displacement_x_m) /
-           m_progress.shear_start_thickness_m;
-  }
+  double strain() const { return shear_strain(m_sim, m_progress); }
 
   void after_step() {
     const auto& out = m_config.output;
@@ -195,6 +198,10 @@ class Runner {
     }
     m_progress.shear_velocity_m_per_s = v;
     m_sim.motion.shear_velocity_m_per_s = v;
+    // config.toml now says the velocity too; written before the checkpoint, so that a resume
+    // from a shear checkpoint always finds it (a rerun with it set gives the same bits).
+    m_resolved.loading.shear_velocity_m_per_s = v;
+    write_resolved_config(m_dir, m_resolved);
     if (m_config.output.snapshot_after_compaction) snapshot();
     write_checkpoint(m_dir / "checkpoint.h5", m_sim, m_progress);
   }
@@ -252,7 +259,7 @@ class Runner {
   void snapshot() {
     const Snapshot s = snapshot_of(m_sim, strain());
     fs::create_directories(m_dir / "snapshots");
-    write_snapshot_hdf5(m_dir / "snapshots" / snapshot_name(s.step), s);
+    write_snapshot_hdf5(m_dir / "snapshots" / snapshot_file_name(s.step), s);
     if (m_vtk) m_vtk->write(s);
   }
 
@@ -296,6 +303,7 @@ class Runner {
   std::optional<vtk::SeriesWriter> m_vtk;
   double m_last_friction = 0.0, m_last_normal = 0.0;
   double m_previous_strain = 0.0;  // strain() after the previous step (for snapshot_every_strain)
+  SimulationConfig m_resolved;     // what config.toml says: m_config with the derived values
 };
 
 bool folder_is_empty_or_absent(const fs::path& dir) {
@@ -306,6 +314,8 @@ bool folder_is_empty_or_absent(const fs::path& dir) {
 
 void request_stop() { g_stop_requested = true; }
 
+bool stop_was_requested() { return g_stop_requested; }
+
 extern "C" void on_interrupt_signal(int) { request_stop(); }
 
 void stop_on_interrupt_signals() {
@@ -313,8 +323,8 @@ void stop_on_interrupt_signals() {
   std::signal(SIGTERM, on_interrupt_signal);
 }
 
-RunSummary start_run(const SimulationConfig& config, const std::string& resolved_config_toml,
-                     const fs::path& run_dir, const RunControl& control) {
+RunSummary start_run(const SimulationConfig& config, const fs::path& run_dir,
+                     const RunControl& control) {
   if (!folder_is_empty_or_absent(run_dir))
     throw Error(run_dir.string() + " already exists and is not empty: choose another -o, or "
                 "continue the run in it with gouge run --resume " + run_dir.string());
@@ -328,7 +338,7 @@ RunSummary start_run(const SimulationConfig& config, const std::string& resolved
   const bool created = !fs::exists(run_dir);
   try {
     fs::create_directories(run_dir);
-    write_text_atomically(run_dir / "config.toml", resolved_config_toml);
+    write_resolved_config(run_dir, resolved_config(config, sim));
     write_status(run_dir, "running", 0, 0.0);
     Runner runner(config, run_dir, std::move(sim), RunProgress{}, control);
     return runner.run(TimeseriesWriter::create(run_dir / "timeseries.csv"));
@@ -354,10 +364,12 @@ RunSummary resume_run(const SimulationConfig& config, const fs::path& run_dir,
     RunSummary s;
     s.state = "finished";
     s.steps = sim.step_count;
+    s.shear_strain = shear_strain(sim, progress);
+    s.particles = sim.cell.particles.size();
     return s;
   }
   const std::int64_t step = sim.step_count;
-  write_status(run_dir, "running", step, 0.0);
+  write_status(run_dir, "running", step, shear_strain(sim, progress));
   Runner runner(config, run_dir, std::move(sim), progress, control);
   return runner.run(TimeseriesWriter::resume(run_dir / "timeseries.csv", step));
 }

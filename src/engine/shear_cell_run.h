@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "model/simulation_config.h"
+#include "core/simulation_config.h"
 
 namespace gouge {
 
@@ -26,16 +26,20 @@ struct RunSummary {
 };
 
 // Starts a new run in `run_dir` (which must not exist or be empty). The resolved configuration
-// (`config_toml`, from io/config_toml) is written there first.
-RunSummary start_run(const SimulationConfig& config, const std::string& resolved_config_toml,
-                     const std::filesystem::path& run_dir, const RunControl& control = {});
+// (engine/resolved_config) is written there first as config.toml, and again with the shear
+// velocity once compaction has ended.
+RunSummary start_run(const SimulationConfig& config, const std::filesystem::path& run_dir,
+                     const RunControl& control = {});
 
-// Continues the run in `run_dir` from its checkpoint, with the configuration stored there.
+// Continues the run in `run_dir` from its checkpoint, with the configuration stored there
+// (or the one it was started from: the two run the same). A finished run is left as it is.
 RunSummary resume_run(const SimulationConfig& config, const std::filesystem::path& run_dir,
                       const RunControl& control = {});
 
 // Asks a running run to checkpoint and stop at the next step (from a signal handler).
 void request_stop();
+// Whether request_stop() was called (a run that stopped for it was interrupted).
+bool stop_was_requested();
 
 // Ctrl-C and SIGTERM call request_stop(): the run checkpoints and can be resumed.
 void stop_on_interrupt_signals();

@@ -67,9 +67,7 @@ Simulation::Simulation(const SimulationConfig& config, ShearCell shear_cell)
 
   const double area = area_m2();
   servo.target_force_n = config.loading.normal_stress_pa * area;
-  const double modulus = config.loading.servo_layer_modulus_pa > 0
-                             ? config.loading.servo_layer_modulus_pa
-                             : 2e9 * std::cbrt(config.loading.normal_stress_pa / 15e6);
+  const double modulus = servo_layer_modulus_pa(config.loading);
   const double layer_height_guess = 18.5 * cell.mean_diameter_m;
   servo.gain_m_per_s_per_n =
       layer_height_guess / (modulus * area * config.loading.servo_time_constant_steps * dt_s);

@@ -10,7 +10,7 @@
 #include "engine/pair_list.h"
 #include "engine/plate_control.h"
 #include "model/shear_cell.h"
-#include "model/simulation_config.h"
+#include "core/simulation_config.h"
 
 namespace gouge {
 

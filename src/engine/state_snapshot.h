@@ -1,5 +1,5 @@
 #pragma once
-// The snapshot (DESIGN.md section 4) of the current state of a simulation: all particles and
+// The snapshot (core/snapshot.h, docs/run-folder.md) of the current state of a simulation: all particles and
 // every touching contact, with the force split into its normal and tangential parts.
 #include "core/snapshot.h"
 #include "engine/simulation.h"

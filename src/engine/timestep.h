@@ -1,6 +1,6 @@
 #pragma once
 // The default time step of a run: from the smallest particle and the stiffness of the law.
-#include "model/simulation_config.h"
+#include "core/simulation_config.h"
 
 namespace gouge {
 

@@ -11,7 +11,7 @@
 #include <variant>
 #include <vector>
 
-#include "model/simulation_config.h"
+#include "core/simulation_config.h"
 
 namespace gouge {
 

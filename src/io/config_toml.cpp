@@ -420,6 +420,23 @@ The run folder receives `config.toml`, the resolved configuration: every key wit
 the run used, "auto" values (0) replaced by what was derived, with units and meanings as
 comments. It is itself a valid configuration, so a run can be repeated from it.
 
+- The derived values are `run.timestep_s`, `loading.servo_layer_modulus_pa`,
+  `plates.particle_diameter_m`, `contact.normal_stiffness_n_per_m` (linear model only; it stays
+  0 for hertz_mindlin, which does not use it) and `loading.shear_velocity_m_per_s`. The first
+  four are known when the cell is built and are in the file from the start; the shear velocity
+  follows from `loading.inertial_number` and the thickness at the end of compaction, so the file
+  is rewritten (to a temporary name, then renamed) when shear begins, before the checkpoint
+  that starts it. While a run compacts, its `shear_velocity_m_per_s` is still 0.
+- A run repeated from its `config.toml`, and `gouge run --resume`, give the same bits as the
+  first run: the derived values are written with every digit, and a run given them explicitly
+  uses exactly them. `run.threads` is not recorded (0 stays 0): the result does not depend on it.
+- The file then fixes the shear velocity, not the inertial number (which is kept, but is
+  ignored once a velocity is set). Repeating it with another normal stress or cell (`--set`)
+  shears at that velocity and keeps the servo modulus and time step: to derive them again, set
+  those keys back to 0 (`--set loading.shear_velocity_m_per_s=0`).
+- `gouge campaign` and `gouge bench` treat a run folder as the run a configuration asks for
+  when its `config.toml` equals the configuration apart from the values the run derived.
+
 - Units are SI, and the unit is in the key's name (`normal_stress_pa`, `mean_diameter_m`).
 - A key that is not given keeps its default. An unknown table or key is an error (with the
   closest known key), and so is a value of the wrong type or outside its allowed range.

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "model/simulation_config.h"
+#include "core/simulation_config.h"
 
 namespace gouge {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Reading another code's run: which files, which format, which particles are the boundaries,
-// which axes. read_foreign() turns it into gouge snapshots (DESIGN.md section 4), so that the
+// which axes. read_foreign() turns it into gouge snapshots (core/snapshot.h), so that the
 // analysis runs the same on a LIGGGHTS, LAMMPS, ESyS-Particle or MercuryDPM run as on gouge's.
 // See docs/readers.md.
 #include <array>

@@ -1,7 +1,8 @@
 #pragma once
 // The particles of a simulation, structure of arrays. Index = local slot; id = global id that
-// never changes (contact history and snapshots are keyed by it, so that slots can be reordered
-// or, later, hold MPI ghosts).
+// never changes. Contact history is keyed by local slot (the pair list's (i, j), remapped when
+// the spatial sort re-orders the slots); snapshots and checkpoints carry the global id, which a
+// later MPI decomposition would need to match ghosts.
 #include <cstdint>
 #include <vector>
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "io/diameter_file.h"  // read_diameter_file, for PsdKind::file
-#include "model/simulation_config.h"
+#include "core/simulation_config.h"
 
 namespace gouge {
 

@@ -5,7 +5,7 @@
 
 #include "core/snapshot.h"
 #include "model/particle_store.h"
-#include "model/simulation_config.h"
+#include "core/simulation_config.h"
 
 namespace gouge {
 

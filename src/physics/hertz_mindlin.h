@@ -1,6 +1,6 @@
 #pragma once
 // Hertz normal force with Mindlin tangential stiffness, Coulomb friction and viscous damping
-// from the coefficient of restitution, as LIGGGHTS `model hertz tangential history` (PHYSICS.md).
+// from the coefficient of restitution, as LIGGGHTS `model hertz tangential history` (docs/engine.md).
 #include <cmath>
 
 #include "physics/contact_state.h"

@@ -1,5 +1,5 @@
 #pragma once
-// Effective elastic quantities of a contact and the Rayleigh time (PHYSICS.md).
+// Effective elastic quantities of a contact and the Rayleigh time (docs/engine.md).
 #include <cmath>
 #include <numbers>
 

@@ -6,23 +6,17 @@
 
 #include <fmt/format.h>
 
+#include "analysis/run_analysis.h"
 #include "core/error.h"
+#include "io/readers/text_file.h"
 
 namespace gouge {
 
 namespace {
 
 std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  bool quoted = false;
-  for (char ch : line) {
-    if (ch == '"') quoted = !quoted;
-    else if (ch == ',' && !quoted) { cells.push_back(cell); cell.clear(); }
-    else if (ch != '\r') cell += ch;
-  }
-  cells.push_back(cell);
-  return cells;
+  const auto cells = readers::split_csv(line);
+  return {cells.begin(), cells.end()};
 }
 
 }  // namespace
@@ -48,7 +42,7 @@ CsvRows read_csv_rows(const std::filesystem::path& path) {
 }
 
 std::optional<std::filesystem::path> AnalysisResults::network_file(std::int64_t step) const {
-  const auto p = network_dir / fmt::format("snapshot_{:012d}.json", step);
+  const auto p = network_dir / analysis::network_file_name(step);
   if (std::filesystem::exists(p)) return p;
   return std::nullopt;
 }

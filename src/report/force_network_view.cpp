@@ -6,6 +6,7 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "analysis/contact_graph.h"
 #include "core/error.h"
 #include "io/vtk/base64.h"
 
@@ -47,10 +48,6 @@ std::vector<Vec3> vec3s_of(const json& object, const char* name, const std::stri
   std::vector<Vec3> out(count);
   for (std::size_t k = 0; k < count; ++k) out[k] = {flat[3 * k], flat[3 * k + 1], flat[3 * k + 2]};
   return out;
-}
-
-double contact_force(const SnapshotContacts& c, std::size_t k) {
-  return norm(c.force_normal_n[k] + c.force_tangential_n[k]);
 }
 
 }  // namespace
@@ -111,36 +108,11 @@ ForceNetworkView read_network_file(const std::filesystem::path& path) {
 ForceNetworkView network_from_snapshot(const Snapshot& s, double min_force_over_mean) {
   const auto& parts = s.particles;
   const auto& c = s.contacts;
-  std::unordered_map<std::int64_t, std::size_t> index_of;
-  index_of.reserve(parts.size());
-  for (std::size_t k = 0; k < parts.size(); ++k) index_of[parts.id[k]] = k;
-
-  // The force contacts: gouge-gouge and gouge-boundary, as the analysis counts them.
-  struct Kept { std::size_t contact; std::int64_t gouge, other; bool flipped; };
-  std::vector<Kept> kept;
+  // The force contacts exactly as the analysis counts them: gouge-gouge and gouge-boundary,
+  // each from its gouge particle (branch turned to point away from it).
+  const analysis::ContactGraph graph = analysis::build_contact_graph(s);
   double sum = 0.0, f_max = 0.0;
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    const auto a = index_of.find(c.id_i[k]);
-    if (a == index_of.end())
-      throw Error("snapshot step " + std::to_string(s.step) + ": contact " + std::to_string(k) +
-                  " names particle id " + std::to_string(c.id_i[k]) + ", which is not there");
-    const bool a_gouge = parts.role[a->second] == Role::gouge;
-    Kept keep{k, std::int64_t(a->second), c.id_j[k], false};
-    if (is_wall(c.id_j[k])) {
-      if (!a_gouge || (c.id_j[k] != wall_id::top && c.id_j[k] != wall_id::bottom)) continue;
-    } else {
-      const auto b = index_of.find(c.id_j[k]);
-      if (b == index_of.end())
-        throw Error("snapshot step " + std::to_string(s.step) + ": contact " + std::to_string(k) +
-                    " names particle id " + std::to_string(c.id_j[k]) + ", which is not there");
-      const bool b_gouge = parts.role[b->second] == Role::gouge;
-      if (!a_gouge && !b_gouge) continue;
-      // The view lists a boundary contact from its gouge particle.
-      if (a_gouge) keep.other = std::int64_t(b->second);
-      else keep = {k, std::int64_t(b->second), std::int64_t(a->second), true};
-    }
-    kept.push_back(keep);
-    const double f = contact_force(c, k);
+  for (const double f : graph.force_n) {
     sum += f;
     f_max = std::max(f_max, f);
   }
@@ -149,13 +121,17 @@ ForceNetworkView network_from_snapshot(const Snapshot& s, double min_force_over_
   net.step = s.step;
   net.shear_strain = s.shear_strain;
   net.box = s.box;
-  net.contacts_total = kept.size();
-  net.f_mean_n = kept.empty() ? 0.0 : sum / double(kept.size());
+  net.contacts_total = graph.size();
+  net.f_mean_n = graph.size() == 0 ? 0.0 : sum / double(graph.size());
   net.f_max_n = f_max;
   net.f_cut_n = min_force_over_mean * net.f_mean_n;
 
-  std::unordered_map<std::int64_t, std::int32_t> local;  // snapshot index -> view index
-  auto view_index = [&](std::int64_t p) {
+  // The graph keeps a boundary contact's side only as a flag: its plate particle is found here.
+  std::unordered_map<std::int64_t, std::size_t> plate_particle;
+  for (std::size_t k = 0; k < parts.size(); ++k)
+    if (parts.role[k] != Role::gouge) plate_particle.emplace(parts.id[k], k);
+  std::unordered_map<std::size_t, std::int32_t> local;  // snapshot index -> view index
+  auto view_index = [&](std::size_t p) {
     auto [it, fresh] = local.emplace(p, std::int32_t(net.radius_m.size()));
     if (fresh) {
       net.position_m.push_back(parts.position_m[p]);
@@ -164,17 +140,27 @@ ForceNetworkView network_from_snapshot(const Snapshot& s, double min_force_over_
     }
     return it->second;
   };
-  for (const Kept& k : kept) {
-    const double f = contact_force(c, k.contact);
+  for (std::size_t e = 0; e < graph.size(); ++e) {
+    const double f = graph.force_n[e];
     if (f < net.f_cut_n) continue;
-    const Vec3 xi = parts.position_m[k.gouge];
-    net.i.push_back(view_index(k.gouge));
-    if (is_wall(k.other)) {
-      net.j.push_back(k.other == wall_id::top ? -2 : -1);
-      net.end_m.push_back(xi + 0.5 * c.branch_m[k.contact]);  // the branch reaches the mirror image
+    const std::size_t gouge = graph.particle_of_node[graph.node_a[e]];
+    const Vec3 xi = parts.position_m[gouge];
+    const Vec3 branch = graph.branch_m[e];
+    net.i.push_back(view_index(gouge));
+    if (!analysis::is_boundary_end(graph.node_b[e])) {
+      net.j.push_back(view_index(graph.particle_of_node[graph.node_b[e]]));
+      net.end_m.push_back(xi + branch);
+      net.force_n.push_back(f);
+      continue;
+    }
+    const std::size_t k = graph.contact_index[e];
+    const std::int64_t other = c.id_i[k] == parts.id[gouge] ? c.id_j[k] : c.id_i[k];
+    if (is_wall(other)) {
+      net.j.push_back(other == wall_id::top ? -2 : -1);
+      net.end_m.push_back(xi + 0.5 * branch);  // the branch reaches the mirror image
     } else {
-      net.j.push_back(view_index(k.other));
-      net.end_m.push_back(xi + (k.flipped ? -c.branch_m[k.contact] : c.branch_m[k.contact]));
+      net.j.push_back(view_index(plate_particle.at(other)));
+      net.end_m.push_back(xi + branch);
     }
     net.force_n.push_back(f);
   }

@@ -122,7 +122,8 @@ json table1_block(const fs::path& run_dir, const std::string& run_name, const Ti
       else if (mean) diameter = sd ? fmt::format("{:.4g} ({:.3g})", *mean * 1e6, *sd * 1e6)
                                    : fmt::format("{:.4g}", *mean * 1e6);
       if (auto s = t["loading"]["normal_stress_pa"].value<double>()) sigma = r(*s * 1e-6);
-      if (auto v = t["loading"]["shear_velocity_m_per_s"].value<double>()) velocity = r(*v);
+      // 0 while the run still compacts: the velocity is known once shear begins.
+      if (auto v = t["loading"]["shear_velocity_m_per_s"].value<double>(); v && *v > 0) velocity = r(*v);
     } catch (const toml::parse_error& e) {
       throw Error(fmt::format("{}:{}:{}: {}", config.string(), e.source().begin.line,
                               e.source().begin.column, e.description()));

@@ -171,7 +171,7 @@ TEST(RunAnalysis, MalformedTimeseriesNamesFileLineAndColumn) {
   const fs::path dir = scratch("ts");
   std::ofstream(dir / "timeseries.csv") << "step,friction\n1,0.3\n2,abc\n";
   try {
-    TimeseriesTable::read(dir / "timeseries.csv");
+    FrictionSeries::read(dir / "timeseries.csv");
     FAIL();
   } catch (const Error& e) {
     const std::string msg = e.what();
@@ -182,7 +182,7 @@ TEST(RunAnalysis, MalformedTimeseriesNamesFileLineAndColumn) {
 
 TEST(RunAnalysis, TimeseriesNeedsIntegerStepsAndSkipsARowBeingWritten) {
   std::istringstream live("step,stage,friction\n20,shear,0.5\n10,compaction,0.1\n30,shear,0.");
-  const TimeseriesTable t = TimeseriesTable::read(live, "live.csv");
+  const FrictionSeries t = FrictionSeries::read(live, "live.csv");
   EXPECT_EQ(t.size(), 2u);  // the torn last row is not one
   EXPECT_TRUE(t.has_stage());
   EXPECT_EQ(t.nearest(12)->stage, "compaction");
@@ -192,14 +192,14 @@ TEST(RunAnalysis, TimeseriesNeedsIntegerStepsAndSkipsARowBeingWritten) {
   for (const char* text : {"step,friction\n1,0.3\n2.5,0.3\n", "step,friction\n1,0.3\n,0.3\n"}) {
     std::istringstream in(text);
     try {
-      TimeseriesTable::read(in, "ts.csv");
+      FrictionSeries::read(in, "ts.csv");
       FAIL() << text;
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find("ts.csv:3: column 'step'"), std::string::npos) << e.what();
     }
   }
   std::istringstream no_step("time_s,friction\n1,0.3\n");
-  EXPECT_THROW(TimeseriesTable::read(no_step, "ts.csv"), Error);
+  EXPECT_THROW(FrictionSeries::read(no_step, "ts.csv"), Error);
 }
 
 TEST(Correlation, PValuesMatchClosedFormsOfStudentT) {

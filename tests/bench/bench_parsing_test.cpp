@@ -1,13 +1,15 @@
-// gouge bench: reading the peers' logs, medians, and the printed table.
+// gouge bench: reading the peers' logs, medians, and the printed table; the child processes
+// (core/child_process) that bench and campaign start.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "bench/bench_report.h"
-#include "bench/child_process.h"
 #include "bench/peer_runs.h"
 #include "bench/throughput_sample.h"
+#include "core/child_process.h"
+#include "core/error.h"
 
 namespace gouge::bench {
 namespace {
@@ -122,6 +124,39 @@ TEST(ChildProcess, KillsARunPastItsTimeout) {
   EXPECT_TRUE(r.timed_out);
   EXPECT_FALSE(r.succeeded());
   EXPECT_LT(r.wall_seconds, 10.0);
+}
+
+TEST(ChildProcess, AppendsToItsLogSetsItsEnvironmentAndRunsInItsFolder) {
+  // What the campaign's children need (append, OMP_NUM_THREADS) and the peers' (a folder).
+  const fs::path dir = fs::temp_directory_path() / "gouge_bench_test_child_dir";
+  fs::create_directories(dir);
+  const fs::path log = dir / "log.txt";
+  std::ofstream(log) << "before\n";
+  ChildCommand c;
+  c.argv = {"sh", "-c", "echo threads=$OMP_NUM_THREADS; pwd"};
+  c.output_file = log;
+  c.append_output = true;
+  c.environment = {"OMP_NUM_THREADS=3"};
+  c.working_dir = dir;
+  ASSERT_TRUE(run_child(c).succeeded());
+  const std::string text = tail_of_file(log);
+  EXPECT_EQ(text.rfind("before\nthreads=3\n", 0), 0u) << text;
+  EXPECT_NE(text.find(fs::canonical(dir).string()), std::string::npos) << text;
+  fs::remove_all(dir);
+}
+
+TEST(ChildProcess, AProgramThatCannotRunIsAnErrorNamingIt) {
+  ChildCommand c;
+  c.argv = {"gouge-no-such-program", "x"};
+  EXPECT_THROW(run_child(c), Error);
+  c.argv = {"sh"};
+  c.program = "/nonexistent/gouge";
+  try {
+    run_child(c);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot start"), std::string::npos) << e.what();
+  }
 }
 
 TEST(FindExecutable, FindsShAndNotNonsense) {

@@ -3,7 +3,7 @@
 // schema table under test), so that a failure names the field that differs.
 #include <gtest/gtest.h>
 
-#include "model/simulation_config.h"
+#include "core/simulation_config.h"
 
 namespace gouge::test {
 

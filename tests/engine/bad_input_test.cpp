@@ -2,10 +2,10 @@
 // run folder is left behind; an unstable run says what to change.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
+#include "gouge_command.h"
 #include "small_run.h"
 
 namespace gouge {
@@ -13,20 +13,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int exit_code;
-  std::string output;
-};
-
-CommandResult run_gouge(const std::string& args) {
-  const std::string cmd = std::string(GOUGE_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[512];
-  while (fgets(buf, sizeof buf, pipe)) out += buf;
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), out};
-}
+using testing::CommandResult;
+using testing::run_gouge;
 
 class BadConfig : public ::testing::Test {
  protected:

@@ -26,12 +26,12 @@ TEST(Restart, resumed_run_is_bit_identical_to_the_uninterrupted_run) {
   const auto straight = testing::fresh_folder("straight"), split = testing::fresh_folder("split");
   RunControl quiet;
   quiet.progress = false;
-  const RunSummary whole = start_run(config, config_to_toml(config), straight, quiet);
+  const RunSummary whole = start_run(config, straight, quiet);
   ASSERT_EQ(whole.state, "finished");
   // Stop in the middle of the shear stage (and once during compaction), then resume.
   RunControl first = quiet;
   first.stop_after_steps = whole.steps / 3;
-  ASSERT_EQ(start_run(config, config_to_toml(config), split, first).state, "stopped");
+  ASSERT_EQ(start_run(config, split, first).state, "stopped");
   RunControl second = quiet;
   second.stop_after_steps = whole.steps / 2;
   ASSERT_EQ(resume_run(config, split, second).state, "stopped");
@@ -50,9 +50,9 @@ TEST(Determinism, whole_run_gives_the_same_bits_at_one_and_two_threads) {
   RunControl quiet;
   quiet.progress = false;
   omp_set_num_threads(1);
-  start_run(config, config_to_toml(config), one, quiet);
+  start_run(config, one, quiet);
   omp_set_num_threads(2);
-  start_run(config, config_to_toml(config), two, quiet);
+  start_run(config, two, quiet);
   omp_set_num_threads(omp_get_num_procs());
   expect_same_particles(one / "checkpoint.h5", two / "checkpoint.h5");
   EXPECT_EQ(testing::read_file(one / "timeseries.csv"), testing::read_file(two / "timeseries.csv"));

@@ -47,7 +47,7 @@ TEST(SteadyShear, mean_normal_stress_stays_within_two_percent_of_the_target) {
   const auto dir = testing::fresh_folder("shear");
   RunControl quiet;
   quiet.progress = false;
-  ASSERT_EQ(start_run(config, config_to_toml(config), dir, quiet).state, "finished");
+  ASSERT_EQ(start_run(config, dir, quiet).state, "finished");
   auto rows = shear_rows(dir / "timeseries.csv", 0.1);
   ASSERT_GT(rows["step"].size(), 20u);
   const double target = config.loading.normal_stress_pa;
@@ -73,7 +73,7 @@ TEST(PeriodicY, a_cell_periodic_in_y_shears_with_no_side_wall_contacts) {
   const auto dir = testing::fresh_folder("periodic-y");
   RunControl quiet;
   quiet.progress = false;
-  ASSERT_EQ(start_run(config, config_to_toml(config), dir, quiet).state, "finished");
+  ASSERT_EQ(start_run(config, dir, quiet).state, "finished");
   std::vector<std::filesystem::path> snaps;
   for (const auto& e : std::filesystem::directory_iterator(dir / "snapshots")) snaps.push_back(e.path());
   ASSERT_FALSE(snaps.empty());

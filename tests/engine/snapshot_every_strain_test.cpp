@@ -67,7 +67,7 @@ TEST(SnapshotEveryStrain, one_snapshot_at_the_first_step_after_each_multiple_and
   const auto straight = testing::fresh_folder("strain-straight"), split = testing::fresh_folder("strain-split");
   RunControl quiet;
   quiet.progress = false;
-  const RunSummary whole = start_run(config, config_to_toml(config), straight, quiet);
+  const RunSummary whole = start_run(config, straight, quiet);
   ASSERT_EQ(whole.state, "finished");
   const auto shots = snapshots_of(straight);
   expect_at_multiples(shots, {1, 2, 3});
@@ -76,7 +76,7 @@ TEST(SnapshotEveryStrain, one_snapshot_at_the_first_step_after_each_multiple_and
   auto run_until = [&](std::int64_t step, std::int64_t done) {
     RunControl c = quiet;
     c.stop_after_steps = step - done;
-    return done == 0 ? start_run(config, config_to_toml(config), split, c) : resume_run(config, split, c);
+    return done == 0 ? start_run(config, split, c) : resume_run(config, split, c);
   };
   ASSERT_LT(shots[0].step / 3, shots[0].step);
   RunSummary part = run_until(shots[0].step / 3, 0);
@@ -102,7 +102,7 @@ TEST(SnapshotEveryStrain, none_before_snapshot_from_strain_and_one_at_the_end_wi
   const auto dir = testing::fresh_folder("strain-from");
   RunControl quiet;
   quiet.progress = false;
-  ASSERT_EQ(start_run(config, config_to_toml(config), dir, quiet).state, "finished");
+  ASSERT_EQ(start_run(config, dir, quiet).state, "finished");
   expect_at_multiples(snapshots_of(dir), {2, 3});
   fs::remove_all(dir);
 }

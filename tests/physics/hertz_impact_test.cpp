@@ -1,4 +1,4 @@
-// Two-sphere normal impact against Hertz theory (PHYSICS.md).
+// Two-sphere normal impact against Hertz theory (docs/engine.md).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -45,7 +45,7 @@ TEST(ConvertCommand, WithoutBoundariesItRefusesAndSaysWhy) {
 }
 
 TEST(PlateForceFile, PeersFixPrintFileGivesStrainAndFriction) {
-  // The first lines of ../shared/peers/liggghts/out_sigma15e6/plate_forces.txt
+  // The first lines of the plate_forces.txt that bench/peers/liggghts/shear.in writes at 15 MPa
   const auto rows = readers::read_plate_force_file(reader_data("liggghts/plate_forces_peers_head.txt"), {}, 5e-8);
   ASSERT_EQ(rows.size(), 5u);
   EXPECT_EQ(rows[0].step, 31000);

@@ -57,6 +57,21 @@ TEST(ForceNetworkView, UnwrapsByTheBranchAndStopsWallContactsAtTheWall) {
   EXPECT_NEAR(net.end_m[2].z, 0.4, 1e-12);    // half the doubled branch
 }
 
+TEST(ForceNetworkView, CountsTheContactsTheAnalysisCountsAWallInIdIIncluded) {
+  // Foreign files may write the wall first: the analysis takes it as a boundary contact of
+  // particle 11, so the view does too (it used to refuse the snapshot).
+  Snapshot s = small_snapshot();
+  s.contacts.id_i[2] = wall_id::bottom;
+  s.contacts.id_j[2] = 11;
+  s.contacts.branch_m[2] = {0, 0, 0.2};  // from the wall's mirror image to particle 11
+  const auto net = network_from_snapshot(s, 0.0);
+  ASSERT_EQ(net.size(), 3u);
+  EXPECT_DOUBLE_EQ(net.f_mean_n, 2.0);  // (3 + 2 + 1) / 3, the side wall left out
+  EXPECT_EQ(net.j[2], -1);
+  EXPECT_EQ(net.role[net.i[2]], 0u);
+  EXPECT_NEAR(net.end_m[2].z, 0.4, 1e-12);  // still the contact point at the wall
+}
+
 TEST(ForceNetworkView, CutKeepsContactsAtOrAboveTheFraction) {
   const auto net = network_from_snapshot(small_snapshot(), 1.0);  // F >= F_mean = 2
   EXPECT_EQ(net.size(), 2u);

@@ -55,7 +55,7 @@ def contacts_of(nx, ny, nz, index, pos, lx, rng):
 
 
 def percolation(n, role, contacts, force):
-    """F_c, K+1 and the clusters at any threshold, as DESIGN.md section 3 defines them."""
+    """F_c, K+1 and the clusters at any threshold, as docs/analysis.md defines them."""
     edges = [(c, force[c]) for c in range(len(contacts)) if contacts[c][1] != -3]
     edges.sort(key=lambda e: -e[1])
 

@@ -77,7 +77,7 @@ test('per-snapshot figures: one point per row of analysis/per_snapshot.csv', asy
 });
 
 // The spanning cluster at F_t = F_c of one network file, two ways: the analysis's labels, and
-// this test's own union-find over the file's contacts (DESIGN.md section 3: gouge particles are
+// this test's own union-find over the file's contacts (docs/analysis.md: gouge particles are
 // the nodes; plate particles and walls only mark a cluster as touching top or bottom).
 function spanningAtFc(net) {
   const { role } = net.particles, { i, j, F, labels } = net.contacts;

@@ -78,16 +78,23 @@ std::vector<std::string_view> split_whitespace(std::string_view line) {
 
 std::vector<std::string_view> split_csv(std::string_view line) {
   std::vector<std::string_view> out;
-  std::size_t start = 0;
-  while (true) {
-    std::size_t comma = line.find(',', start);
-    if (comma == std::string_view::npos) {
-      out.push_back(trim(line.substr(start)));
-      break;
+  const auto add = [&](std::string_view field) {
+    field = trim(field);
+    if (field.size() >= 2 && field.front() == '"' && field.back() == '"')
+      field = field.substr(1, field.size() - 2);
+    out.push_back(field);
+  };
+  std::size_t start = 0, at = 0;
+  bool quoted = false;
+  while ((at = line.find_first_of(",\"", at)) != std::string_view::npos) {
+    if (line[at] == '"') quoted = !quoted;
+    else if (!quoted) {
+      add(line.substr(start, at - start));
+      start = at + 1;
     }
-    out.push_back(trim(line.substr(start, comma - start)));
-    start = comma + 1;
+    ++at;
   }
+  add(line.substr(start));
   return out;
 }
 

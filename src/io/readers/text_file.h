@@ -42,7 +42,10 @@ class TextFile {
 };
 
 std::vector<std::string_view> split_whitespace(std::string_view line);
-std::vector<std::string_view> split_csv(std::string_view line);  // commas, fields trimmed
+// The one CSV splitter of gouge: fields separated by commas, each trimmed of white space (a
+// "\r" of a CRLF line end too); a field in double quotes may hold commas and is returned
+// without its quotes (a doubled quote inside stays doubled: gouge writes none).
+std::vector<std::string_view> split_csv(std::string_view line);
 std::string_view trim(std::string_view s);
 std::string lowercase(std::string_view s);
 

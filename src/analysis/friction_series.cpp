@@ -1,4 +1,4 @@
-#include "analysis/timeseries_table.h"
+#include "analysis/friction_series.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,15 +7,15 @@
 
 namespace gouge::analysis {
 
-TimeseriesTable TimeseriesTable::read(const std::filesystem::path& path) {
-  return TimeseriesTable(read_timeseries_csv(path));
+FrictionSeries FrictionSeries::read(const std::filesystem::path& path) {
+  return FrictionSeries(read_timeseries_csv(path));
 }
 
-TimeseriesTable TimeseriesTable::read(std::istream& in, const std::string& file_name) {
-  return TimeseriesTable(read_timeseries_csv(in, file_name));
+FrictionSeries FrictionSeries::read(std::istream& in, const std::string& file_name) {
+  return FrictionSeries(read_timeseries_csv(in, file_name));
 }
 
-TimeseriesTable::TimeseriesTable(const gouge::TimeseriesTable& t) : m_has_stage(t.has_stage) {
+FrictionSeries::FrictionSeries(const gouge::TimeseriesTable& t) : m_has_stage(t.has_stage) {
   if (!t.has("step")) throw Error(t.file + ":1: no 'step' column in the header");
   const std::vector<double>& step = t.column("step");
   const auto* strain = t.find("shear_strain");
@@ -29,7 +29,7 @@ TimeseriesTable::TimeseriesTable(const gouge::TimeseriesTable& t) : m_has_stage(
   for (std::size_t k = 0; k < t.rows; ++k) {
     if (!std::isfinite(step[k]) || step[k] != std::floor(step[k]))
       throw Error(t.where(k) + ": column 'step': expected an integer");
-    TimeseriesRow row;
+    FrictionSample row;
     row.step = std::int64_t(step[k]);
     if (m_has_stage) row.stage = stage_name(t.stage[k]);
     row.shear_strain = value(strain, k);
@@ -44,10 +44,10 @@ TimeseriesTable::TimeseriesTable(const gouge::TimeseriesTable& t) : m_has_stage(
                    [](const auto& a, const auto& b) { return a.step < b.step; });
 }
 
-std::optional<TimeseriesRow> TimeseriesTable::nearest(std::int64_t step) const {
+std::optional<FrictionSample> FrictionSeries::nearest(std::int64_t step) const {
   if (m_rows.empty()) return std::nullopt;
   auto it = std::lower_bound(m_rows.begin(), m_rows.end(), step,
-                             [](const TimeseriesRow& r, std::int64_t s) { return r.step < s; });
+                             [](const FrictionSample& r, std::int64_t s) { return r.step < s; });
   if (it == m_rows.end()) return m_rows.back();
   if (it == m_rows.begin() || it->step == step) return *it;
   const auto before = it - 1;
