@@ -158,8 +158,32 @@ json table1_block(const fs::path& run_dir, const std::string& run_name, const Ti
           {"rows", friction.empty() && !ts ? json::array() : json::array({row})}};
 }
 
+// The page's header of a summary_table2.csv column (analysis-files.md): words and units.
+std::string table2_header(const std::string& column) {
+  static const std::map<std::string, std::string> headers = {
+      {"run", "simulation"},
+      {"snapshots", "snapshots"},
+      {"step_increment", "t_inc (steps)"},
+      {"F_mean", "F_mean (N)"},
+      {"F_max", "F_max (N)"},
+      {"F_max_max", "largest F (N)"},
+      {"Fc_abs_mean", "F_c mean (N)"},
+      {"Fc_abs_std", "F_c stdev (N)"},
+      {"Fc_rel_mean", "F_c(rel) = F_c/F_max mean"},
+      {"Fc_rel_std", "F_c(rel) stdev"},
+      {"Kp1_mean", "K+1 mean (particles)"},
+      {"Kp1_std", "K+1 stdev (particles)"},
+      {"non_percolating", "snapshots not percolating"},
+      {"friction_mean", "friction mean"},
+      {"friction_std", "friction stdev"}};
+  const auto found = headers.find(column);
+  return found == headers.end() ? column : found->second;
+}
+
 json table2_block(const AnalysisResults& a) {
   if (!a.table2) return {{"columns", json::array()}, {"rows", json::array()}};
+  json columns = json::array();
+  for (const auto& c : a.table2->columns) columns.push_back(table2_header(c));
   json rows = json::array();
   for (const auto& row : a.table2->rows) {
     json r = json::array();
@@ -173,7 +197,7 @@ json table2_block(const AnalysisResults& a) {
     }
     rows.push_back(r);
   }
-  return {{"columns", a.table2->columns}, {"rows", rows}};
+  return {{"columns", columns}, {"rows", rows}};
 }
 
 // The per-snapshot blocks from snapshots.jsonl.

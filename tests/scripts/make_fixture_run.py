@@ -120,10 +120,13 @@ def main():
     nx, ny, nz = args.nx, args.ny, args.nz
     lx, ly = nx * DIAMETER, ny * DIAMETER
     lo = [0.0, 0.0, 0.0]
-    hi = [lx, ly, (nz + 3) * DIAMETER]
+    # The periodic box reaches far above the top plate (the plates' outer faces are at 0 and
+    # (nz + 2) DIAMETER), as a run's box may: the report's 3D view must frame the layer.
+    hi = [lx, ly, 2 * (nz + 2) * DIAMETER]
 
     with open(os.path.join(run, 'config.toml'), 'w') as f:
-        f.write('# synthetic fixture\n[psd]\nkind = "gaussian"\nmean_diameter_m = 0.0005\n'
+        # One long line, as gouge's own comments are: the page must wrap it inside its box.
+        f.write('# synthetic fixture' + ', a comment longer than the page is wide' * 6 + '\n[psd]\nkind = "gaussian"\nmean_diameter_m = 0.0005\n'
                 'std_diameter_m = 4.4e-05\n\n[loading]\nnormal_stress_pa = 15000000.0\n'
                 'shear_velocity_m_per_s = 0.01\n')
 
@@ -151,7 +154,7 @@ def main():
     contacts = contacts_of(nx, ny, nz, index, pos, lx, rng)
     n = len(ids)
     expected = {'timeseries_rows': n_compaction + n_shear, 'shear_rows': n_shear,
-                'particles': n, 'snapshots': []}
+                'particles': n, 'box': {'lo': lo, 'hi': hi}, 'snapshots': []}
     snap_steps = [n_compaction * 100 + 1000 * (s + 1) for s in range(args.snapshots)]
     jsonl = []
     for s, step in enumerate(snap_steps):
@@ -200,7 +203,9 @@ def main():
         f_c, clusters = percolation(n, role, contacts, force)
         find, spanning, size = clusters(f_c)
         kp1 = size[spanning[0]]
+        gouge = [p for p in range(n) if role[p] == 0]
         entry = {'step': step, 'shear_strain': strain, 'file': os.path.relpath(path, run),
+                 'mean_gouge_radius': float(np.mean(rad[gouge])),
                  'contacts': len(contacts), 'force_contacts': len(force_contacts),
                  'f_mean': fmean, 'f_max': fmax, 'f_c': f_c, 'k_plus_1': kp1,
                  'force': [force[c] for c in force_contacts],

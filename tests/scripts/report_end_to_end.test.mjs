@@ -12,6 +12,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
 import { GOUGE, SOURCE, openPage, plotTraces } from './browser_page.mjs';
+import { tickLabelMismatches, horizontalOverflow, networkFill } from './page_layout.mjs';
 
 // 300 particles, a few thousand steps: about 2 s of simulation, four snapshots.
 const TINY_CELL = ['cell.particles=300', 'cell.length_x_diameters=8', 'cell.width_y_diameters=5',
@@ -155,4 +156,16 @@ test('3D view at F_t = F_c: the spanning cluster of the network file, drawn and 
     checked++;
   }
   assert.ok(checked > 0, 'no network file percolates');
+});
+
+test('a real run: tick labels are their values, no sideways scroll, the network fills the side view', async () => {
+  const { checked, bad } = await tickLabelMismatches(page);
+  assert.ok(checked > 60, `${checked} tick labels read`);
+  assert.deepEqual(bad, []);
+  assert.equal((await horizontalOverflow(page)).page, 0);
+  // The last snapshot percolates (checked above): its network runs from plate to plate.
+  await page.evaluate((k) => window.gougeReport.setNetwork(k), (await page.evaluate(() => window.gougeReport.data.networks.length)) - 1);
+  const fill = await networkFill(page, 'side');
+  assert.ok(fill.orthographic);
+  assert.ok(Math.max(fill.width, fill.height) > 0.7, `network spans ${fill.width} x ${fill.height} of the side view`);
 });

@@ -9,6 +9,8 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
 import { GOUGE, SOURCE, openPage, plotTraces } from './browser_page.mjs';
+import { tickLabelMismatches, horizontalOverflow, networkFill, triadPixels, polarLabelsOnData, boxEdgesExtent }
+  from './page_layout.mjs';
 
 let dir, expected, browser, page;
 let problems = [];
@@ -75,6 +77,34 @@ test('tables and configuration are shown', async () => {
   assert.match(await page.textContent('#config-text'), /normal_stress_pa = 15000000/);
 });
 
+test('Table 2 headers are words with units, not the CSV column names', async () => {
+  const headers = await page.$$eval('#table2 th', (th) => th.map((h) => h.textContent));
+  assert.equal(headers.length, 15);
+  for (const raw of ['Fc_abs_mean', 'Kp1_std', 'F_max_max', 'step_increment']) assert.ok(!headers.includes(raw), raw);
+  for (const unit of ['F_mean (N)', 'F_c mean (N)', 'F_c stdev (N)', 'K+1 mean (particles)', 'K+1 stdev (particles)']) {
+    assert.ok(headers.includes(unit), `${unit} in ${headers.join(' | ')}`);
+  }
+  assert.ok(headers.some((h) => h.startsWith('F_c(rel)') && !/\(N\)/.test(h)), 'F_c(rel) without a unit');
+});
+
+test('at 1400 px the page does not scroll sideways and the configuration wraps in its box', async () => {
+  const overflow = await horizontalOverflow(page);
+  assert.equal(overflow.viewport, 1400);
+  assert.equal(overflow.page, 0, `the page scrolls ${overflow.page} px sideways`);
+  const config = await page.$eval('#config-text', (el) => [el.scrollWidth, el.clientWidth]);
+  assert.ok(config[0] <= config[1], `configuration text ${config[0]} px wide in a ${config[1]} px box`);
+});
+
+test('every tick label of every figure is its tick value', async () => {
+  const { checked, bad } = await tickLabelMismatches(page);
+  assert.ok(checked > 60, `${checked} tick labels read`);
+  assert.deepEqual(bad, []);
+});
+
+test('no radial label of the roses sits on an outline', async () => {
+  assert.deepEqual(await polarLabelsOnData(page, ['fig-orientation-xz', 'fig-orientation-xy']), []);
+});
+
 test('every figure can be exported as PNG and SVG', async () => {
   const ids = await page.evaluate(() => Object.keys(window.gougeReport.figures));
   assert.equal(ids.length, 10);
@@ -117,6 +147,40 @@ test('3D view renders the network in the side and the top view', async () => {
     await page.evaluate(() => window.gougeReport.setThresholdRel(0, 'all'));
     assert.ok(withNetwork - boxOnly > 500, `${which}: ${withNetwork - boxOnly} pixels lit by the network`);
   }
+});
+
+test('side and top views are orthographic and the network fills them; the 3D view is in perspective', async () => {
+  for (const which of ['side', 'top']) {
+    const fill = await networkFill(page, which);
+    assert.ok(fill.orthographic, `${which} view orthographic`);
+    // The fixture's network runs plate to plate and across the cell: it spans the limiting
+    // dimension of the view but for the margin, and never more than the view.
+    assert.ok(Math.max(fill.width, fill.height) > 0.75, `${which}: network spans ${fill.width} x ${fill.height} of the view`);
+    assert.ok(fill.width <= 1 && fill.height <= 1);
+  }
+  const orbit = await networkFill(page, 'orbit');
+  assert.ok(!orbit.orthographic);
+  assert.ok(Math.max(orbit.width, orbit.height) > 0.5, `3D: network spans ${orbit.width} x ${orbit.height}`);
+});
+
+test('the 3D view has an axis triad and a force scale in newtons', async () => {
+  for (const which of ['side', 'orbit']) {
+    await page.evaluate((w) => window.gougeReport.setView(w), which);
+    assert.ok(await triadPixels(page, 150) > 100, `${which}: the triad's white arrows in the lower left corner`);
+  }
+  await page.evaluate(() => window.gougeReport.setView('side'));
+  const last = expected.snapshots[expected.snapshots.length - 1];
+  await page.evaluate((k) => window.gougeReport.setNetwork(k), expected.snapshots.length - 1);
+  const scale = await page.textContent('#net-scale');
+  assert.match(scale, new RegExp(`F_max = ${Number(last.f_max.toPrecision(3))} N`), scale);
+  // The scale's F_max line is as wide on the screen as a cylinder at F_max, i.e. the mean gouge
+  // particle radius (docs/report.md), at the side view's pixels per metre: the box's length in x
+  // as drawn, over the fixture's box length.
+  const line = await page.$eval('#net-scale .scale-line', (el) => el.getBoundingClientRect().height);
+  const edges = await boxEdgesExtent(page, 150);
+  const cssPerMetre = edges.span / (expected.box.hi[0] - expected.box.lo[0]) * edges.cssWidth / edges.canvasWidth;
+  const cylinder = cssPerMetre * last.mean_gouge_radius;
+  assert.ok(Math.abs(line - cylinder) < 0.03 * cylinder + 1.5, `F_max line ${line} px, cylinder ${cylinder} px`);
 });
 
 // A threshold halfway between two neighbouring forces, so that float rounding cannot matter.

@@ -15,6 +15,14 @@ import * as THREE from 'three';
 
 export const FAINT_SLOT = 255; // colour slot of a contact outside every spanning cluster
 
+// One pixel's size in scene units: at distance 1 from a perspective camera, anywhere for an
+// orthographic one; heightPx is the height of the view in pixels.
+export function pixelSize(camera, heightPx) {
+  const height = camera.isOrthographicCamera ? (camera.top - camera.bottom) / camera.zoom
+    : 2 * Math.tan(THREE.MathUtils.degToRad(camera.fov / 2)) / camera.zoom;
+  return height / heightPx;
+}
+
 // Written for software vertex processing, where both sides of a branch run and every vertex
 // costs: world space throughout (the meshes are never moved), one matrix product, the colour as
 // an attribute rather than a palette lookup, the light reduced to two numbers per vertex.
@@ -25,14 +33,15 @@ attribute vec4 aColour; // linear RGB
 uniform mat4 uViewProjection;
 uniform vec3 uForward;  // the camera's viewing direction
 uniform vec3 uLightDir; // towards the light
-uniform float uPixel;   // one pixel's size at distance 1 in front of the camera
+uniform float uPixel;   // one pixel's size at distance 1 in front of the camera (orthographic: anywhere)
+uniform float uOrtho;   // 1 for an orthographic camera: parallel lines of sight, pixel size fixed
 varying vec3 vColour;
 varying float vAcross;  // -1 .. 1 across the cylinder
 varying vec2 vLight;    // the light's direction on the quad's two axes: across, towards the eye
 void main() {
   int corner = gl_VertexID % 4; // 0, 1 at the start; 2, 3 at the end; odd on the + side
   vec3 axis = aEnd - aStart.xyz;
-  vec3 eyeToMid = 0.5 * (aStart.xyz + aEnd) - cameraPosition;
+  vec3 eyeToMid = uOrtho > 0.5 ? uForward : 0.5 * (aStart.xyz + aEnd) - cameraPosition;
   // Across both the axis and the line of sight, computed from the midpoint so that the four
   // corners agree; a contact seen end-on takes any direction across its axis.
   vec3 side = cross(axis, eyeToMid);
@@ -42,7 +51,8 @@ void main() {
   vec3 p = corner < 2 ? aStart.xyz : aEnd;
   float across = (corner % 2 == 1) ? 1.0 : -1.0;
   // At least half a pixel either side, so that thin contacts far away do not break up.
-  float r = max(aStart.w, 0.5 * uPixel * max(dot(p - cameraPosition, uForward), 0.0));
+  float depth = uOrtho > 0.5 ? 1.0 : max(dot(p - cameraPosition, uForward), 0.0);
+  float r = max(aStart.w, 0.5 * uPixel * depth);
   gl_Position = uViewProjection * vec4(p + across * r * side, 1.0);
   vColour = aColour.rgb;
   vAcross = across;
@@ -84,6 +94,7 @@ function material(faintPass, faint) {
       uForward: { value: new THREE.Vector3() },
       uLightDir: { value: new THREE.Vector3() },
       uPixel: { value: 1e-3 },
+      uOrtho: { value: 0 },
       uFaint: { value: faint },
       uOpacity: { value: 0.16 },
       uAmbient: { value: 0.55 },
@@ -106,6 +117,7 @@ export class ContactImpostors {
     this.faintMaterial = material(true, faint);
     this.geometries = [];
     this.spanning = null; this.faint = null;
+    this.heightPx = 500;
   }
 
   // start, end: Float32Array(3 n) in scene units; radius: Float32Array(n), scene units.
@@ -186,12 +198,12 @@ export class ContactImpostors {
     u.uViewProjection.value.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
     u.uForward.value.set(0, 0, -1).transformDirection(camera.matrixWorld);
     u.uLightDir.value.copy(LIGHT_IN_VIEW).transformDirection(camera.matrixWorld);
+    u.uOrtho.value = camera.isOrthographicCamera ? 1 : 0;
+    u.uPixel.value = pixelSize(camera, this.heightPx);
   }
 
-  // pixelAtUnitDistance: a pixel's size in view units at view distance 1.
-  setPixelSize(pixelAtUnitDistance) {
-    for (const m of [this.spanningMaterial, this.faintMaterial]) m.uniforms.uPixel.value = pixelAtUnitDistance;
-  }
+  // The drawing buffer's height in pixels (a pixel's size follows from it and the camera).
+  setViewportHeight(heightPx) { this.heightPx = heightPx; }
 
   dispose() {
     for (const g of this.geometries) g.dispose();

@@ -1,8 +1,9 @@
 // The report page: reads the data block, draws every figure, and drives the 3D view.
 import { readReportData, decodeNetwork, fmt } from './data.js';
-import { plot, missing, figures, setRunName, toImage } from './plots.js';
+import { plot, missing, figures, setRunName, toImage, valueAxis, rightAxis } from './plots.js';
 import { renderTable } from './tables.js';
 import { NetworkView, CLUSTER_COLOURS } from './network_view.js';
+import { drawForceScale } from './force_scale.js';
 import { clustersAt, percolationCurve } from './percolation.js';
 
 const $ = (id) => document.getElementById(id);
@@ -50,7 +51,7 @@ function drawMechanics(ts, win) {
     yaxis: { title: { text: 'friction τ/σ' }, domain: [0.76, 1] },
     yaxis2: { title: { text: 'σ_n (MPa)' }, domain: [0.51, 0.73] },
     yaxis3: { title: { text: 'thickness (mm)' }, domain: [0.26, 0.48] },
-    yaxis4: { title: { text: 'inertial number I' }, domain: [0, 0.23], type: 'log', exponentformat: 'power' },
+    yaxis4: valueAxis(ts.inertial_number, true, { title: { text: 'inertial number I' }, domain: [0, 0.23] }),
     shapes: band,
   }, 'mechanics');
 }
@@ -76,6 +77,32 @@ function roseTrace(values, binDeg, colour, name) {
     hovertemplate: `%{theta:.0f}°: %{r:.3g}<extra>${name}</extra>` };
 }
 
+// The radial axis of a rose: its labels along the direction (0-180 degrees) in which the
+// outlines reach least far, and only on the rings beyond every outline there by more than half a
+// label (the rings inside keep their circles, unlabelled), so that no label sits on the data.
+function radialTicks(histograms, binDeg) {
+  const bins = histograms[0].length;
+  const reachAt = (b) => { // a bin and its neighbours: a label is wider than one bin
+    let reach = 0;
+    for (const h of histograms) for (const d of [-1, 0, 1]) reach = Math.max(reach, h[(b + d + bins) % bins]);
+    return reach;
+  };
+  let best = 0;
+  for (let b = 1; b < bins; b++) if (reachAt(b) < reachAt(best)) best = b;
+  const top = Math.max(...histograms.flat());
+  const step = niceStep(top / 4);
+  const ticks = range(Math.floor(top / step) + 1).map((k) => k * step).filter((v) => v > 0);
+  return { angle: (best + 0.5) * binDeg, tickangle: 0, range: [0, 1.05 * top], tickvals: ticks,
+    ticktext: ticks.map((v) => (v > reachAt(best) + 0.12 * top ? fmt(v, 3) : '')) };
+}
+
+// 1, 2 or 5 times a power of ten, the nearest to `rough`.
+function niceStep(rough) {
+  if (!(rough > 0)) return 1;
+  const p = 10 ** Math.floor(Math.log10(rough));
+  return [1, 2, 5, 10].map((m) => m * p).reduce((a, b) => (Math.abs(Math.log(b / rough)) < Math.abs(Math.log(a / rough)) ? b : a));
+}
+
 function drawOrientations(data, idx, win) {
   const o = data.orientation;
   if (!o || idx.length === 0) {
@@ -91,9 +118,12 @@ function drawOrientations(data, idx, win) {
       `γ=${fmt(s.shear_strain[k], 3)}`));
     plot(id, traces, {
       title: { text: `Strong-force orientations, ${label}` },
+      margin: { l: 48, r: 48, t: 64, b: 32 }, // the title clear of the 90° label
       showlegend: false,
       polar: { angularaxis: { rotation: 0, direction: 'counterclockwise', dtick: 30 },
-        radialaxis: { title: { text: 'F-weighted fraction' } } },
+        radialaxis: radialTicks(idx.map((k) => o[plane][k]), binDeg) },
+      annotations: [{ text: 'radius: F-weighted fraction', xref: 'paper', yref: 'paper', x: 0, y: 0,
+        xanchor: 'left', yanchor: 'bottom', showarrow: false, font: { color: '#5b6470' } }],
     }, `orientation-${plane}`);
   }
   const angles = o.fabric_angle_deg;
@@ -134,9 +164,9 @@ function drawPercolationStrain(data, ts, idx, win) {
   plot('fig-percolation-strain', traces, {
     title: { text: 'K+1, F_c(rel) and friction against shear strain' },
     xaxis: { title: { text: 'engineering shear strain' }, domain: [0, 0.86] },
-    yaxis: { title: { text: 'K+1 (particles)' }, titlefont: { color: '#e6372e' } },
-    yaxis2: { title: { text: 'F_c / F_max' }, overlaying: 'y', side: 'right', anchor: 'x' },
-    yaxis3: { title: { text: 'friction' }, overlaying: 'y', side: 'right', position: 0.95, anchor: 'free' },
+    yaxis: { title: { text: 'K+1 (particles)', font: { color: '#e6372e' } } },
+    yaxis2: rightAxis({ title: { text: 'F_c / F_max' }, anchor: 'x' }),
+    yaxis3: rightAxis({ title: { text: 'friction' }, position: 0.95, anchor: 'free' }),
   }, 'percolation-strain');
   plot('fig-k-vs-fc', [{
     x: pk.map((k) => p.f_c_rel[k]), y: pk.map((k) => p.k_plus_1[k]), type: 'scatter', mode: 'markers',
@@ -156,7 +186,8 @@ function drawPercolationStrain(data, ts, idx, win) {
   ], {
     title: { text: 'F_max, F_c and F_mean against shear strain' },
     xaxis: { title: { text: 'engineering shear strain' } },
-    yaxis: { title: { text: 'force (N)' }, type: 'log', exponentformat: 'power' },
+    yaxis: valueAxis(['f_max_n', 'f_c_n', 'f_mean_n'].flatMap((key) => pk.map((k) => p[key][k])), true,
+      { title: { text: 'force (N)' } }),
   }, 'forces-strain');
 }
 
@@ -173,7 +204,7 @@ function drawSnapshotStatistics(data, k) {
     }], {
       title: { text: `P(F/F_mean), step ${s.step[k]} (γ=${fmt(s.shear_strain[k], 4)})` },
       xaxis: { title: { text: 'F / F_mean' } },
-      yaxis: { title: { text: 'probability density' }, type: 'log', exponentformat: 'power' },
+      yaxis: valueAxis(dens, true, { title: { text: 'probability density' } }),
       shapes: [{ type: 'line', x0: 1, x1: 1, yref: 'paper', y0: 0, y1: 1, line: { dash: 'dot', color: '#b3261e' } }],
     }, `force-distribution-${s.step[k]}`);
   } else missing('fig-force-distribution', 'No force distribution for this snapshot.');
@@ -191,7 +222,7 @@ function drawSnapshotStatistics(data, k) {
       title: { text: `Percolation curve, step ${s.step[k]}${curve.source ? ` (${curve.source})` : ''}` },
       xaxis: { title: { text: 'F_t / F_max' }, autorange: 'reversed' },
       yaxis: { title: { text: 'spanning clusters' } },
-      yaxis2: { title: { text: 'largest cluster (particles)' }, overlaying: 'y', side: 'right', type: 'log' },
+      yaxis2: rightAxis(valueAxis(curve.largest_cluster, true, { title: { text: 'largest cluster (particles)' } })),
     }, `percolation-curve-${s.step[k]}`);
   } else missing('fig-percolation-curve', 'No percolation curve for this snapshot (no analysis and no embedded network).');
 
@@ -253,6 +284,7 @@ function setupNetwork(data) {
     return;
   }
   report.view = view;
+  view.onRender((v) => drawForceScale($('net-scale'), v));
   const slider = $('net-threshold'), mode = $('net-mode');
   let fcRel = null, fcForce = null;
   let exactFt = null; // a preset's F_t in newtons, exact; null: the slider's value

@@ -31,9 +31,33 @@ export function plot(id, traces, layout, figureName) {
     legend: { orientation: 'h', y: -0.16 },
     font: { family: 'system-ui, sans-serif', size: 12 },
   };
-  Plotly.react(div, traces, { ...base, ...layout }, config);
+  const full = { ...base, ...layout };
+  // Long tick labels push the axis title outwards instead of running into it.
+  for (const [key, axis] of Object.entries(full)) {
+    if (/^[xy]axis\d*$/.test(key) && axis.automargin === undefined) full[key] = { automargin: true, ...axis };
+  }
+  Plotly.react(div, traces, full, config);
   figures[id] = div;
   return div;
+}
+
+// A value axis whose every tick label is the tick's value. Log only where the positive values
+// span at least a decade: over less, a log axis has ticks such as 20, 30, 40 labelled by their
+// first digit ("2 3 4") or labels too long for the margin. Within 0.01 .. 10 000 the ticks are
+// 1, 2, 5, 10, 20, ... written out in full; beyond, powers of ten only, written as such.
+export function valueAxis(values, log, props = {}) {
+  const positive = values.filter((v) => Number.isFinite(v) && v > 0);
+  const lo = Math.min(...positive), hi = Math.max(...positive);
+  if (!log || positive.length === 0 || hi < 10 * lo) return { type: 'linear', ...props };
+  if (lo < 1e-2 || hi > 1e4) return { type: 'log', tickmode: 'linear', dtick: 1, exponentformat: 'power', ...props };
+  return { type: 'log', tickmode: 'linear', dtick: 'D2', minorloglabels: 'complete', exponentformat: 'none', ...props };
+}
+
+// A y axis drawn over another one, on the right: its own ticks at round values of its own
+// range (plotly's default for an overlaying axis puts them at the other axis' tick positions,
+// i.e. at odd values) and no grid of its own.
+export function rightAxis(props) {
+  return { overlaying: 'y', side: 'right', tickmode: 'auto', showgrid: false, ...props };
 }
 
 export function missing(id, message) {

@@ -22,5 +22,9 @@ export function renderTable(holderId, table, emptyMessage) {
     const tr = body.insertRow();
     for (const v of row) tr.insertCell().textContent = fmt(v, 5);
   }
-  holder.appendChild(t);
+  // A table wider than the page scrolls inside its own box, never the page.
+  const scroll = document.createElement('div');
+  scroll.className = 'table-scroll';
+  scroll.appendChild(t);
+  holder.appendChild(scroll);
 }
