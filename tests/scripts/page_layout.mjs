@@ -1,6 +1,7 @@
-// Layout checks of a report page that both browser tests make: tick labels that say their tick's
-// value, no horizontal scroll of the page at its 1400 px width, roses whose labels are off the data, and a 3D view that the network
-// fills. Each reads what the browser drew (rendered text, scroll sizes, pixels).
+// Layout checks of a report page, for both browser tests: tick labels that say their tick's
+// value, no horizontal scroll of the page at its 1400 px width, roses whose labels are off the
+// data, a 3D view that the network fills, its axis triad and the box's drawn size. Each reads what
+// the browser drew (rendered text, scroll sizes, pixels).
 
 // Every rendered tick label of every figure, read back as a number, against the value its tick
 // stands at (plotly's tick object bound to the label).
@@ -63,8 +64,7 @@ export function tickLabelMismatches(page) {
   });
 }
 
-// How far the page scrolls sideways at the viewport's width (0: not at all), and every element
-// whose content is wider than its box and is cut there (overflow hidden or scroll inside).
+// How far the page scrolls sideways at the viewport's width (0: not at all), and that width.
 export function horizontalOverflow(page) {
   return page.evaluate(() => {
     const doc = document.scrollingElement;

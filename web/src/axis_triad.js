@@ -10,7 +10,7 @@ const AXES = [
   { dir: [0, 1, 0], text: 'y' },
   { dir: [0, 0, 1], text: 'z normal' },
 ];
-export const TRIAD_CSS_PX = 150; // the corner square, CSS pixels
+const TRIAD_CSS_PX = 150; // the corner square, CSS pixels
 
 function label(text) {
   const canvas = document.createElement('canvas');

@@ -1,6 +1,6 @@
 // The report page: reads the data block, draws every figure, and drives the 3D view.
 import { readReportData, decodeNetwork, fmt } from './data.js';
-import { plot, missing, figures, setRunName, toImage, valueAxis, rightAxis } from './plots.js';
+import { plot, missing, figures, setRunName, toImage, logAxisIfWide, rightAxis } from './plots.js';
 import { renderTable } from './tables.js';
 import { NetworkView, CLUSTER_COLOURS } from './network_view.js';
 import { drawForceScale } from './force_scale.js';
@@ -51,7 +51,7 @@ function drawMechanics(ts, win) {
     yaxis: { title: { text: 'friction τ/σ' }, domain: [0.76, 1] },
     yaxis2: { title: { text: 'σ_n (MPa)' }, domain: [0.51, 0.73] },
     yaxis3: { title: { text: 'thickness (mm)' }, domain: [0.26, 0.48] },
-    yaxis4: valueAxis(ts.inertial_number, true, { title: { text: 'inertial number I' }, domain: [0, 0.23] }),
+    yaxis4: logAxisIfWide(ts.inertial_number, { title: { text: 'inertial number I' }, domain: [0, 0.23] }),
     shapes: band,
   }, 'mechanics');
 }
@@ -186,7 +186,7 @@ function drawPercolationStrain(data, ts, idx, win) {
   ], {
     title: { text: 'F_max, F_c and F_mean against shear strain' },
     xaxis: { title: { text: 'engineering shear strain' } },
-    yaxis: valueAxis(['f_max_n', 'f_c_n', 'f_mean_n'].flatMap((key) => pk.map((k) => p[key][k])), true,
+    yaxis: logAxisIfWide(['f_max_n', 'f_c_n', 'f_mean_n'].flatMap((key) => pk.map((k) => p[key][k])),
       { title: { text: 'force (N)' } }),
   }, 'forces-strain');
 }
@@ -204,7 +204,7 @@ function drawSnapshotStatistics(data, k) {
     }], {
       title: { text: `P(F/F_mean), step ${s.step[k]} (γ=${fmt(s.shear_strain[k], 4)})` },
       xaxis: { title: { text: 'F / F_mean' } },
-      yaxis: valueAxis(dens, true, { title: { text: 'probability density' } }),
+      yaxis: logAxisIfWide(dens, { title: { text: 'probability density' } }),
       shapes: [{ type: 'line', x0: 1, x1: 1, yref: 'paper', y0: 0, y1: 1, line: { dash: 'dot', color: '#b3261e' } }],
     }, `force-distribution-${s.step[k]}`);
   } else missing('fig-force-distribution', 'No force distribution for this snapshot.');
@@ -222,7 +222,7 @@ function drawSnapshotStatistics(data, k) {
       title: { text: `Percolation curve, step ${s.step[k]}${curve.source ? ` (${curve.source})` : ''}` },
       xaxis: { title: { text: 'F_t / F_max' }, autorange: 'reversed' },
       yaxis: { title: { text: 'spanning clusters' } },
-      yaxis2: rightAxis(valueAxis(curve.largest_cluster, true, { title: { text: 'largest cluster (particles)' } })),
+      yaxis2: rightAxis(logAxisIfWide(curve.largest_cluster, { title: { text: 'largest cluster (particles)' } })),
     }, `percolation-curve-${s.step[k]}`);
   } else missing('fig-percolation-curve', 'No percolation curve for this snapshot (no analysis and no embedded network).');
 

@@ -45,10 +45,10 @@ export function plot(id, traces, layout, figureName) {
 // span at least a decade: over less, a log axis has ticks such as 20, 30, 40 labelled by their
 // first digit ("2 3 4") or labels too long for the margin. Within 0.01 .. 10 000 the ticks are
 // 1, 2, 5, 10, 20, ... written out in full; beyond, powers of ten only, written as such.
-export function valueAxis(values, log, props = {}) {
-  const positive = values.filter((v) => Number.isFinite(v) && v > 0);
+export function logAxisIfWide(values, props = {}) {
+  const positive = (values || []).filter((v) => Number.isFinite(v) && v > 0);
   const lo = Math.min(...positive), hi = Math.max(...positive);
-  if (!log || positive.length === 0 || hi < 10 * lo) return { type: 'linear', ...props };
+  if (positive.length === 0 || hi < 10 * lo) return { type: 'linear', ...props };
   if (lo < 1e-2 || hi > 1e4) return { type: 'log', tickmode: 'linear', dtick: 1, exponentformat: 'power', ...props };
   return { type: 'log', tickmode: 'linear', dtick: 'D2', minorloglabels: 'complete', exponentformat: 'none', ...props };
 }
