@@ -15,7 +15,7 @@ namespace gouge {
 struct SideWalls {
   bool present = false;   // frictionless (or frictional) planes at y = lo and y = hi
   double y_lo_m = 0.0, y_hi_m = 0.0;
-  ContactLaw law;         // wall contacts: R* = r_i, m* = m_i
+  ContactLaw law;         // wall contacts: R* = r_i, m* = m_i, Y* and G* of a rigid wall
   // per particle: tangential history and the last force from each wall
   std::vector<Vec3> spring_lo_m, spring_hi_m, force_lo_n, force_hi_n;
 };

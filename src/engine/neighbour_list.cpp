@@ -20,12 +20,20 @@ void index_pairs(PairList& pairs, const ParticleStore& particles) {
   const std::size_t total = pairs.i.size(), n = particles.size();
   const double* r = particles.radius_m.data();
   const double* m = particles.mass_kg.data();
+  const Role* role = particles.role.data();
   pairs.effective_radius_m.resize(total);
   pairs.effective_mass_kg.resize(total);
   for (std::size_t k = 0; k < total; ++k) {
     const auto a = pairs.i[k], b = pairs.j[k];
     pairs.effective_radius_m[k] = r[a] * r[b] / (r[a] + r[b]);
-    pairs.effective_mass_kg[k] = m[a] * m[b] / (m[a] + m[b]);
+    // A plate particle is driven kinematically (infinite mass): m* is the grain's own mass,
+    // or the damping would be 1/sqrt(2) of what the restitution asks for.
+    if (role[a] != Role::gouge)
+      pairs.effective_mass_kg[k] = m[b];
+    else if (role[b] != Role::gouge)
+      pairs.effective_mass_kg[k] = m[a];
+    else
+      pairs.effective_mass_kg[k] = m[a] * m[b] / (m[a] + m[b]);
   }
   pairs.force_on_i_n.assign(total, Vec3{});
   pairs.torque_on_i_n_m.assign(total, Vec3{});

@@ -8,15 +8,25 @@ namespace gouge {
 enum class VerticalControl { hold, approach, servo };
 
 struct ServoParams {
-  double target_force_n = 0.0;      // sigma_n * A
-  double gain_m_per_s_per_n = 0.0;  // H / (M A tau): a layer of modulus M relaxes in tau
+  double target_force_n = 0.0;  // sigma_n * A
+  // The layer acts as a spring of stiffness M A / H (modulus M, plate area A, thickness H):
+  // a plate speed (F_z - F_target) H / (M A tau) brings the force to the target in about tau.
+  double layer_modulus_times_area_n = 0.0;  // M A
+  double time_constant_s = 0.0;             // tau
   double max_velocity_m_per_s = 2.0;
 };
 
+// The gain H / (M A tau) for the layer's current thickness: a thick layer is softer and needs
+// a larger plate speed for the same force error.
+inline double servo_gain_m_per_s_per_n(const ServoParams& p, double layer_thickness_m) {
+  return layer_thickness_m / (p.layer_modulus_times_area_n * p.time_constant_s);
+}
+
 // v_z = clamp(gain (F_z - F_target), +-v_max): the plate backs off when pushed harder than the
 // target and advances when pushed less.
-inline double servo_velocity(const ServoParams& p, double plate_force_z_n) {
-  const double v = p.gain_m_per_s_per_n * (plate_force_z_n - p.target_force_n);
+inline double servo_velocity(const ServoParams& p, double plate_force_z_n, double layer_thickness_m) {
+  const double v =
+      servo_gain_m_per_s_per_n(p, layer_thickness_m) * (plate_force_z_n - p.target_force_n);
   return std::clamp(v, -p.max_velocity_m_per_s, p.max_velocity_m_per_s);
 }
 

@@ -15,19 +15,30 @@ namespace gouge {
 
 namespace {
 
-ContactLaw make_law(const SimulationConfig& config, double friction, double mean_radius_m) {
+// What a particle touches: another particle of the same material (a grain or a plate grain),
+// or a side wall, which is rigid and flat.
+enum class Counterpart { particle, rigid_wall };
+
+ContactLaw make_law(const SimulationConfig& config, double friction, double mean_radius_m,
+                    Counterpart counterpart) {
   const auto& m = config.material;
   const double youngs = physics::youngs_modulus_pa(m.shear_modulus_pa, m.poisson_ratio);
   if (config.contact.model == ContactModel::hertz_mindlin) {
     HertzMindlinLaw law;
-    law.params.effective_youngs_pa = physics::effective_youngs_modulus_pa(youngs, m.poisson_ratio);
-    law.params.effective_shear_pa = physics::effective_shear_modulus_pa(youngs, m.poisson_ratio);
+    const bool wall = counterpart == Counterpart::rigid_wall;
+    law.params.effective_youngs_pa =
+        wall ? physics::wall_effective_youngs_modulus_pa(youngs, m.poisson_ratio)
+             : physics::effective_youngs_modulus_pa(youngs, m.poisson_ratio);
+    law.params.effective_shear_pa =
+        wall ? physics::wall_effective_shear_modulus_pa(youngs, m.poisson_ratio)
+             : physics::effective_shear_modulus_pa(youngs, m.poisson_ratio);
     law.params.friction = friction;
     law.params.damping_factor = config.contact.damping == DampingCalibration::exact
                                     ? physics::exact_hertz_damping_factor(m.restitution)
                                     : physics::liggghts_hertz_damping_factor(m.restitution);
     return law;
   }
+  // The linear spring is a parameter of the contact, not of the bodies: walls use it as is.
   LinearSpringDashpotLaw law;
   const double kn = linear_normal_stiffness_n_per_m(config, mean_radius_m);
   law.params.normal_stiffness_n_per_m = kn;
@@ -53,11 +64,11 @@ Simulation::Simulation(const SimulationConfig& config, ShearCell shear_cell)
   rayleigh_time_s = physics::rayleigh_time_s(r_min, config.material.density_kg_m3,
                                              config.material.shear_modulus_pa,
                                              config.material.poisson_ratio);
-  law = make_law(config, config.material.friction, r_mean);
+  law = make_law(config, config.material.friction, r_mean, Counterpart::particle);
   walls.present = !cell.box.periodic[1];
   walls.y_lo_m = cell.box.lo.y;
   walls.y_hi_m = cell.box.hi.y;
-  walls.law = make_law(config, config.material.wall_friction, r_mean);
+  walls.law = make_law(config, config.material.wall_friction, r_mean, Counterpart::rigid_wall);
   max_overlap_fraction_limit = config.run.max_overlap_fraction;
   {
     double r_max = 0.0;
@@ -70,9 +81,8 @@ Simulation::Simulation(const SimulationConfig& config, ShearCell shear_cell)
   const double modulus = config.loading.servo_layer_modulus_pa > 0
                              ? config.loading.servo_layer_modulus_pa
                              : 2e9 * std::cbrt(config.loading.normal_stress_pa / 15e6);
-  const double layer_height_guess = 18.5 * cell.mean_diameter_m;
-  servo.gain_m_per_s_per_n =
-      layer_height_guess / (modulus * area * config.loading.servo_time_constant_steps * dt_s);
+  servo.layer_modulus_times_area_n = modulus * area;
+  servo.time_constant_s = config.loading.servo_time_constant_steps * dt_s;
   servo.max_velocity_m_per_s = config.loading.servo_max_velocity_m_per_s;
 
   const Vec3 len = cell.box.length();
@@ -164,7 +174,9 @@ void Simulation::step() {
   switch (motion.vertical) {
     case VerticalControl::hold: break;
     case VerticalControl::approach: vt.z = -motion.approach_velocity_m_per_s; break;
-    case VerticalControl::servo: vt.z = servo_velocity(servo, plate_forces.top_n.z); break;
+    case VerticalControl::servo:
+      vt.z = servo_velocity(servo, plate_forces.top_n.z, thickness_m());
+      break;
   }
   top_plate_velocity_m_per_s = vt;
   for (std::size_t p = cell.top_begin; p < cell.top_end; ++p) {

@@ -1,5 +1,8 @@
 #pragma once
 // What a contact law needs to know about one contact now, and what it returns.
+#include <algorithm>
+#include <cmath>
+
 #include "core/vec3.h"
 
 namespace gouge::physics {
@@ -8,7 +11,7 @@ struct ContactState {
   Vec3 normal;                 // unit vector from body j to body i
   double overlap_m;            // > 0 when touching
   double effective_radius_m;   // R* (R_i for a flat wall)
-  double effective_mass_kg;    // m* (m_i for a wall)
+  double effective_mass_kg;    // m* (m_i against a wall or a kinematic plate particle)
   Vec3 relative_velocity;      // velocity of i minus velocity of j at the contact point
   double dt_s;
 };
@@ -40,6 +43,10 @@ inline Vec3 coulomb_limited(Vec3 trial_force, double limit_n, Vec3& spring,
   }
   return trial_force;
 }
+
+// The normal force friction may use: none under tension. The dashpot pulls at the end of a
+// fast unloading; a Coulomb limit of mu |F_n| would then let the contact resist sliding.
+inline double compressive_part(double normal_force_n) { return std::max(normal_force_n, 0.0); }
 
 // The tangential part shared by the laws: rotate the spring into the tangent plane, add this
 // step's slip, damp, and cap at mu |F_n|. Frictionless contacts keep no spring.

@@ -1,6 +1,8 @@
 #pragma once
 // Hertz normal force with Mindlin tangential stiffness, Coulomb friction and viscous damping
-// from the coefficient of restitution, as LIGGGHTS `model hertz tangential history` (PHYSICS.md).
+// from the coefficient of restitution, as LIGGGHTS `model hertz tangential history`. The
+// normal force is not clamped at zero (the dashpot pulls at the end of unloading, as LIGGGHTS
+// without limitForce), so the rebound is e; friction needs compression: |F_t| <= mu max(F_n, 0).
 #include <cmath>
 
 #include "physics/contact_state.h"
@@ -26,11 +28,11 @@ inline ContactForce hertz_mindlin_force(const HertzMindlinParams& p, const Conta
 
   const double vn = dot(s.relative_velocity, s.normal);
   const Vec3 vt = s.relative_velocity - s.normal * vn;
+  const double fn = kn * s.overlap_m - gamma_n * vn;  // > 0 pushes i away from j
   ContactForce f;
-  f.normal_n = s.normal * (kn * s.overlap_m - gamma_n * vn);
-
+  f.normal_n = s.normal * fn;
   f.tangential_n = tangential_spring_force(spring, s.normal, vt, s.dt_s, kt, gamma_t, p.friction,
-                                           norm(f.normal_n));
+                                           compressive_part(fn));
   return f;
 }
 

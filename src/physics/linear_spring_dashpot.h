@@ -1,6 +1,8 @@
 #pragma once
 // Linear spring-dashpot with Coulomb friction (ESyS-Particle's frictional interaction, with a
-// normal dashpot for restitution): constant stiffnesses k_n, k_t.
+// normal dashpot for restitution): constant stiffnesses k_n, k_t. As the Hertz law, the normal
+// force may pull at the end of unloading (the damping ratio is exact for a contact that ends at
+// zero overlap) and friction needs compression.
 #include "physics/contact_state.h"
 
 namespace gouge::physics {
@@ -20,11 +22,12 @@ inline ContactForce linear_spring_dashpot_force(const LinearSpringDashpotParams&
       2.0 * p.damping_ratio * std::sqrt(p.tangential_stiffness_n_per_m * s.effective_mass_kg);
   const double vn = dot(s.relative_velocity, s.normal);
   const Vec3 vt = s.relative_velocity - s.normal * vn;
+  const double fn = p.normal_stiffness_n_per_m * s.overlap_m - gamma_n * vn;  // > 0: repulsive
   ContactForce f;
-  f.normal_n = s.normal * (p.normal_stiffness_n_per_m * s.overlap_m - gamma_n * vn);
+  f.normal_n = s.normal * fn;
   f.tangential_n = tangential_spring_force(spring, s.normal, vt, s.dt_s,
                                            p.tangential_stiffness_n_per_m, gamma_t, p.friction,
-                                           norm(f.normal_n));
+                                           compressive_part(fn));
   return f;
 }
 

@@ -1,5 +1,7 @@
 #pragma once
-// Effective elastic quantities of a contact and the Rayleigh time (PHYSICS.md).
+// Effective elastic quantities of a contact and the Rayleigh time. Between bodies 1 and 2:
+// 1/Y* = (1 - nu1^2)/Y1 + (1 - nu2^2)/Y2 and 1/G* = 2 (2 - nu1)(1 + nu1)/Y1 + 2 (2 - nu2)(1 + nu2)/Y2
+// (Hertz and Mindlin as written in LIGGGHTS' hertz/mindlin models); a rigid body adds nothing.
 #include <cmath>
 #include <numbers>
 
@@ -19,7 +21,7 @@ inline double effective_shear_modulus_pa(double youngs_pa, double poisson_ratio)
   return youngs_pa / (4.0 * (2.0 - poisson_ratio) * (1.0 + poisson_ratio));
 }
 
-// Same material against a rigid flat wall (infinite modulus on the wall side).
+// A particle against a rigid flat wall (the side walls): only the particle's term.
 inline double wall_effective_youngs_modulus_pa(double youngs_pa, double poisson_ratio) {
   return youngs_pa / (1.0 - poisson_ratio * poisson_ratio);
 }

@@ -27,11 +27,25 @@ TEST(FrictionDropResponse, CountsRisesAndFallsAtDropsOnly) {
   EXPECT_EQ(r.rises, 3u);
   EXPECT_EQ(r.falls, 0u);
   EXPECT_DOUBLE_EQ(r.sign_test_p, 0.25);
-  // Increments: d K+1 = 50, -30, 80, -20, 80 against d mu = -0.1, 0.05, -0.1, 0.05, -0.1.
-  const Correlation direct = pearson({50, -30, 80, -20, 80}, {-0.1, 0.05, -0.1, 0.05, -0.1});
+  // Increments: d K+1 = 50, -30, 80, -20, 80 against d mu = -0.1, 0.05, -0.1, 0.05, -0.1. By
+  // hand: deviations from the means (32, -0.04) give sum dx dy = -17.1, sum dx^2 = 11480,
+  // sum dy^2 = 0.027, r = -17.1 / sqrt(309.96) = -0.971277.
   EXPECT_EQ(r.increments.n, 5u);
-  EXPECT_DOUBLE_EQ(r.increments.r, direct.r);
-  EXPECT_LT(r.increments.r, -0.9);
+  EXPECT_NEAR(r.increments.r, -0.971277, 1e-6);
+}
+
+TEST(Pearson, MatchesHandComputedValues) {
+  EXPECT_NEAR(pearson({1, 2, 3, 4, 5}, {3, 5, 7, 9, 11}).r, 1.0, 1e-15);   // y = 2x + 1
+  EXPECT_NEAR(pearson({1, 2, 3, 4, 5}, {10, 8, 6, 4, 2}).r, -1.0, 1e-15);  // y = 12 - 2x
+  // x = 1..4, y = 1, 3, 2, 5: sum dx dy = 5.5, sum dx^2 = 5, sum dy^2 = 8.75,
+  // r = 5.5 / sqrt(43.75) = 0.831522; with 2 degrees of freedom the two-sided p of
+  // t = r sqrt(2 / (1 - r^2)) is 1 - t / sqrt(2 + t^2) = 1 - r = 0.168478.
+  const Correlation c = pearson({1, 2, 3, 4}, {1, 3, 2, 5});
+  EXPECT_EQ(c.n, 4u);
+  EXPECT_NEAR(c.r, 0.831522, 1e-6);
+  EXPECT_NEAR(c.p_value, 0.168478, 1e-6);
+  // a NaN drops its pair: the same as the series without it
+  EXPECT_NEAR(pearson({1, 2, NAN, 3, 4}, {1, 3, 7, 2, 5}).r, 0.831522, 1e-6);
 }
 
 TEST(FrictionDropResponse, UnknownValuesBreakTheirPairsAndTiesCountNeither) {

@@ -1,5 +1,6 @@
 // In steady shear the servo holds the mean normal stress within 2 % of the target, on both
-// plates, and the layer shears at the inertial number asked for.
+// plates, the layer shears at the inertial number asked for (computed from the measured strain
+// rate, thickness and grain sizes) and its friction is in the band of sheared sphere packings.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -42,6 +43,18 @@ double mean(const std::vector<double>& v) {
   return v.empty() ? NAN : s / v.size();
 }
 
+// The mean grain diameter of a snapshot's gouge particles.
+double mean_gouge_diameter(const Snapshot& s) {
+  double sum = 0.0;
+  int count = 0;
+  for (std::size_t p = 0; p < s.particles.radius_m.size(); ++p)
+    if (s.particles.role[p] == Role::gouge) {
+      sum += 2.0 * s.particles.radius_m[p];
+      ++count;
+    }
+  return sum / count;
+}
+
 TEST(SteadyShear, mean_normal_stress_stays_within_two_percent_of_the_target) {
   SimulationConfig config = testing::small_cell_config(0.25);
   const auto dir = testing::fresh_folder("shear");
@@ -53,10 +66,35 @@ TEST(SteadyShear, mean_normal_stress_stays_within_two_percent_of_the_target) {
   const double target = config.loading.normal_stress_pa;
   EXPECT_NEAR(mean(rows["normal_stress_top_pa"]) / target, 1.0, 0.02);
   EXPECT_NEAR(mean(rows["normal_stress_bottom_pa"]) / target, 1.0, 0.02);
-  EXPECT_NEAR(mean(rows["inertial_number"]) / config.loading.inertial_number, 1.0, 0.05);
-  // a sheared frictional layer resists: friction well above zero, and the same at both plates
+
+  // I = gamma_dot d sqrt(rho / sigma_n) from what the run measured: the strain is the plate's
+  // x travel over the thickness H0 at the start of shear (the first shear row), so the plate
+  // speed is H0 d(strain)/dt and gamma_dot = that over the current thickness; d is the mean
+  // diameter of the grains in a snapshot.
+  const auto all = shear_rows(dir / "timeseries.csv", 0.0);
+  ASSERT_EQ(all.at("shear_strain").front(), 0.0) << "a row at the start of shear gives H0";
+  const double h0 = all.at("thickness_m").front();
+  std::vector<std::filesystem::path> snaps;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "snapshots")) snaps.push_back(e.path());
+  ASSERT_FALSE(snaps.empty());
+  const double d = mean_gouge_diameter(read_snapshot_hdf5(snaps.front()));
+  const double root = std::sqrt(config.material.density_kg_m3 / target);
+  const auto& strain = rows["shear_strain"];
+  const auto& time = rows["time_s"];
+  std::vector<double> measured;
+  for (std::size_t k = 1; k + 1 < strain.size(); ++k) {
+    const double speed = h0 * (strain[k + 1] - strain[k - 1]) / (time[k + 1] - time[k - 1]);
+    measured.push_back(speed / rows["thickness_m"][k] * d * root);
+    EXPECT_NEAR(rows["inertial_number"][k] / measured.back(), 1.0, 0.01) << "row " << k;
+  }
+  // the layer dilates a little during shear: the inertial number drifts by its strain
+  EXPECT_NEAR(mean(measured) / config.loading.inertial_number, 1.0, 0.03);
+
+  // Steady friction of a sheared layer of frictional spheres (mu = 0.5) at low I: about 0.35
+  // (0.365 in the default cell); a factor-2 error in either stress leaves this band.
   const double mu_top = mean(rows["friction_top"]), mu_bottom = mean(rows["friction_bottom"]);
-  EXPECT_GT(mu_top, 0.15);
+  EXPECT_GT(mu_top, 0.25);
+  EXPECT_LT(mu_top, 0.45);
   EXPECT_NEAR(mu_top, mu_bottom, 0.05);
   std::filesystem::remove_all(dir);
 }

@@ -21,11 +21,18 @@ double rayleigh_step(const SimulationConfig& c, double radius) {
                                                           c.material.poisson_ratio);
 }
 
+// T_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766) for R = 206 um, rho = 2650, G = 22 GPa,
+// nu = 0.25, by hand: pi 206e-6 = 6.47168e-4, sqrt(2650 / 22e9) = 3.47066e-4, denominator
+// 0.917375: T_R = 2.44840e-7 s, and the default step 0.2 T_R = 4.8968e-8 s.
+TEST(DefaultTimestep, rayleigh_time_of_a_206_um_quartz_grain_matches_the_hand_number) {
+  EXPECT_NEAR(physics::rayleigh_time_s(206e-6, 2650, 22e9, 0.25), 2.44840e-7, 1e-11);
+}
+
 TEST(DefaultTimestep, hertz_is_the_rayleigh_step_whatever_the_linear_stiffness) {
   SimulationConfig c;
   c.contact.normal_stiffness_n_per_m = 1e12;  // a linear-law key: Hertz ignores it
   const double r = 206e-6;
-  EXPECT_EQ(default_timestep_s(c, r, physics::sphere_mass_kg(r, 2650), 250e-6), rayleigh_step(c, r));
+  EXPECT_NEAR(default_timestep_s(c, r, physics::sphere_mass_kg(r, 2650), 250e-6), 4.8968e-8, 1e-12);
   c.run.timestep_s = 3e-9;
   EXPECT_EQ(default_timestep_s(c, r, physics::sphere_mass_kg(r, 2650), 250e-6), 3e-9);
 }

@@ -4,10 +4,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
+#include <map>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "reader_test_support.h"
 
@@ -82,6 +86,89 @@ TEST(AnalyzeForeign, GivesTheSameNumbersAsConvertThenAnalyze) {
   }
 }
 
+struct BruteForcePercolation {
+  double F_c = NAN;
+  std::size_t spanning_size = 0;  // gouge particles of the largest spanning cluster at F_c
+};
+
+// F_c straight from the dumps: plates are type 2, split into top and bottom at the middle of
+// their heights; for every distinct force F_t, strongest first, a breadth-first search over the
+// gouge-gouge contacts with F >= F_t looks for a cluster touching both plates.
+BruteForcePercolation brute_force_percolation(const fs::path& atoms, const fs::path& contacts) {
+  std::map<long, int> plate_side;  // id -> +1 top, -1 bottom
+  {
+    std::map<long, double> plate_z;
+    std::istringstream in(test::read_text(atoms));
+    std::string line;
+    while (std::getline(in, line) && line.rfind("ITEM: ATOMS", 0) != 0) {
+    }
+    while (std::getline(in, line) && line.rfind("ITEM:", 0) != 0) {
+      long id = 0, type = 0;
+      double x = 0, y = 0, z = 0;
+      std::istringstream(line) >> id >> type >> x >> y >> z;
+      if (type == 2) plate_z[id] = z;
+    }
+    double lo = 1e300, hi = -1e300;
+    for (const auto& [id, z] : plate_z) lo = std::min(lo, z), hi = std::max(hi, z);
+    for (const auto& [id, z] : plate_z) plate_side[id] = z > 0.5 * (lo + hi) ? 1 : -1;
+  }
+  struct Edge {
+    long a, b;
+    double F;
+  };
+  std::vector<Edge> edges;
+  {
+    std::istringstream in(test::read_text(contacts));
+    std::string line;
+    while (std::getline(in, line) && line.rfind("ITEM: CONTACTS", 0) != 0) {
+    }
+    while (std::getline(in, line)) {
+      long i = 0, j = 0, periodic = 0;
+      double fx = 0, fy = 0, fz = 0;
+      if (std::istringstream(line) >> i >> j >> periodic >> fx >> fy >> fz)
+        edges.push_back({i, j, std::sqrt(fx * fx + fy * fy + fz * fz)});
+    }
+  }
+  std::set<double, std::greater<>> thresholds;
+  for (const Edge& e : edges) thresholds.insert(e.F);
+  for (double F_t : thresholds) {
+    std::map<long, std::vector<long>> adjacent;
+    std::map<long, int> touches;  // bit 1: top, bit 2: bottom
+    for (const Edge& e : edges) {
+      if (e.F < F_t) continue;
+      const bool plate_a = plate_side.count(e.a), plate_b = plate_side.count(e.b);
+      if (plate_a && plate_b) continue;
+      if (plate_a || plate_b) {
+        const long grain = plate_a ? e.b : e.a, plate = plate_a ? e.a : e.b;
+        touches[grain] |= plate_side[plate] > 0 ? 1 : 2;
+        adjacent[grain];
+      } else {
+        adjacent[e.a].push_back(e.b);
+        adjacent[e.b].push_back(e.a);
+      }
+    }
+    BruteForcePercolation found;
+    std::set<long> seen;
+    for (const auto& [start, unused] : adjacent) {
+      if (seen.count(start)) continue;
+      std::vector<long> queue{start};
+      seen.insert(start);
+      int mask = 0;
+      for (std::size_t h = 0; h < queue.size(); ++h) {
+        if (const auto t = touches.find(queue[h]); t != touches.end()) mask |= t->second;
+        for (long w : adjacent.at(queue[h]))
+          if (seen.insert(w).second) queue.push_back(w);
+      }
+      if (mask == 3) {
+        found.F_c = F_t;
+        found.spanning_size = std::max(found.spanning_size, queue.size());
+      }
+    }
+    if (!std::isnan(found.F_c)) return found;
+  }
+  return {};
+}
+
 // What the test can count in the dump itself: rows, plate-plate rows, the force magnitudes.
 TEST(AnalyzeForeign, ContactCountsAndForcesMatchTheDumpLines) {
   std::set<long> plate_ids;  // type 2 in the particle dump
@@ -133,8 +220,11 @@ TEST(AnalyzeForeign, ContactCountsAndForcesMatchTheDumpLines) {
   EXPECT_EQ(s["n_force_contacts"], rows - plate_plate);
   EXPECT_NEAR(s["F_max"].get<double>(), F_max, 1e-12 * F_max);
   EXPECT_NEAR(s["F_mean"].get<double>(), F_sum / double(rows - plate_plate), 1e-12 * F_max);
-  EXPECT_GT(s["F_c"].get<double>(), 0.0);
-  EXPECT_LE(s["F_c"].get<double>(), s["F_max"].get<double>());
+  const BruteForcePercolation brute = brute_force_percolation(
+      reader_data("liggghts/atoms.dump"), reader_data("liggghts/contacts_a_400.dump"));
+  ASSERT_FALSE(std::isnan(brute.F_c)) << "the fixture percolates";
+  EXPECT_NEAR(s["F_c"].get<double>(), brute.F_c, 1e-12 * brute.F_c);
+  EXPECT_EQ(s["K_plus_1"].get<std::size_t>(), brute.spanning_size);
 }
 
 TEST(AnalyzeForeign, OutputFolderHoldsTheAnalysisFilesAndTheConvertedRun) {
