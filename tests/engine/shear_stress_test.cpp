@@ -76,8 +76,10 @@ TEST(SteadyShear, mean_normal_stress_is_off_the_target_by_the_lag_of_the_proport
   const double dilation_rate = (thickness.back() - thickness.front()) / (time.back() - time.front());
   const double lag = dilation_rate * 2e9 * config.loading.servo_time_constant_steps * dt /
                      mean(thickness) / target;
-  EXPECT_NEAR(mean(rows["normal_stress_top_pa"]) / target - 1.0, lag, 0.01);
-  EXPECT_NEAR(mean(rows["normal_stress_bottom_pa"]) / target - 1.0, lag, 0.01);
+  // (v is g (F - F_target) at every step, so the two means agree up to the sampling of the
+  // rows; a gain off by 2 halves the offset.)
+  EXPECT_NEAR(mean(rows["normal_stress_top_pa"]) / target - 1.0, lag, 0.003);
+  EXPECT_NEAR(mean(rows["normal_stress_bottom_pa"]) / target - 1.0, lag, 0.003);
   EXPECT_LT(std::abs(lag), 0.06);
 
   // I = gamma_dot d sqrt(rho / sigma_n) from what the run measured: the strain is the plate's
