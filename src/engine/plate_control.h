@@ -24,7 +24,8 @@ inline double servo_gain_m_per_s_per_n(const ServoParams& p, double layer_thickn
 
 // v_z = clamp(gain (F_z - F_target), +-v_max): the plate backs off when pushed harder than the
 // target and advances when pushed less.
-inline double servo_velocity(const ServoParams& p, double plate_force_z_n, double layer_thickness_m) {
+inline double servo_velocity(const ServoParams& p, double plate_force_z_n,
+                             double layer_thickness_m) {
   const double v =
       servo_gain_m_per_s_per_n(p, layer_thickness_m) * (plate_force_z_n - p.target_force_n);
   return std::clamp(v, -p.max_velocity_m_per_s, p.max_velocity_m_per_s);

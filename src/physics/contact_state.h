@@ -49,7 +49,8 @@ inline Vec3 coulomb_limited(Vec3 trial_force, double limit_n, Vec3& spring,
 inline double compressive_part(double normal_force_n) { return std::max(normal_force_n, 0.0); }
 
 // The tangential part shared by the laws: rotate the spring into the tangent plane, add this
-// step's slip, damp, and cap at mu |F_n|. Frictionless contacts keep no spring.
+// step's slip, damp, and cap at mu times the (compressive) normal force. Frictionless contacts
+// keep no spring.
 inline Vec3 tangential_spring_force(Vec3& spring, const Vec3& normal, const Vec3& vt, double dt,
                                     double stiffness, double damping_coefficient, double friction,
                                     double normal_force_n) {

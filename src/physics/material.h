@@ -1,7 +1,8 @@
 #pragma once
 // Effective elastic quantities of a contact and the Rayleigh time. Between bodies 1 and 2:
-// 1/Y* = (1 - nu1^2)/Y1 + (1 - nu2^2)/Y2 and 1/G* = 2 (2 - nu1)(1 + nu1)/Y1 + 2 (2 - nu2)(1 + nu2)/Y2
-// (Hertz and Mindlin as written in LIGGGHTS' hertz/mindlin models); a rigid body adds nothing.
+//   1/Y* = (1 - nu1^2)/Y1 + (1 - nu2^2)/Y2
+//   1/G* = 2 (2 - nu1)(1 + nu1)/Y1 + 2 (2 - nu2)(1 + nu2)/Y2
+// (Hertz and Mindlin, as LIGGGHTS' hertz model writes them); a rigid body adds nothing.
 #include <cmath>
 #include <numbers>
 

@@ -37,7 +37,8 @@ std::pair<double, double> relaxation_steps(int grains, double time_constant_step
   cell.box.periodic = {true, true, false};
   const double r = 0.5 * kDiameter, x = 0.5 * kSide, rho = c.material.density_kg_m3;
   std::int64_t id = 1;
-  for (int k = 1; k <= grains; ++k) cell.particles.add(id++, Role::gouge, r, rho, {x, x, k * pitch});
+  for (int k = 1; k <= grains; ++k)
+    cell.particles.add(id++, Role::gouge, r, rho, {x, x, k * pitch});
   cell.gouge_count = cell.particles.size();
   cell.bottom_begin = cell.particles.size();
   cell.particles.add(id++, Role::bottom, r, rho, {x, x, 0.0});

@@ -1,6 +1,7 @@
 // In shear the mean normal stress on both plates is off the target by what the proportional
-// servo lags behind the dilation, the layer shears at the inertial number asked for (computed from the measured strain
-// rate, thickness and grain sizes) and its friction is in the band of sheared sphere packings.
+// servo lags behind the dilation, the layer shears at the inertial number asked for (computed
+// from the measured strain rate, thickness and grain sizes) and its friction is in the band of
+// sheared sphere packings.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -73,7 +74,8 @@ TEST(SteadyShear, mean_normal_stress_is_off_the_target_by_the_lag_of_the_proport
   const auto& time = rows["time_s"];
   const auto& thickness = rows["thickness_m"];
   const double dt = (time.back() - time.front()) / (rows["step"].back() - rows["step"].front());
-  const double dilation_rate = (thickness.back() - thickness.front()) / (time.back() - time.front());
+  const double dilation_rate =
+      (thickness.back() - thickness.front()) / (time.back() - time.front());
   const double lag = dilation_rate * 2e9 * config.loading.servo_time_constant_steps * dt /
                      mean(thickness) / target;
   // (v is g (F - F_target) at every step, so the two means agree up to the sampling of the
