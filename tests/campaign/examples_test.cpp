@@ -186,3 +186,23 @@ TEST(Examples, CampaignCoversEveryRowOfThePapersTables) {
   }
   for (const auto& r : rows) EXPECT_TRUE(covered.count(r)) << r << " has no run in campaign.toml";
 }
+
+// examples/comparisons/: cells made to match another code's run (not rows of the paper's
+// tables). They parse, and the ESyS-Particle one has exactly that run's 4125 grain diameters.
+TEST(Examples, ComparisonConfigurationsParse) {
+  std::size_t count = 0;
+  for (const auto& e : fs::directory_iterator(examples / "comparisons")) {
+    if (e.path().extension() != ".toml") continue;
+    SCOPED_TRACE(e.path().string());
+    ++count;
+    const gouge::SimulationConfig c = gouge::parse_config_toml(e.path());
+    if (e.path().stem() == "esys_om015_like") {
+      EXPECT_EQ(c.cell.particles, 4125);
+      EXPECT_EQ(c.contact.model, gouge::ContactModel::linear);
+      // Lx = 12 mm and Ly = 5 mm in mean diameters of the file (504.14 um).
+      EXPECT_NEAR(c.cell.length_x_diameters * gouge::psd_mean_diameter(c.psd), 0.012, 1e-7);
+      EXPECT_NEAR(c.cell.width_y_diameters * gouge::psd_mean_diameter(c.psd), 0.005, 1e-7);
+    }
+  }
+  EXPECT_GE(count, 1u);
+}

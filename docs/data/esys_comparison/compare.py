@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
 """gouge beside ESyS-Particle on the same cell (docs/esys-comparison.md): analyses the ESyS-Particle
-run's own files and gouge's run of examples/esys_om015_like.toml with `gouge analyze`, and writes
+run's own files and gouge's run of examples/comparisons/esys_om015_like.toml with `gouge analyze`, and writes
 the side-by-side tables into this folder.
 
 usage: compare.py --esys ESYS_DIR --gouge RUN_DIR [--gouge-bin build/gouge] [--out DIR]
   ESYS_DIR: the ESyS-Particle run (snap_t=*_0.txt checkpoints, force_id.<k>.dat RAW_WITH_ID field
             savers, friction_vs_strain.csv: step,strain,...,mu_top,mu_bottom); not in the repository.
-  RUN_DIR:  gouge run examples/esys_om015_like.toml -o RUN_DIR
+  RUN_DIR:  gouge run examples/comparisons/esys_om015_like.toml -o RUN_DIR
 Needs numpy and h5py (Debian: python3-numpy, python3-h5py)."""
 import argparse
 import csv
@@ -45,10 +45,11 @@ def esys_side(args, tmp):
     with open(os.path.join(args.esys, "friction_vs_strain.csv")) as f, open(series, "w") as out:
         out.write("# step shear_strain mu_top mu_bot\n")
         for row in csv.DictReader(f):
-            out.write(f"{row['step']} {row['strain']} {row['mu_top']} {row['mu_bottom']}\n")
             mu = 0.5 * (float(row["mu_top"]) + float(row["mu_bottom"]))
-            if math.isfinite(mu):
-                strain_mu.append((float(row["strain"]), mu))
+            if not math.isfinite(mu):
+                continue  # before the load is on
+            out.write(f"{row['step']} {row['strain']} {row['mu_top']} {row['mu_bottom']}\n")
+            strain_mu.append((float(row["strain"]), mu))
     run_dir = os.path.join(tmp, "esys_run")
     run([args.gouge_bin, "analyze", "--format", "esys-raw-with-id",
          "--contacts", os.path.join(args.esys, "force_id.*.dat"),
@@ -109,6 +110,8 @@ def measures(snaps):
         "F_mean (touching contacts), N": mean_std(f("F_mean")),
         "F_mean (every interaction row), N": mean_std(fmean_rows),
         "F_max, N": mean_std(f("F_max")),
+        "F_max over the whole series, N": (max(f("F_max")), 0.0),
+        "F_max/F_mean (touching)": mean_std([float(s["F_max"]) / float(s["F_mean"]) for s in use]),
         "F_c, N": mean_std(f("F_c")),
         "F_c/F_mean (touching)": mean_std(f("F_c_over_F_mean")),
         "F_c/F_mean (every row)": mean_std([float(s["F_c"]) / m for s, m in zip(use, fmean_rows)]),
@@ -146,7 +149,7 @@ def main():
     me, mg = measures(esys_snaps), measures(gouge_snaps)
     for key in me:
         table.append((key + ", mean", me[key][0], mg[key][0]))
-        if key != "snapshots":
+        if key not in ("snapshots", "F_max over the whole series, N"):
             table.append((key + ", std", me[key][1], mg[key][1]))
     with open(os.path.join(args.out, "side_by_side.csv"), "w") as f:
         f.write("quantity,esys_particle,gouge,gouge_over_esys\n")
