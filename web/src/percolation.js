@@ -1,4 +1,4 @@
-// The percolation sweep of DESIGN.md section 3 on the embedded network: contacts come sorted
+// The percolation sweep (docs/analysis.md) on the embedded network: contacts come sorted
 // by F, descending; adding them to a union-find one F-group at a time gives the clusters at any
 // threshold, which of them span top to bottom, and in which order they began to span.
 
