@@ -30,6 +30,8 @@ struct ContactConfig {
   // linear model only; 0 = the Hertz stiffness of two mean particles at 1 % overlap
   double normal_stiffness_n_per_m = 0.0;
   double tangential_to_normal_stiffness = 2.0 / 7.0;  // linear model only
+  // linear model only: > 0 gives each pair k_n = this x (r_i + r_j) / 4 (ESyS-Particle's scaling)
+  double normal_stiffness_modulus_pa = 0.0;
 };
 
 struct PsdConfig {

@@ -40,6 +40,7 @@ ForcePassResult evaluate_pairs(const Law& law, double dt, const Box& box,
     s.normal = d * (1.0 / dist);
     s.overlap_m = rsum - dist;
     s.effective_radius_m = pairs.effective_radius_m[k];
+    s.radius_sum_m = rsum;
     s.effective_mass_kg = pairs.effective_mass_kg[k];
     s.dt_s = dt;
     const double arm_a = rad[a] - 0.5 * s.overlap_m, arm_b = rad[b] - 0.5 * s.overlap_m;
@@ -69,6 +70,7 @@ void wall_contact(const Law& law, double dt, double overlap, const Vec3& normal,
   s.normal = normal;  // from the wall to the particle
   s.overlap_m = overlap;
   s.effective_radius_m = radius;
+  s.radius_sum_m = 2.0 * radius;
   s.effective_mass_kg = mass;
   s.dt_s = dt;
   const double arm = radius - overlap;

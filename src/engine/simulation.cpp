@@ -43,6 +43,8 @@ ContactLaw make_law(const SimulationConfig& config, double friction, double mean
   const double kn = linear_normal_stiffness_n_per_m(config, mean_radius_m);
   law.params.normal_stiffness_n_per_m = kn;
   law.params.tangential_stiffness_n_per_m = kn * config.contact.tangential_to_normal_stiffness;
+  law.params.stiffness_modulus_pa = config.contact.normal_stiffness_modulus_pa;
+  law.params.tangential_to_normal = config.contact.tangential_to_normal_stiffness;
   law.params.friction = friction;
   law.params.damping_ratio = physics::linear_damping_ratio_for_restitution(m.restitution);
   return law;

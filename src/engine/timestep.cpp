@@ -8,6 +8,8 @@
 namespace gouge {
 
 double linear_normal_stiffness_n_per_m(const SimulationConfig& config, double mean_radius_m) {
+  // Radius-scaled springs: the stiffness of two mean particles, E (2 r_mean) / 4.
+  if (config.contact.normal_stiffness_modulus_pa > 0.0) return 0.5 * config.contact.normal_stiffness_modulus_pa * mean_radius_m;
   if (config.contact.normal_stiffness_n_per_m > 0.0) return config.contact.normal_stiffness_n_per_m;
   const auto& m = config.material;
   const double youngs = physics::youngs_modulus_pa(m.shear_modulus_pa, m.poisson_ratio);

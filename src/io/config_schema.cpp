@@ -144,6 +144,12 @@ std::vector<ConfigKey> make_keys() {
                           "of two mean particles at 1 % overlap"));
   keys.push_back(real_key(GOUGE_FIELD(contact, tangential_to_normal_stiffness), "", above(0),
                           "linear model only: tangential / normal stiffness"));
+  keys.push_back(real_key(GOUGE_FIELD(contact, normal_stiffness_modulus_pa), "Pa", at_least(0),
+                          "linear model only: > 0 gives every pair its own springs, k_n = this x "
+                          "(r_i + r_j) / 4 (a side wall: x r_i / 2) and k_t = "
+                          "tangential_to_normal_stiffness x k_n, as ESyS-Particle's frictional "
+                          "interaction with scaling (normalK = this); normal_stiffness_n_per_m is "
+                          "then unused; 0 = one stiffness for all pairs"));
 
   keys.push_back(choice_key<PsdKind>(
       GOUGE_FIELD(psd, kind),

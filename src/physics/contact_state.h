@@ -14,6 +14,7 @@ struct ContactState {
   double effective_mass_kg;    // m* (m_i against a wall or a kinematic plate particle)
   Vec3 relative_velocity;      // velocity of i minus velocity of j at the contact point
   double dt_s;
+  double radius_sum_m = 0.0;   // r_i + r_j (2 R_i for a flat wall): radius-scaled linear springs
 };
 
 struct ContactForce {

@@ -12,21 +12,27 @@ struct LinearSpringDashpotParams {
   double tangential_stiffness_n_per_m;
   double friction;
   double damping_ratio;  // zeta = gamma / (2 sqrt(m* k)), from the restitution exactly
+  // > 0: each pair's own springs, k_n = stiffness_modulus_pa (r_i + r_j) / 4 and k_t =
+  // tangential_to_normal k_n, as ESyS-Particle's frictional interaction with radius scaling
+  // (normalK = the modulus); the two constants above are then unused.
+  double stiffness_modulus_pa = 0.0;
+  double tangential_to_normal = 0.0;
 };
 
 inline ContactForce linear_spring_dashpot_force(const LinearSpringDashpotParams& p,
                                                 const ContactState& s, Vec3& spring) {
-  const double gamma_n =
-      2.0 * p.damping_ratio * std::sqrt(p.normal_stiffness_n_per_m * s.effective_mass_kg);
-  const double gamma_t =
-      2.0 * p.damping_ratio * std::sqrt(p.tangential_stiffness_n_per_m * s.effective_mass_kg);
+  const bool scaled = p.stiffness_modulus_pa > 0.0;
+  const double kn = scaled ? 0.25 * p.stiffness_modulus_pa * s.radius_sum_m : p.normal_stiffness_n_per_m;
+  const double kt = scaled ? p.tangential_to_normal * kn : p.tangential_stiffness_n_per_m;
+  const double gamma_n = 2.0 * p.damping_ratio * std::sqrt(kn * s.effective_mass_kg);
+  const double gamma_t = 2.0 * p.damping_ratio * std::sqrt(kt * s.effective_mass_kg);
   const double vn = dot(s.relative_velocity, s.normal);
   const Vec3 vt = s.relative_velocity - s.normal * vn;
-  const double fn = p.normal_stiffness_n_per_m * s.overlap_m - gamma_n * vn;  // > 0: repulsive
+  const double fn = kn * s.overlap_m - gamma_n * vn;  // > 0: repulsive
   ContactForce f;
   f.normal_n = s.normal * fn;
   f.tangential_n = tangential_spring_force(spring, s.normal, vt, s.dt_s,
-                                           p.tangential_stiffness_n_per_m, gamma_t, p.friction,
+                                           kt, gamma_t, p.friction,
                                            compressive_part(fn));
   return f;
 }

@@ -19,6 +19,7 @@ inline void expect_same_config(const SimulationConfig& a, const SimulationConfig
   EXPECT_EQ(a.contact.damping, b.contact.damping);
   EXPECT_EQ(a.contact.normal_stiffness_n_per_m, b.contact.normal_stiffness_n_per_m);
   EXPECT_EQ(a.contact.tangential_to_normal_stiffness, b.contact.tangential_to_normal_stiffness);
+  EXPECT_EQ(a.contact.normal_stiffness_modulus_pa, b.contact.normal_stiffness_modulus_pa);
   EXPECT_EQ(a.psd.kind, b.psd.kind);
   EXPECT_EQ(a.psd.mean_diameter_m, b.psd.mean_diameter_m);
   EXPECT_EQ(a.psd.std_diameter_m, b.psd.std_diameter_m);

@@ -66,5 +66,38 @@ TEST(LinearImpact, contact_time_and_restitution_match_the_damped_oscillator) {
   EXPECT_NEAR(r.rebound_speed_m_per_s / 0.5, 0.6, 0.006);
 }
 
+// ESyS-Particle's radius-scaled springs: two unequal spheres meet a spring k = E (r1 + r2) / 4, so
+// the undamped contact lasts pi sqrt(m* / k) and the rebound is elastic. (For equal spheres
+// E (r1 + r2)/4 = E R*, so unequal radii are what tell the sum from the effective radius.)
+TEST(LinearImpact, radius_scaled_springs_of_unequal_spheres_give_the_oscillator_of_their_own_stiffness) {
+  SimulationConfig c = testing::frictionless_elastic_config(1e-9);
+  c.contact.model = ContactModel::linear;
+  c.contact.normal_stiffness_modulus_pa = 55e9;
+  c.contact.normal_stiffness_n_per_m = 1.0;  // unused when the modulus is given
+  const double r1 = 150e-6, r2 = 300e-6, v0 = 0.5, gap = 1e-6;
+  const std::vector<testing::Sphere> spheres = {
+      {r1, {0.01 - r1 - gap, 0.005, 0.0}, {0.5 * v0, 0, 0}},
+      {r2, {0.01 + r2 + gap, 0.005, 0.0}, {-0.5 * v0, 0, 0}}};
+  Simulation sim = testing::make_simulation(c, spheres, {0.02, 0.01, 0.01});
+  double t_start = -1.0, t_end = -1.0, prev = -gap;
+  for (int i = 0; i < 2'000'000 && t_end < 0; ++i) {
+    sim.step();
+    const auto& x = sim.cell.particles.position_m;
+    const double overlap = r1 + r2 - (x[1].x - x[0].x);
+    const double crossing = sim.time_s - sim.dt_s * overlap / (overlap - prev);
+    if (t_start < 0 && overlap > 0) t_start = crossing;
+    else if (t_start >= 0 && overlap <= 0) t_end = crossing;
+    prev = overlap;
+  }
+  ASSERT_GT(t_end, 0.0);
+  const double m1 = physics::sphere_mass_kg(r1, c.material.density_kg_m3);
+  const double m2 = physics::sphere_mass_kg(r2, c.material.density_kg_m3);
+  const double mstar = m1 * m2 / (m1 + m2);
+  const double k = 55e9 * (r1 + r2) / 4.0;  // 6.1875e6 N/m
+  EXPECT_NEAR((t_end - t_start) / (M_PI * std::sqrt(mstar / k)), 1.0, 0.005);
+  const auto& v = sim.cell.particles.velocity_m_per_s;
+  EXPECT_NEAR((v[1].x - v[0].x) / v0, 1.0, 1e-3);
+}
+
 }  // namespace
 }  // namespace gouge
