@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "io/readers/boundary_spec.h"
+#include "io/readers/esys_wall_series.h"
 #include "io/readers/plate_force_file.h"
 #include "io/readers/text_file.h"
 
@@ -26,6 +27,17 @@ std::set<std::int64_t> wall_numbers(const std::string& text, const char* option)
   for (const auto& r : readers::parse_id_ranges(text, option))
     for (auto w = r.first; w <= r.last; ++w) out.insert(w);
   return out;
+}
+
+// "FIRST:INTERVAL" -> {first, interval}, interval > 0.
+std::array<std::int64_t, 2> parse_step_map(const std::string& text, const char* option) {
+  const auto colon = text.find(':');
+  double a = 0, d = 0;
+  if (colon == std::string::npos || !readers::try_parse_double(text.substr(0, colon), a) ||
+      !readers::try_parse_double(text.substr(colon + 1), d) || d <= 0 || a != std::floor(a) || d != std::floor(d)) {
+    throw Error(fmt::format("{} '{}': expected FIRST:INTERVAL (whole numbers, INTERVAL > 0), e.g. 0:1000", option, text));
+  }
+  return {static_cast<std::int64_t>(a), static_cast<std::int64_t>(d)};
 }
 
 }  // namespace
@@ -98,6 +110,16 @@ ForeignInputOptionSet add_foreign_input_options(CLI::App* cmd, ForeignInputOptio
   add(cmd->add_option("--plate-forces", o.plate_forces,
                       "a plate-force series (LIGGGHTS/LAMMPS fix print with a '# step time ...' title): "
                       "timeseries.csv, the shear strain of each snapshot and the friction"));
+  add(cmd->add_option("--plate-positions", o.plate_positions,
+                      "ESyS-Particle: the walls' Position series (RAW_SERIES of a WallVectorFieldSaver, "
+                      "e.g. wall_Position.dat); with it --plate-forces is the walls' Force series and "
+                      "gives the friction of each wall, the positions the shear strain"));
+  add(cmd->add_option("--plate-force-steps", o.plate_force_steps,
+                      "ESyS-Particle wall series: the step of line i is FIRST + i * INTERVAL, given as "
+                      "FIRST:INTERVAL (the saver's beginTimeStep and timeStepIncr)"));
+  add(cmd->add_option("--esys-wall-order", o.esys_wall_order,
+                      "ESyS-Particle wall series: the order of the walls in the saver's wallName list, "
+                      "\"bottom,top\" (default) or \"top,bottom\"")->capture_default_str());
   add(cmd->add_option("--plate-force-columns", o.plate_force_columns,
                       "the quantity of each column of --plate-forces when it has no title line: " +
                           readers::plate_force_column_names()));
@@ -139,15 +161,7 @@ ForeignInput to_foreign_input(const ForeignInputOptions& o) {
     in.assembly.box = box;
   }
   in.assembly.timestep_s = o.timestep_s;
-  if (!o.esys_steps.empty()) {
-    auto colon = o.esys_steps.find(':');
-    double a = 0, d = 0;
-    if (colon == std::string::npos || !readers::try_parse_double(o.esys_steps.substr(0, colon), a) ||
-        !readers::try_parse_double(o.esys_steps.substr(colon + 1), d) || d <= 0) {
-      throw Error(fmt::format("--esys-steps '{}': expected FIRST:INTERVAL, e.g. 0:1000", o.esys_steps));
-    }
-    in.esys_steps = std::array<std::int64_t, 2>{static_cast<std::int64_t>(a), static_cast<std::int64_t>(d)};
-  }
+  if (!o.esys_steps.empty()) in.esys_steps = parse_step_map(o.esys_steps, "--esys-steps");
   in.position_tolerance_m = o.position_tolerance_m;
   in.allow_step_mismatch = o.allow_step_mismatch;
   in.assembly.drop_untouching_forces = o.drop_untouching_forces;
@@ -163,6 +177,23 @@ ForeignInput to_foreign_input(const ForeignInputOptions& o) {
 }
 
 std::vector<TimeseriesRow> read_plate_forces(const ForeignInputOptions& o) {
+  if (!o.plate_positions.empty()) {
+    if (o.plate_forces.empty()) throw Error("--plate-positions: give the walls' Force series with --plate-forces too");
+    readers::EsysWallSeriesLayout layout;
+    if (o.plate_force_steps.empty())
+      throw Error("--plate-positions: give the series' steps with --plate-force-steps FIRST:INTERVAL (the wall "
+                  "saver's beginTimeStep and timeStepIncr)");
+    const auto steps = parse_step_map(o.plate_force_steps, "--plate-force-steps");
+    layout.first_step = steps[0];
+    layout.step_interval = steps[1];
+    if (o.esys_wall_order == "top,bottom") layout.top_wall = 0, layout.bottom_wall = 1;
+    else if (o.esys_wall_order != "bottom,top")
+      throw Error(fmt::format("--esys-wall-order '{}': expected \"bottom,top\" or \"top,bottom\"", o.esys_wall_order));
+    layout.shear_axis = readers::parse_axis(o.shear_axis, "--shear-axis");
+    layout.normal_axis = readers::parse_axis(o.normal_axis, "--normal-axis");
+    layout.timestep_s = o.timestep_s;
+    return readers::read_esys_wall_series(o.plate_forces, o.plate_positions, layout);
+  }
   if (o.plate_forces.empty()) return {};
   return readers::read_plate_force_file(o.plate_forces, words(o.plate_force_columns), o.timestep_s);
 }

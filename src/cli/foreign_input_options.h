@@ -28,6 +28,7 @@ struct ForeignInputOptions {
   double position_tolerance_m = 0.0;
   bool allow_step_mismatch = false, csv_native_walls = false, drop_untouching_forces = false;
   std::string plate_forces, plate_force_columns;
+  std::string plate_positions, plate_force_steps, esys_wall_order = "bottom,top";  // ESyS wall series
 };
 
 // What add_foreign_input_options added, for a command to make some required or to check them.

@@ -11,6 +11,7 @@
 
 #include "io/foreign_input.h"
 #include "io/readers/esys_reader.h"
+#include "io/readers/esys_wall_series.h"
 #include "reader_test_support.h"
 
 namespace gouge {
@@ -173,6 +174,36 @@ TEST(EsysRealOutput, FieldSaverNumbersAreMappedOntoTheCheckpointSteps) {
   in.esys_steps.reset();
   in.particle_files = {real("snap_t=129000_0.txt")};
   test::expect_error_mentions([&] { read_foreign(in); }, {"--esys-steps"});
+}
+
+// The walls' Force and Position series against friction_vs_strain.csv, which the script that ran
+// ESyS-Particle computed from the same files (step, strain, mu_top, mu_bottom per line).
+TEST(EsysRealOutput, WallSeriesGiveTheRunsOwnFrictionAndStrain) {
+  readers::EsysWallSeriesLayout layout;
+  layout.first_step = 0;
+  layout.step_interval = 200;
+  layout.shear_axis = 0;
+  layout.normal_axis = 1;
+  layout.timestep_s = 2e-8;
+  const auto rows = readers::read_esys_wall_series(real("wall_Force.dat"), real("wall_Position.dat"), layout);
+  const auto expected = rows_of(real("friction_vs_strain.csv"));  // one line: a comma-separated header
+  ASSERT_EQ(rows.size() + 1, expected.size());
+  std::size_t compared = 0;
+  for (std::size_t k = 1; k < expected.size(); ++k) {
+    std::vector<double> v;
+    std::istringstream line(expected[k][0]);
+    for (std::string cell; std::getline(line, cell, ',');) v.push_back(cell == "nan" ? NAN : std::stod(cell));
+    const auto& r = rows[k - 1];
+    ASSERT_EQ(r.step, static_cast<std::int64_t>(v[0]));
+    EXPECT_NEAR(r.shear_strain, v[1], 2e-8) << "step " << r.step;
+    if (!std::isfinite(v[11]) || std::fabs(v[7]) < 1.0) continue;  // before the load is on
+    EXPECT_NEAR(r.friction_top, v[11], 1e-6 * std::fabs(v[11]) + 1e-9) << "step " << r.step;
+    EXPECT_NEAR(r.friction_bottom, v[12], 1e-6 * std::fabs(v[12]) + 1e-9) << "step " << r.step;
+    ++compared;
+  }
+  EXPECT_GT(compared, 700u);
+  EXPECT_NEAR(rows.back().friction, 0.5 * (0.3591128 + 0.3489182), 1e-6);
+  EXPECT_DOUBLE_EQ(rows.back().time_s, 158600 * 2e-8);
 }
 
 TEST(EsysReader, PrintedHalfUnitIsHalfTheLastPrintedDigit) {

@@ -44,6 +44,18 @@ std::string bare_name(std::string_view name) {
 
 }  // namespace
 
+TimeseriesRow unknown_shear_row() {
+  TimeseriesRow r{};
+  r.step = -1;
+  r.time_s = r.shear_strain = r.shear_stress_pa = r.normal_stress_pa = nan;
+  r.shear_stress_top_pa = r.shear_stress_bottom_pa = r.normal_stress_top_pa = nan;
+  r.normal_stress_bottom_pa = r.friction_top = r.friction_bottom = r.friction = nan;
+  r.thickness_m = r.inertial_number = r.kinetic_energy_j = r.coordination = nan;
+  r.contacts = -1;
+  r.stage = "shear";
+  return r;
+}
+
 std::string plate_force_column_names() {
   return "step time shear_strain H sigma_n_top sigma_n_bot tau_top tau_bot mu_top mu_bot mu "
          "sigma_n tau (units in [] are ignored; other columns are skipped)";
@@ -90,14 +102,7 @@ std::vector<TimeseriesRow> read_plate_force_file(const std::filesystem::path& pa
       file.fail(fmt::format("expected {} values (the columns named on line {}), got {}",
                             meaning.size(), header_line, v.size()));
     }
-    TimeseriesRow r{};
-    r.step = -1;
-    r.time_s = r.shear_strain = r.shear_stress_pa = r.normal_stress_pa = nan;
-    r.shear_stress_top_pa = r.shear_stress_bottom_pa = r.normal_stress_top_pa = nan;
-    r.normal_stress_bottom_pa = r.friction_top = r.friction_bottom = r.friction = nan;
-    r.thickness_m = r.inertial_number = r.kinetic_energy_j = r.coordination = nan;
-    r.contacts = -1;
-    r.stage = "shear";
+    TimeseriesRow r = unknown_shear_row();
     for (std::size_t c = 0; c < v.size(); ++c) {
       if (meaning[c] == Q::skip) continue;
       if (meaning[c] == Q::step) {

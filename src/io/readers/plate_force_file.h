@@ -26,4 +26,7 @@ std::string timeseries_csv_text(const std::vector<TimeseriesRow>& rows);
 
 std::string plate_force_column_names();  // for --help
 
+// A shear-stage row with every quantity unknown (NaN; step -1, contacts -1).
+TimeseriesRow unknown_shear_row();
+
 }  // namespace gouge::readers

@@ -7,7 +7,10 @@ particles are both in the slab. Every kept line is copied byte for byte from the
 ESyS output looks like: periodic images in RAW2, positions slightly outside the box, 6
 significant digits in the field savers, 9 in the checkpoints, unsorted ids, zero-force rows.
 That run saved RAW_WITH_ID and RAW2 (the same interactions in the same order); the tests
-assemble a RAW_WITH_POS_ID file from the two.
+assemble a RAW_WITH_POS_ID file from the two. The walls' Force and Position series
+(wall_Force.dat, wall_Position.dat, one line every 200 steps from step 0) and the run's own
+friction_vs_strain.csv (computed from them by the script that ran ESyS) are kept up to the last
+snapshot's step.
 
 usage: make_subset.py SOURCE_DIR OUT_DIR Z_MAX_M STEP:K [STEP:K ...]
   e.g. make_subset.py om015_like slab 0.001 129000:0 158600:29600
@@ -48,6 +51,16 @@ def main():
                 kraw2.append(b)
         for name, rows in ((f"force_id.{k}.dat", kid), (f"force_raw2.{k}.dat", kraw2)):
             open(os.path.join(out, name), "w").write("\n".join(rows) + "\n")
+    copy_walls(src, out, max(int(p.split(":")[0]) for p in sys.argv[4:]))
+
+
+def copy_walls(src, out, last_step):
+    rows = open(os.path.join(src, "friction_vs_strain.csv")).read().split("\n")
+    keep = [rows[0]] + [r for r in rows[1:] if r.strip() and int(r.split(",")[0]) <= last_step]
+    open(os.path.join(out, "friction_vs_strain.csv"), "w").write("\n".join(keep) + "\n")
+    for name in ("wall_Force.dat", "wall_Position.dat"):
+        lines = open(os.path.join(src, name)).read().split("\n")
+        open(os.path.join(out, name), "w").write("\n".join(lines[:len(keep) - 1]) + "\n")
 
 
 if __name__ == "__main__":
