@@ -5,7 +5,7 @@ the side-by-side tables into this folder.
 
 usage: compare.py --esys ESYS_DIR --gouge RUN_DIR [--gouge-bin build/gouge] [--out DIR]
   ESYS_DIR: the ESyS-Particle run (snap_t=*_0.txt checkpoints, force_id.<k>.dat RAW_WITH_ID field
-            savers, friction_vs_strain.csv: step,strain,...,mu_top,mu_bottom); not in the repository.
+            savers, wall_Force.dat / wall_Position.dat RAW_SERIES every 200 steps); not in the repository.
   RUN_DIR:  gouge run examples/comparisons/esys_om015_like.toml -o RUN_DIR
 Needs numpy and h5py (Debian: python3-numpy, python3-h5py)."""
 import argparse
@@ -39,23 +39,20 @@ def run(cmd):
 
 
 def esys_side(args, tmp):
-    """The ESyS run through gouge's ESyS reader, with its wall friction as the plate series."""
-    series = os.path.join(tmp, "esys_plate_forces.txt")
-    strain_mu = []
-    with open(os.path.join(args.esys, "friction_vs_strain.csv")) as f, open(series, "w") as out:
-        out.write("# step shear_strain mu_top mu_bot\n")
-        for row in csv.DictReader(f):
-            mu = 0.5 * (float(row["mu_top"]) + float(row["mu_bottom"]))
-            if not math.isfinite(mu):
-                continue  # before the load is on
-            out.write(f"{row['step']} {row['strain']} {row['mu_top']} {row['mu_bottom']}\n")
-            strain_mu.append((float(row["strain"]), mu))
+    """The ESyS run through gouge's ESyS reader, friction and strain from its wall series."""
     run_dir = os.path.join(tmp, "esys_run")
     run([args.gouge_bin, "analyze", "--format", "esys-raw-with-id",
          "--contacts", os.path.join(args.esys, "force_id.*.dat"),
          "--particles", os.path.join(args.esys, "snap_t=*_0.txt"),
          "--bottom-types", "2", "--top-types", "3", "--normal-axis", "y",
-         "--plate-forces", series, "--min-strain", str(STRAIN_FROM), "-q", "-o", run_dir])
+         "--plate-forces", os.path.join(args.esys, "wall_Force.dat"),
+         "--plate-positions", os.path.join(args.esys, "wall_Position.dat"),
+         "--plate-force-steps", "0:200", "--timestep", "2e-8",
+         "--min-strain", str(STRAIN_FROM), "-q", "-o", run_dir])
+    strain_mu = []
+    for row in csv.DictReader(open(os.path.join(run_dir, "timeseries.csv"))):
+        if row["stage"] == "shear" and row["friction"] not in ("", "nan"):
+            strain_mu.append((float(row["shear_strain"]), float(row["friction"])))
     snaps = list(csv.DictReader(open(os.path.join(run_dir, "analysis", "per_snapshot.csv"))))
     rows = {int(r["step"]): r for r in csv.DictReader(open(os.path.join(run_dir, "input_rows.csv")))}
     for s in snaps:
