@@ -89,6 +89,25 @@ function litMask() {
   return { mask, width: c.width, height: c.height, px };
 }
 
+// litMask() with no contact drawn (the threshold above F_max), the threshold restored after.
+function litMaskWithoutContacts(litMaskFn) {
+  const g = window.gougeReport;
+  g.setThreshold(2 * g.view.meta.f_max_n, 'all');
+  const m = litMaskFn();
+  g.setThresholdRel(0, 'all');
+  return m;
+}
+
+// How many pixels of the 3D view's canvas are lit (differ from the background).
+export function litPixelCount(page) {
+  return page.evaluate((lit) => {
+    const { mask } = new Function(`return (${lit})`)()();
+    let n = 0;
+    for (const v of mask) n += v;
+    return n;
+  }, litMask.toString());
+}
+
 // In view `which`, the fraction of the canvas width and height that the pixels lit by the whole
 // embedded network span (lit with it, dark without it: the box's edges and the axis triad are
 // left out), and the camera's kind.
@@ -117,12 +136,8 @@ export function networkFill(page, which) {
 // With no contact drawn, the white pixels of the lower left corner (size x size canvas pixels):
 // the axis triad's arrows and labels (the box's edges are grey, the clusters coloured).
 export function triadPixels(page, size) {
-  return page.evaluate(([s, lit]) => {
-    const litMaskFn = new Function(`return (${lit})`)();
-    const g = window.gougeReport;
-    g.setThreshold(2 * g.view.meta.f_max_n, 'all');
-    const { px, width, height } = litMaskFn();
-    g.setThresholdRel(0, 'all');
+  return page.evaluate(([s, lit, empty]) => {
+    const { px, width, height } = new Function(`return (${empty})`)()(new Function(`return (${lit})`)());
     let white = 0;
     for (let y = height - s; y < height; y++) {
       for (let x = 0; x < s; x++) {
@@ -131,7 +146,7 @@ export function triadPixels(page, size) {
       }
     }
     return white;
-  }, [size, litMask.toString()]);
+  }, [size, litMask.toString(), litMaskWithoutContacts.toString()]);
 }
 
 // For polar figures: the radial tick labels that an outline of the data passes through. Points
@@ -164,12 +179,9 @@ export function polarLabelsOnData(page, ids) {
 // lower left corner of size x size pixels, the triad's, left out), and the canvas' width in
 // canvas and in CSS pixels.
 export function boxEdgesExtent(page, size) {
-  return page.evaluate(([s, lit]) => {
-    const litMaskFn = new Function(`return (${lit})`)();
+  return page.evaluate(([s, lit, empty]) => {
     const g = window.gougeReport;
-    g.setThreshold(2 * g.view.meta.f_max_n, 'all');
-    const { px, width, height } = litMaskFn();
-    g.setThresholdRel(0, 'all');
+    const { px, width, height } = new Function(`return (${empty})`)()(new Function(`return (${lit})`)());
     let x0 = Infinity, x1 = -Infinity;
     for (let y = 0; y < height; y++) {
       for (let x = y < height - s ? 0 : s; x < width; x++) {
@@ -180,5 +192,5 @@ export function boxEdgesExtent(page, size) {
       }
     }
     return { span: x1 - x0 + 1, canvasWidth: width, cssWidth: g.view.canvas.clientWidth };
-  }, [size, litMask.toString()]);
+  }, [size, litMask.toString(), litMaskWithoutContacts.toString()]);
 }

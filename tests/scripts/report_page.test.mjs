@@ -9,7 +9,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
 import { GOUGE, SOURCE, openPage, plotTraces } from './browser_page.mjs';
-import { tickLabelMismatches, horizontalOverflow, networkFill, triadPixels, polarLabelsOnData, boxEdgesExtent }
+import { tickLabelMismatches, horizontalOverflow, networkFill, triadPixels, polarLabelsOnData, boxEdgesExtent, litPixelCount }
   from './page_layout.mjs';
 
 let dir, expected, browser, page;
@@ -119,23 +119,7 @@ test('every figure can be exported as PNG and SVG', async () => {
   assert.match(png, /^data:image\/png;base64,/);
 });
 
-async function nonBlankPixels() {
-  return page.evaluate(() => {
-    const view = window.gougeReport.view;
-    view.render();
-    const src = view.canvas;
-    const c = document.createElement('canvas');
-    c.width = src.width; c.height = src.height;
-    const ctx = c.getContext('2d');
-    ctx.drawImage(src, 0, 0);
-    const px = ctx.getImageData(0, 0, c.width, c.height).data;
-    let lit = 0;
-    for (let k = 0; k < px.length; k += 4) {
-      if (Math.abs(px[k] - 0x11) + Math.abs(px[k + 1] - 0x15) + Math.abs(px[k + 2] - 0x1a) > 30) lit++;
-    }
-    return lit;
-  });
-}
+const nonBlankPixels = () => litPixelCount(page);
 
 test('3D view renders the network in the side and the top view', async () => {
   for (const which of ['side', 'top', 'orbit']) {
