@@ -1,7 +1,6 @@
 // The percolation sweep (sort + union-find pass) against a plain bisection-plus-BFS search of
-// F_c, on synthetic networks: a cubic lattice of gouge particles with bonds to the +x, +y, +z
-// neighbours (periodic in x and y), the bottom layer touching the bottom wall and the top
-// layer the top wall, forces drawn from an exponential distribution (the classic q-model tail).
+// F_c and against the slow path of the sweep, on the synthetic lattice networks of
+// tests/analysis/lattice_network.h.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -13,40 +12,18 @@
 #include "analysis/contact_graph.h"
 #include "analysis/force_order.h"
 #include "analysis/percolation_sweep.h"
+#include "core/memory_reuse.h"
+#include "../tests/analysis/lattice_network.h"
+#include "../tests/analysis/reference_sweep.h"
 
 using namespace gouge::analysis;
 
 namespace {
 
-ContactGraph lattice_network(std::size_t target_contacts) {
-  const auto L = std::uint32_t(std::cbrt(double(target_contacts) / 3.0));
-  ContactGraph g;
-  g.n_nodes = L * L * L;
-  std::mt19937_64 rng(42);
-  std::exponential_distribution<double> force(1.0);
-  auto node = [L](std::uint32_t x, std::uint32_t y, std::uint32_t z) { return (z * L + y) * L + x; };
-  auto add = [&](std::uint32_t a, std::uint32_t b) {
-    g.node_a.push_back(a);
-    g.node_b.push_back(b);
-    g.force_n.push_back(force(rng));
-  };
-  for (std::uint32_t z = 0; z < L; ++z)
-    for (std::uint32_t y = 0; y < L; ++y)
-      for (std::uint32_t x = 0; x < L; ++x) {
-        const std::uint32_t v = node(x, y, z);
-        add(v, node((x + 1) % L, y, z));
-        add(v, node(x, (y + 1) % L, z));
-        if (z + 1 < L) add(v, node(x, y, z + 1));
-        if (z == 0) add(v, bottom_boundary);
-        if (z + 1 == L) add(v, top_boundary);
-      }
-  return g;
-}
-
 const ContactGraph& network(std::size_t contacts) {
   static std::map<std::size_t, ContactGraph> cache;
   auto it = cache.find(contacts);
-  if (it == cache.end()) it = cache.emplace(contacts, lattice_network(contacts)).first;
+  if (it == cache.end()) it = cache.emplace(contacts, gouge::testing::lattice_network(contacts)).first;
   return it->second;
 }
 
@@ -65,19 +42,45 @@ void BM_Sweep(benchmark::State& state) {
   const ContactGraph& g = network(std::size_t(state.range(0)));
   double F_c = NAN;
   for (auto _ : state) {
-    const auto order = order_by_force_descending(g.force_n);
-    const PercolationSweep sweep = percolation_sweep(g, order);
+    const ForceSortedContacts sorted = sort_contacts_by_force(g);
+    const PercolationSweep sweep = percolation_sweep(g, sorted);
     F_c = sweep.F_c;
     benchmark::DoNotOptimize(sweep.curve.data());
   }
   report(state, g, F_c);
 }
 
+// The sweep alone, on contacts already sorted.
+void BM_SweepOnly(benchmark::State& state) {
+  const ContactGraph& g = network(std::size_t(state.range(0)));
+  const ForceSortedContacts sorted = sort_contacts_by_force(g);
+  double F_c = NAN;
+  for (auto _ : state) {
+    const PercolationSweep sweep = percolation_sweep(g, sorted);
+    F_c = sweep.F_c;
+    benchmark::DoNotOptimize(sweep.curve.data());
+  }
+  report(state, g, F_c);
+}
+
+// The slow path (stable comparison sort, plain union-find through the order) once, and whether
+// the production path gives the same bits in every output (agrees = 1).
+void BM_SlowPathAgreement(benchmark::State& state) {
+  const ContactGraph& g = network(std::size_t(state.range(0)));
+  bool agrees = false;
+  for (auto _ : state) {
+    const PercolationSweep slow = gouge::testing::reference_sweep(g);
+    agrees = gouge::testing::same_sweep(slow, percolation_sweep(g, sort_contacts_by_force(g)));
+  }
+  report(state, g, NAN);
+  state.counters["agrees"] = agrees ? 1.0 : 0.0;
+}
+
 void BM_OrderOnly(benchmark::State& state) {
   const ContactGraph& g = network(std::size_t(state.range(0)));
   for (auto _ : state) {
-    auto order = order_by_force_descending(g.force_n);
-    benchmark::DoNotOptimize(order.data());
+    auto sorted = sort_contacts_by_force(g);
+    benchmark::DoNotOptimize(sorted.order.data());
   }
   report(state, g, NAN);
 }
@@ -145,7 +148,18 @@ void BM_BisectionBfs(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_Sweep)->Arg(1'000'000)->Arg(10'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SweepOnly)->Arg(1'000'000)->Arg(10'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_OrderOnly)->Arg(1'000'000)->Arg(10'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_BisectionBfs)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-BENCHMARK_MAIN();
+BENCHMARK(BM_SlowPathAgreement)->Arg(10'000'000)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// As in the gouge binary (core/memory_reuse.h): an iteration reuses the memory the last freed.
+int main(int argc, char** argv) {
+  gouge::keep_freed_memory_for_reuse();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,49 +1,141 @@
 #include "analysis/force_order.h"
 
+#include <algorithm>
 #include <array>
-#include <bit>
-#include <cstring>
+
+#include "analysis/large_buffer.h"
 
 namespace gouge::analysis {
 
-std::vector<std::uint32_t> order_by_force_descending(const std::vector<double>& force_n) {
-  const std::size_t n = force_n.size();
-  // Descending order = ascending order of the complemented bits (+0.0 and -0.0 both map to the
-  // weakest key: -0.0 has the sign bit set, so clear it first).
-  std::vector<std::uint64_t> key(n), key_tmp(n);
-  std::vector<std::uint32_t> order(n), order_tmp(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    std::uint64_t bits = std::bit_cast<std::uint64_t>(force_n[k]) & ~(std::uint64_t(1) << 63);
-    key[k] = ~bits;
-    order[k] = std::uint32_t(k);
-  }
-  if (n < 2) return order;
+namespace {
 
-  // All eight histograms in one read of the keys.
-  std::vector<std::array<std::uint32_t, 256>> histogram(8);
-  for (auto& h : histogram) h.fill(0);
+// One contact while it is being sorted.
+struct Record {
+  std::uint64_t key;
+  std::uint32_t index, a, b;
+};
+
+// The sorted arrays seen as records; a and b are null when only the order is wanted.
+struct Columns {
+  std::uint64_t* key;
+  std::uint32_t* index;
+  std::uint32_t* a;
+  std::uint32_t* b;
+  Record get(std::size_t k) const { return {key[k], index[k], a ? a[k] : 0u, a ? b[k] : 0u}; }
+  void set(std::size_t k, const Record& r) const {
+    key[k] = r.key;
+    index[k] = r.index;
+    if (a) {
+      a[k] = r.a;
+      b[k] = r.b;
+    }
+  }
+};
+
+// Bins of the bucketing pass: the top bin_bits of (key - smallest key).
+constexpr int bin_bits = 16;
+// Buckets join consecutive bins up to this many contacts: small enough that a bucket and its
+// scratch copy stay in the L2 cache while it is sorted.
+constexpr std::size_t bucket_contacts = 8192;
+
+// Stable LSD radix sort of col[begin, begin + n) by key, one byte per pass, skipping the passes
+// in which every key has the same byte: copied into one scratch buffer, passes between the two,
+// copied back.
+void sort_bucket(const Columns& col, std::size_t begin, std::size_t n,
+                 std::vector<Record>& scratch, std::vector<Record>& scratch2) {
+  if (n < 2) return;
+  if (scratch.size() < n) {
+    scratch.resize(n);
+    scratch2.resize(n);
+  }
+  std::array<std::array<std::uint32_t, 256>, 8> histogram{};
   for (std::size_t k = 0; k < n; ++k) {
-    const std::uint64_t x = key[k];
+    scratch[k] = col.get(begin + k);
+    const std::uint64_t x = scratch[k].key;
     for (int pass = 0; pass < 8; ++pass) ++histogram[pass][(x >> (8 * pass)) & 0xFF];
   }
+  Record* from = scratch.data();
+  Record* to = scratch2.data();
   for (int pass = 0; pass < 8; ++pass) {
     auto& h = histogram[pass];
     const int shift = 8 * pass;
-    if (h[(key[0] >> shift) & 0xFF] == n) continue;  // every key has this byte: nothing to do
+    if (h[(from[0].key >> shift) & 0xFF] == n) continue;
     std::uint32_t sum = 0;
     for (auto& count : h) {
       const std::uint32_t c = count;
       count = sum;
       sum += c;
     }
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t slot = h[(key[k] >> shift) & 0xFF]++;
-      key_tmp[slot] = key[k];
-      order_tmp[slot] = order[k];
-    }
-    key.swap(key_tmp);
-    order.swap(order_tmp);
+    for (std::size_t k = 0; k < n; ++k) to[h[(from[k].key >> shift) & 0xFF]++] = from[k];
+    std::swap(from, to);
   }
+  for (std::size_t k = 0; k < n; ++k) col.set(begin + k, from[k]);
+}
+
+// Sorts contacts 0..n-1 into col: one pass scatters them into buckets of consecutive key
+// ranges (stable: ascending index within a bucket), then each bucket is sorted in cache.
+void sort_into(const std::vector<double>& force_n, const std::uint32_t* node_a,
+               const std::uint32_t* node_b, const Columns& col) {
+  const std::size_t n = force_n.size();
+  if (n == 0) return;
+  std::uint64_t lo = ~std::uint64_t(0), hi = 0;
+  for (double F : force_n) {
+    const std::uint64_t key = descending_force_key(F);
+    lo = std::min(lo, key);
+    hi = std::max(hi, key);
+  }
+  const int width = std::bit_width(hi - lo);
+  const int shift = width > bin_bits ? width - bin_bits : 0;
+  const auto bin = [&](std::uint64_t key) { return std::size_t((key - lo) >> shift); };
+  std::vector<std::uint32_t> count(std::size_t(1) << bin_bits, 0);
+  for (double F : force_n) ++count[bin(descending_force_key(F))];
+
+  // A bin heavier than bucket_contacts is a bucket alone (sorted all the same, just slower).
+  std::vector<std::uint16_t> bucket_of_bin(count.size());  // at most 2^16 buckets
+  std::vector<std::uint32_t> bucket_start{0};
+  std::size_t filled = 0, in_bucket = 0;
+  for (std::size_t b = 0; b < count.size(); ++b) {
+    if (in_bucket > 0 && in_bucket + count[b] > bucket_contacts) {
+      bucket_start.push_back(std::uint32_t(filled));
+      in_bucket = 0;
+    }
+    bucket_of_bin[b] = std::uint16_t(bucket_start.size() - 1);
+    in_bucket += count[b];
+    filled += count[b];
+  }
+  bucket_start.push_back(std::uint32_t(n));
+
+  std::vector<std::uint32_t> next(bucket_start.begin(), bucket_start.end() - 1);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint64_t key = descending_force_key(force_n[k]);
+    const std::uint32_t slot = next[bucket_of_bin[bin(key)]]++;
+    col.set(slot, {key, std::uint32_t(k), node_a ? node_a[k] : 0u, node_a ? node_b[k] : 0u});
+  }
+  std::vector<Record> scratch, scratch2;
+  for (std::size_t q = 0; q + 1 < bucket_start.size(); ++q)
+    sort_bucket(col, bucket_start[q], bucket_start[q + 1] - bucket_start[q], scratch, scratch2);
+}
+
+}  // namespace
+
+ForceSortedContacts sort_contacts_by_force(const ContactGraph& g) {
+  const std::size_t n = g.size();
+  ForceSortedContacts out;
+  resize_large(out.order, n);
+  resize_large(out.key, n);
+  resize_large(out.node_a, n);
+  resize_large(out.node_b, n);
+  sort_into(g.force_n, g.node_a.data(), g.node_b.data(),
+            Columns{out.key.data(), out.order.data(), out.node_a.data(), out.node_b.data()});
+  return out;
+}
+
+std::vector<std::uint32_t> order_by_force_descending(const std::vector<double>& force_n) {
+  std::vector<std::uint32_t> order;
+  std::vector<std::uint64_t> key;
+  resize_large(order, force_n.size());
+  resize_large(key, force_n.size());
+  sort_into(force_n, nullptr, nullptr, Columns{key.data(), order.data(), nullptr, nullptr});
   return order;
 }
 

@@ -1,6 +1,7 @@
 #include "analysis/percolation_sweep.h"
 
 #include <algorithm>
+#include <bit>
 
 #include "analysis/union_find.h"
 
@@ -16,12 +17,17 @@ SweepPoint PercolationSweep::at(double F_t) const {
   return p;
 }
 
-PercolationSweep percolation_sweep(const ContactGraph& g, const std::vector<std::uint32_t>& order,
+PercolationSweep percolation_sweep(const ContactGraph& g, const ForceSortedContacts& sorted,
                                    const SweepOptions& options) {
   PercolationSweep out;
   UnionFind sets(g.n_nodes);
-  std::vector<std::uint8_t> active(g.n_nodes, 0);  // has a network contact
-  std::uint32_t spanning = 0, largest_spanning = 0, spanning_particles = 0, largest_cluster = 0;
+  const std::size_t n = sorted.size();
+  const std::uint64_t* key = sorted.key.data();
+  const std::uint32_t* node_a = sorted.node_a.data();
+  const std::uint32_t* node_b = sorted.node_b.data();
+  // Every contact has a gouge particle, so after the first one the largest cluster has >= 1.
+  std::uint32_t spanning = 0, largest_spanning = 0, spanning_particles = 0;
+  std::uint32_t largest_cluster = n > 0 ? 1 : 0;
 
   auto record_event = [&](double F, bool merge, std::uint32_t size) {
     if (out.events.size() < options.max_events)
@@ -29,22 +35,27 @@ PercolationSweep percolation_sweep(const ContactGraph& g, const std::vector<std:
     else
       out.events_truncated = true;
   };
-  auto activate = [&](std::uint32_t node) {
-    if (!active[node]) {
-      active[node] = 1;
-      largest_cluster = std::max(largest_cluster, 1u);
-    }
-  };
+  // The particles of contact k + ahead are fetched while contact k is added: the union-find is
+  // read in random order, and this hides most of the memory latency.
+  constexpr std::size_t ahead = 32;
 
-  const std::size_t n = order.size();
   std::size_t k = 0;
   while (k < n) {
-    const double F = g.force_n[order[k]];
+    const std::uint64_t group_key = key[k];
+    // The key holds F's bits without the sign: read a zero force itself (it may be -0.0).
+    const double decoded = std::bit_cast<double>(~group_key);
+    const double F = decoded == 0.0 ? g.force_n[sorted.order[k]] : decoded;
     const std::size_t group_begin = k;
-    for (; k < n && g.force_n[order[k]] == F; ++k) {
-      const std::uint32_t c = order[k];
-      const std::uint32_t a = g.node_a[c], b = g.node_b[c];
-      activate(a);
+    for (; k < n && key[k] == group_key; ++k) {
+      if (k + ahead < n) {
+        sets.prefetch(node_a[k + ahead]);
+        if (!is_boundary_end(node_b[k + ahead])) sets.prefetch(node_b[k + ahead]);
+      }
+      if (k + ahead / 2 < n) {
+        sets.prefetch_parent(node_a[k + ahead / 2]);
+        if (!is_boundary_end(node_b[k + ahead / 2])) sets.prefetch_parent(node_b[k + ahead / 2]);
+      }
+      const std::uint32_t a = node_a[k], b = node_b[k];
       const std::uint32_t ra = sets.find(a);
       const bool a_spans = sets.mask(ra) == touches_both;
       if (is_boundary_end(b)) {
@@ -58,7 +69,6 @@ PercolationSweep percolation_sweep(const ContactGraph& g, const std::vector<std:
         }
         continue;
       }
-      activate(b);
       const std::uint32_t rb = sets.find(b);
       if (ra == rb) continue;
       const bool b_spans = sets.mask(rb) == touches_both;
@@ -84,7 +94,7 @@ PercolationSweep percolation_sweep(const ContactGraph& g, const std::vector<std:
       // The spanning clusters at F_c all contain a node of this group of equal forces.
       std::vector<std::uint32_t> roots;
       for (std::size_t q = group_begin; q < k; ++q) {
-        const std::uint32_t r = sets.find(g.node_a[order[q]]);
+        const std::uint32_t r = sets.find(node_a[q]);
         if (sets.mask(r) == touches_both) roots.push_back(r);
       }
       std::sort(roots.begin(), roots.end());

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "analysis/contact_graph.h"
+#include "analysis/force_order.h"
 
 namespace gouge::analysis {
 
@@ -50,9 +51,8 @@ struct SweepOptions {
   std::size_t max_events = 10000;
 };
 
-// order: indices of graph's force contacts, strongest first (order_by_force_descending).
-PercolationSweep percolation_sweep(const ContactGraph& graph,
-                                   const std::vector<std::uint32_t>& order,
+// sorted: the graph's force contacts strongest first (sort_contacts_by_force).
+PercolationSweep percolation_sweep(const ContactGraph& graph, const ForceSortedContacts& sorted,
                                    const SweepOptions& options = {});
 
 }  // namespace gouge::analysis

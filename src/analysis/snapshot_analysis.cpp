@@ -64,9 +64,12 @@ SnapshotAnalysis analyze_snapshot(const Snapshot& s, const AnalysisOptions& opti
   out.force = options.force;
   out.graph = build_contact_graph(s, options.force);
   out.n_gouge_particles = out.graph.n_nodes;
-  out.order = order_by_force_descending(out.graph.force_n);
+  {
+    ForceSortedContacts sorted = sort_contacts_by_force(out.graph);
+    out.sweep = percolation_sweep(out.graph, sorted, SweepOptions{options.max_spanning_events});
+    out.order = std::move(sorted.order);  // the rest of the sorted arrays is freed here
+  }
   out.forces = force_statistics(out.graph, out.order);
-  out.sweep = percolation_sweep(out.graph, out.order, SweepOptions{options.max_spanning_events});
   out.orientation = contact_orientation(out.graph, out.forces.F_mean, s.shear_axis, s.normal_axis);
   for (const ThresholdSpec& spec : options.thresholds) {
     ThresholdResult t;

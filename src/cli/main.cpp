@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/memory_reuse.h"
 
 namespace {
 
@@ -28,6 +29,7 @@ std::string command_name(const CLI::App& app) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  gouge::keep_freed_memory_for_reuse();
   CLI::App app{
       "gouge: simulate sheared granular layers with the discrete element method and measure\n"
       "their strong force networks by percolation (Mair, Jettestuen & Abe, 2019)."};

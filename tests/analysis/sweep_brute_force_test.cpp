@@ -87,8 +87,9 @@ TEST(SweepBruteForce, MatchesBreadthFirstSearchOnThousandsOfRandomNetworks) {
   int percolating = 0, multi_spanning = 0;
   for (int trial = 0; trial < 3000; ++trial) {
     const ContactGraph g = random_graph(rng);
-    const auto order = order_by_force_descending(g.force_n);
-    const PercolationSweep sweep = percolation_sweep(g, order);
+    const ForceSortedContacts sorted = sort_contacts_by_force(g);
+    const auto& order = sorted.order;
+    const PercolationSweep sweep = percolation_sweep(g, sorted);
     std::set<double> distinct(g.force_n.begin(), g.force_n.end());
     double expected_F_c = NAN;
     for (auto it = distinct.rbegin(); it != distinct.rend(); ++it) {

@@ -1,0 +1,12 @@
+#pragma once
+// Freed memory kept for reuse. By default glibc gives large freed blocks back to the system at
+// once, and the next snapshot's arrays of the same size are paid for again page by page when
+// first written (page faults: half of a million-contact sweep on a virtual machine,
+// bench/RESULTS-analysis.md). Programs that analyse snapshot after snapshot call this once at
+// start: blocks up to the allocator's largest mmap threshold (32 MiB) then come from the heap,
+// and the heap is not trimmed. Peak memory is unchanged; the memory is just not returned early.
+namespace gouge {
+
+void keep_freed_memory_for_reuse();
+
+}  // namespace gouge

@@ -1,0 +1,52 @@
+// The fast sweep (bucketed radix sort with the contact ends gathered, packed union-find with
+// prefetch) against the slow path (stable comparison sort, plain union-find through the order)
+// on networks of a million contacts, bit for bit in every output of the sweep.
+#include <gtest/gtest.h>
+
+#include <numeric>
+
+#include "analysis/force_order.h"
+#include "analysis/percolation_sweep.h"
+#include "lattice_network.h"
+#include "reference_sweep.h"
+
+namespace gouge::analysis {
+namespace {
+
+void expect_agreement(const ContactGraph& g) {
+  const ForceSortedContacts sorted = sort_contacts_by_force(g);
+  std::vector<std::uint32_t> want(g.size());
+  std::iota(want.begin(), want.end(), 0u);
+  std::stable_sort(want.begin(), want.end(),
+                   [&](std::uint32_t x, std::uint32_t y) { return g.force_n[x] > g.force_n[y]; });
+  // Zeros: +0.0 and -0.0 compare equal, so both sorts keep them by index.
+  ASSERT_EQ(sorted.order, want);
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    ASSERT_EQ(sorted.node_a[k], g.node_a[want[k]]) << k;
+    ASSERT_EQ(sorted.node_b[k], g.node_b[want[k]]) << k;
+  }
+  const PercolationSweep fast = percolation_sweep(g, sorted);
+  const PercolationSweep slow = testing::reference_sweep(g);
+  ASSERT_TRUE(slow.percolates());
+  EXPECT_GT(slow.curve.size(), 100u);
+  EXPECT_EQ(fast.F_c, slow.F_c);
+  EXPECT_EQ(fast.spanning_sizes_at_F_c, slow.spanning_sizes_at_F_c);
+  EXPECT_EQ(fast.curve.size(), slow.curve.size());
+  EXPECT_EQ(fast.events.size(), slow.events.size());
+  EXPECT_TRUE(testing::same_sweep(fast, slow));
+}
+
+TEST(SweepAgreement, MillionContactLatticeWithDistinctForces) {
+  expect_agreement(testing::lattice_network(1'000'000));
+}
+
+TEST(SweepAgreement, MillionContactLatticeWithTiesAndSignedZeros) {
+  const ContactGraph g = testing::lattice_network(1'000'000, 0.01);
+  std::size_t negative_zeros = 0;
+  for (double F : g.force_n) negative_zeros += F == 0.0 && std::signbit(F);
+  ASSERT_GT(negative_zeros, 1000u);
+  expect_agreement(g);
+}
+
+}  // namespace
+}  // namespace gouge::analysis
