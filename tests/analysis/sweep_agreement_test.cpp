@@ -3,6 +3,7 @@
 // on networks of a million contacts, bit for bit in every output of the sweep.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numeric>
 
 #include "analysis/force_order.h"
@@ -46,6 +47,25 @@ TEST(SweepAgreement, MillionContactLatticeWithTiesAndSignedZeros) {
   for (double F : g.force_n) negative_zeros += F == 0.0 && std::signbit(F);
   ASSERT_GT(negative_zeros, 1000u);
   expect_agreement(g);
+}
+
+// The sort key drops the sign of F: a group of zero forces must still report the force of its
+// first contact, -0.0 here, as the slow path does.
+TEST(SweepAgreement, NegativeZeroAtFcKeepsItsSign) {
+  ContactGraph g;
+  g.n_nodes = 2;
+  auto add = [&](std::uint32_t a, std::uint32_t b, double F) {
+    g.node_a.push_back(a);
+    g.node_b.push_back(b);
+    g.force_n.push_back(F);
+  };
+  add(0, 1, -0.0);
+  add(0, top_boundary, 2.0);
+  add(1, bottom_boundary, 0.0);
+  const PercolationSweep fast = percolation_sweep(g, sort_contacts_by_force(g));
+  ASSERT_TRUE(fast.percolates());
+  EXPECT_TRUE(std::signbit(fast.F_c));
+  EXPECT_TRUE(testing::same_sweep(fast, testing::reference_sweep(g)));
 }
 
 }  // namespace

@@ -145,5 +145,42 @@ TEST(ForceOrder, RadixSortMatchesStableSortWithTiesAndZeros) {
   }
 }
 
+// Large arrays, so that the sort uses many buckets, and distributions that put most forces in
+// one bin of the bucketing pass (a bucket heavier than the cache-sized ones).
+TEST(ForceOrder, BucketedSortMatchesStableSortOnLargeAndConcentratedArrays) {
+  std::mt19937_64 rng(11);
+  for (int kind = 0; kind < 4; ++kind) {
+    const std::size_t n = 300000;
+    ContactGraph g;
+    g.n_nodes = 1000;
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (std::size_t k = 0; k < n; ++k) {
+      double F = 0.0;
+      if (kind == 0) F = std::exponential_distribution<double>(1.0)(rng);
+      if (kind == 1) F = 1.0 + 1e-12 * unit(rng);  // all in one bin but for the two below
+      if (kind == 2) F = k % 3 ? 2.5 : std::floor(100 * unit(rng));  // heavy ties and zeros
+      if (kind == 3) F = std::ldexp(unit(rng), -int(k % 1000));  // a thousand octaves
+      if (kind == 1 && k == 7) F = 1e-300;
+      if (kind == 1 && k == 8) F = 1e300;
+      if (F == 0.0 && k % 2) F = -0.0;
+      g.force_n.push_back(F);
+      g.node_a.push_back(std::uint32_t(k % 1000));
+      g.node_b.push_back(k % 5 ? std::uint32_t((k * 7) % 1000) : top_boundary);
+    }
+    std::vector<std::uint32_t> want(n);
+    std::iota(want.begin(), want.end(), 0u);
+    std::stable_sort(want.begin(), want.end(),
+                     [&](auto a, auto b) { return g.force_n[a] > g.force_n[b]; });
+    const ForceSortedContacts got = sort_contacts_by_force(g);
+    ASSERT_EQ(got.order, want) << "kind " << kind;
+    ASSERT_EQ(order_by_force_descending(g.force_n), want) << "kind " << kind;
+    for (std::size_t k = 0; k < n; ++k) {
+      ASSERT_EQ(got.key[k], descending_force_key(g.force_n[want[k]])) << k;
+      ASSERT_EQ(got.node_a[k], g.node_a[want[k]]) << k;
+      ASSERT_EQ(got.node_b[k], g.node_b[want[k]]) << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gouge::analysis
