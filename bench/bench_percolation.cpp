@@ -37,12 +37,13 @@ void report(benchmark::State& state, const ContactGraph& g, double F_c) {
   state.counters["peak_rss_MiB"] = double(usage.ru_maxrss) / 1024.0;
 }
 
-// The production path: radix order + one union-find pass (curve and events recorded).
+// The production path: radix order + one union-find pass (curve and events recorded);
+// range(1): threads of the sort (the pass itself is serial).
 void BM_Sweep(benchmark::State& state) {
   const ContactGraph& g = network(std::size_t(state.range(0)));
   double F_c = NAN;
   for (auto _ : state) {
-    const ForceSortedContacts sorted = sort_contacts_by_force(g);
+    const ForceSortedContacts sorted = sort_contacts_by_force(g, int(state.range(1)));
     const PercolationSweep sweep = percolation_sweep(g, sorted);
     F_c = sweep.F_c;
     benchmark::DoNotOptimize(sweep.curve.data());
@@ -147,7 +148,7 @@ void BM_BisectionBfs(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_Sweep)->Arg(1'000'000)->Arg(10'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Sweep)->Args({1'000'000, 1})->Args({10'000'000, 1})->Args({1'000'000, 2})->Args({10'000'000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SweepOnly)->Arg(1'000'000)->Arg(10'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_OrderOnly)->Arg(1'000'000)->Arg(10'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_BisectionBfs)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <omp.h>
 
 #include "analysis/large_buffer.h"
 
@@ -73,52 +74,83 @@ void sort_bucket(const Columns& col, std::size_t begin, std::size_t n,
 }
 
 // Sorts contacts 0..n-1 into col: one pass scatters them into buckets of consecutive key
-// ranges (stable: ascending index within a bucket), then each bucket is sorted in cache.
+// ranges (stable: ascending index within a bucket), then each bucket is sorted in cache. With
+// several threads, each scatters a contiguous block of contacts to its own offsets within each
+// bucket (so the result does not depend on the thread count) and the buckets are shared out.
 void sort_into(const std::vector<double>& force_n, const std::uint32_t* node_a,
-               const std::uint32_t* node_b, const Columns& col) {
+               const std::uint32_t* node_b, const Columns& col, int threads) {
   const std::size_t n = force_n.size();
   if (n == 0) return;
+  threads = int(std::clamp<std::size_t>(n / 65536, 1, std::size_t(std::max(threads, 1))));
   std::uint64_t lo = ~std::uint64_t(0), hi = 0;
-  for (double F : force_n) {
-    const std::uint64_t key = descending_force_key(F);
+#pragma omp parallel for num_threads(threads) reduction(min : lo) reduction(max : hi)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint64_t key = descending_force_key(force_n[k]);
     lo = std::min(lo, key);
     hi = std::max(hi, key);
   }
   const int width = std::bit_width(hi - lo);
   const int shift = width > bin_bits ? width - bin_bits : 0;
+  const std::size_t bins = std::size_t(1) << bin_bits;
   const auto bin = [&](std::uint64_t key) { return std::size_t((key - lo) >> shift); };
-  std::vector<std::uint32_t> count(std::size_t(1) << bin_bits, 0);
-  for (double F : force_n) ++count[bin(descending_force_key(F))];
+  const auto block_begin = [&](int t) { return n * std::size_t(t) / std::size_t(threads); };
+  std::vector<std::vector<std::uint32_t>> count(static_cast<std::size_t>(threads));  // [thread][bin]
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    auto& c = count[std::size_t(t)];
+    c.assign(bins, 0);
+    for (std::size_t k = block_begin(t); k < block_begin(t + 1); ++k)
+      ++c[bin(descending_force_key(force_n[k]))];
+  }
 
   // A bin heavier than bucket_contacts is a bucket alone (sorted all the same, just slower).
-  std::vector<std::uint16_t> bucket_of_bin(count.size());  // at most 2^16 buckets
+  std::vector<std::uint16_t> bucket_of_bin(bins);  // at most 2^16 buckets
   std::vector<std::uint32_t> bucket_start{0};
   std::size_t filled = 0, in_bucket = 0;
-  for (std::size_t b = 0; b < count.size(); ++b) {
-    if (in_bucket > 0 && in_bucket + count[b] > bucket_contacts) {
+  for (std::size_t b = 0; b < bins; ++b) {
+    std::size_t in_bin = 0;
+    for (const auto& c : count) in_bin += c[b];
+    if (in_bucket > 0 && in_bucket + in_bin > bucket_contacts) {
       bucket_start.push_back(std::uint32_t(filled));
       in_bucket = 0;
     }
     bucket_of_bin[b] = std::uint16_t(bucket_start.size() - 1);
-    in_bucket += count[b];
-    filled += count[b];
+    in_bucket += in_bin;
+    filled += in_bin;
   }
   bucket_start.push_back(std::uint32_t(n));
+  const std::size_t buckets = bucket_start.size() - 1;
 
-  std::vector<std::uint32_t> next(bucket_start.begin(), bucket_start.end() - 1);
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::uint64_t key = descending_force_key(force_n[k]);
-    const std::uint32_t slot = next[bucket_of_bin[bin(key)]]++;
-    col.set(slot, {key, std::uint32_t(k), node_a ? node_a[k] : 0u, node_a ? node_b[k] : 0u});
+  // next[t][q]: where thread t writes its next contact of bucket q.
+  std::vector<std::vector<std::uint32_t>> next(static_cast<std::size_t>(threads));
+  std::vector<std::uint32_t> offset(bucket_start.begin(), bucket_start.end() - 1);
+  for (int t = 0; t < threads; ++t) {
+    next[std::size_t(t)] = offset;
+    for (std::size_t b = 0; b < bins; ++b) offset[bucket_of_bin[b]] += count[std::size_t(t)][b];
   }
-  std::vector<Record> scratch, scratch2;
-  for (std::size_t q = 0; q + 1 < bucket_start.size(); ++q)
-    sort_bucket(col, bucket_start[q], bucket_start[q + 1] - bucket_start[q], scratch, scratch2);
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    auto& at = next[std::size_t(t)];
+    for (std::size_t k = block_begin(t); k < block_begin(t + 1); ++k) {
+      const std::uint64_t key = descending_force_key(force_n[k]);
+      const std::uint32_t slot = at[bucket_of_bin[bin(key)]]++;
+      col.set(slot, {key, std::uint32_t(k), node_a ? node_a[k] : 0u, node_a ? node_b[k] : 0u});
+    }
+  }
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<Record> scratch, scratch2;
+#pragma omp for schedule(dynamic, 4)
+    for (std::size_t q = 0; q < buckets; ++q)
+      sort_bucket(col, bucket_start[q], bucket_start[q + 1] - bucket_start[q], scratch, scratch2);
+  }
 }
 
 }  // namespace
 
-ForceSortedContacts sort_contacts_by_force(const ContactGraph& g) {
+ForceSortedContacts sort_contacts_by_force(const ContactGraph& g, int threads) {
   const std::size_t n = g.size();
   ForceSortedContacts out;
   resize_large(out.order, n);
@@ -126,7 +158,7 @@ ForceSortedContacts sort_contacts_by_force(const ContactGraph& g) {
   resize_large(out.node_a, n);
   resize_large(out.node_b, n);
   sort_into(g.force_n, g.node_a.data(), g.node_b.data(),
-            Columns{out.key.data(), out.order.data(), out.node_a.data(), out.node_b.data()});
+            Columns{out.key.data(), out.order.data(), out.node_a.data(), out.node_b.data()}, threads);
   return out;
 }
 
@@ -135,7 +167,7 @@ std::vector<std::uint32_t> order_by_force_descending(const std::vector<double>& 
   std::vector<std::uint64_t> key;
   resize_large(order, force_n.size());
   resize_large(key, force_n.size());
-  sort_into(force_n, nullptr, nullptr, Columns{key.data(), order.data(), nullptr, nullptr});
+  sort_into(force_n, nullptr, nullptr, Columns{key.data(), order.data(), nullptr, nullptr}, 1);
   return order;
 }
 

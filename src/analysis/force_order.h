@@ -27,7 +27,8 @@ struct ForceSortedContacts {
 // Exact and stable (no two distinct forces are merged; equal F by ascending index). F must be
 // finite and >= 0. One bucketing pass over the whole array by the key's leading bits (buckets
 // of a few thousand contacts), then an LSD radix sort of each bucket while it is in cache.
-ForceSortedContacts sort_contacts_by_force(const ContactGraph& graph);
+// threads: OpenMP threads for the sort (the result is the same for any number).
+ForceSortedContacts sort_contacts_by_force(const ContactGraph& graph, int threads = 1);
 
 // The order alone (the same order as sort_contacts_by_force).
 std::vector<std::uint32_t> order_by_force_descending(const std::vector<double>& force_n);

@@ -26,6 +26,11 @@ void expect_agreement(const ContactGraph& g) {
     ASSERT_EQ(sorted.node_a[k], g.node_a[want[k]]) << k;
     ASSERT_EQ(sorted.node_b[k], g.node_b[want[k]]) << k;
   }
+  const ForceSortedContacts two_threads = sort_contacts_by_force(g, 2);
+  ASSERT_EQ(two_threads.order, want);
+  ASSERT_EQ(two_threads.key, sorted.key);
+  ASSERT_EQ(two_threads.node_a, sorted.node_a);
+  ASSERT_EQ(two_threads.node_b, sorted.node_b);
   const PercolationSweep fast = percolation_sweep(g, sorted);
   const PercolationSweep slow = testing::reference_sweep(g);
   ASSERT_TRUE(slow.percolates());
