@@ -38,13 +38,13 @@ void report(benchmark::State& state, const ContactGraph& g, double F_c) {
 }
 
 // The production path: radix order + one union-find pass (curve and events recorded);
-// range(1): threads of the sort (the pass itself is serial).
+// range(1): threads (2: the pass runs beside the sort of the buckets it has not reached).
 void BM_Sweep(benchmark::State& state) {
   const ContactGraph& g = network(std::size_t(state.range(0)));
   double F_c = NAN;
   for (auto _ : state) {
-    const ForceSortedContacts sorted = sort_contacts_by_force(g, int(state.range(1)));
-    const PercolationSweep sweep = percolation_sweep(g, sorted);
+    ForceSortedContacts sorted;
+    const PercolationSweep sweep = sort_and_sweep(g, sorted, int(state.range(1)));
     F_c = sweep.F_c;
     benchmark::DoNotOptimize(sweep.curve.data());
   }
@@ -71,7 +71,9 @@ void BM_SlowPathAgreement(benchmark::State& state) {
   bool agrees = false;
   for (auto _ : state) {
     const PercolationSweep slow = gouge::testing::reference_sweep(g);
-    agrees = gouge::testing::same_sweep(slow, percolation_sweep(g, sort_contacts_by_force(g)));
+    ForceSortedContacts one, two;
+    agrees = gouge::testing::same_sweep(slow, sort_and_sweep(g, one, 1)) &&
+             gouge::testing::same_sweep(slow, sort_and_sweep(g, two, 2));
   }
   report(state, g, NAN);
   state.counters["agrees"] = agrees ? 1.0 : 0.0;

@@ -18,6 +18,10 @@ struct Record {
 
 // The sorted arrays seen as records; a and b are null when only the order is wanted.
 struct Columns {
+  explicit Columns(ForceSortedContacts& s)
+      : key(s.key.data()), index(s.order.data()),
+        a(s.node_a.empty() ? nullptr : s.node_a.data()),
+        b(s.node_b.empty() ? nullptr : s.node_b.data()) {}
   std::uint64_t* key;
   std::uint32_t* index;
   std::uint32_t* a;
@@ -73,14 +77,12 @@ void sort_bucket(const Columns& col, std::size_t begin, std::size_t n,
   for (std::size_t k = 0; k < n; ++k) col.set(begin + k, from[k]);
 }
 
-// Sorts contacts 0..n-1 into col: one pass scatters them into buckets of consecutive key
-// ranges (stable: ascending index within a bucket), then each bucket is sorted in cache. With
-// several threads, each scatters a contiguous block of contacts to its own offsets within each
-// bucket (so the result does not depend on the thread count) and the buckets are shared out.
-void sort_into(const std::vector<double>& force_n, const std::uint32_t* node_a,
-               const std::uint32_t* node_b, const Columns& col, int threads) {
+// With several threads, each scatters a contiguous block of contacts to its own offsets within
+// each bucket, so that the result does not depend on the thread count.
+std::vector<std::uint32_t> scatter(const std::vector<double>& force_n, const std::uint32_t* node_a,
+                                   const std::uint32_t* node_b, const Columns& col, int threads) {
   const std::size_t n = force_n.size();
-  if (n == 0) return;
+  if (n == 0) return {0};
   threads = int(std::clamp<std::size_t>(n / 65536, 1, std::size_t(std::max(threads, 1))));
   std::uint64_t lo = ~std::uint64_t(0), hi = 0;
 #pragma omp parallel for num_threads(threads) reduction(min : lo) reduction(max : hi)
@@ -120,7 +122,6 @@ void sort_into(const std::vector<double>& force_n, const std::uint32_t* node_a,
     filled += in_bin;
   }
   bucket_start.push_back(std::uint32_t(n));
-  const std::size_t buckets = bucket_start.size() - 1;
 
   // next[t][q]: where thread t writes its next contact of bucket q.
   std::vector<std::vector<std::uint32_t>> next(static_cast<std::size_t>(threads));
@@ -139,36 +140,47 @@ void sort_into(const std::vector<double>& force_n, const std::uint32_t* node_a,
       col.set(slot, {key, std::uint32_t(k), node_a ? node_a[k] : 0u, node_a ? node_b[k] : 0u});
     }
   }
-#pragma omp parallel num_threads(threads)
-  {
-    std::vector<Record> scratch, scratch2;
-#pragma omp for schedule(dynamic, 4)
-    for (std::size_t q = 0; q < buckets; ++q)
-      sort_bucket(col, bucket_start[q], bucket_start[q + 1] - bucket_start[q], scratch, scratch2);
-  }
+  return bucket_start;
 }
 
 }  // namespace
 
-ForceSortedContacts sort_contacts_by_force(const ContactGraph& g, int threads) {
+std::vector<std::uint32_t> scatter_into_buckets(const ContactGraph& g, ForceSortedContacts& out,
+                                                int threads) {
   const std::size_t n = g.size();
-  ForceSortedContacts out;
   resize_large(out.order, n);
   resize_large(out.key, n);
   resize_large(out.node_a, n);
   resize_large(out.node_b, n);
-  sort_into(g.force_n, g.node_a.data(), g.node_b.data(),
-            Columns{out.key.data(), out.order.data(), out.node_a.data(), out.node_b.data()}, threads);
+  return scatter(g.force_n, g.node_a.data(), g.node_b.data(), Columns(out), threads);
+}
+
+void sort_buckets(ForceSortedContacts& out, const std::vector<std::uint32_t>& bounds,
+                  std::size_t first, std::size_t last, int threads) {
+  const Columns col(out);
+#pragma omp parallel num_threads(std::max(threads, 1))
+  {
+    std::vector<Record> scratch, scratch2;
+#pragma omp for schedule(dynamic, 4)
+    for (std::size_t q = first; q < last; ++q)
+      sort_bucket(col, bounds[q], bounds[q + 1] - bounds[q], scratch, scratch2);
+  }
+}
+
+ForceSortedContacts sort_contacts_by_force(const ContactGraph& g, int threads) {
+  ForceSortedContacts out;
+  const auto bounds = scatter_into_buckets(g, out, threads);
+  sort_buckets(out, bounds, 0, bounds.size() - 1, threads);
   return out;
 }
 
 std::vector<std::uint32_t> order_by_force_descending(const std::vector<double>& force_n) {
-  std::vector<std::uint32_t> order;
-  std::vector<std::uint64_t> key;
-  resize_large(order, force_n.size());
-  resize_large(key, force_n.size());
-  sort_into(force_n, nullptr, nullptr, Columns{key.data(), order.data(), nullptr, nullptr}, 1);
-  return order;
+  ForceSortedContacts out;  // without the contact ends
+  resize_large(out.order, force_n.size());
+  resize_large(out.key, force_n.size());
+  const auto bounds = scatter(force_n, nullptr, nullptr, Columns(out), 1);
+  sort_buckets(out, bounds, 0, bounds.size() - 1, 1);
+  return std::move(out.order);
 }
 
 }  // namespace gouge::analysis

@@ -30,6 +30,15 @@ struct ForceSortedContacts {
 // threads: OpenMP threads for the sort (the result is the same for any number).
 ForceSortedContacts sort_contacts_by_force(const ContactGraph& graph, int threads = 1);
 
+// The two stages of sort_contacts_by_force, for a caller that works on the buckets already
+// sorted while the others are sorted: the scatter fills out in bucket order and returns the
+// bucket bounds (bucket q holds out[bounds[q], bounds[q+1]); equal forces are never split
+// between buckets); sort_buckets then sorts buckets first..last-1 in place.
+std::vector<std::uint32_t> scatter_into_buckets(const ContactGraph& graph, ForceSortedContacts& out,
+                                                int threads);
+void sort_buckets(ForceSortedContacts& out, const std::vector<std::uint32_t>& bounds,
+                  std::size_t first, std::size_t last, int threads);
+
 // The order alone (the same order as sort_contacts_by_force).
 std::vector<std::uint32_t> order_by_force_descending(const std::vector<double>& force_n);
 

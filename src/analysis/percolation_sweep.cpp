@@ -1,7 +1,11 @@
 #include "analysis/percolation_sweep.h"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
+#include <thread>
+
+#include <omp.h>
 
 #include "analysis/union_find.h"
 
@@ -17,29 +21,53 @@ SweepPoint PercolationSweep::at(double F_t) const {
   return p;
 }
 
-PercolationSweep percolation_sweep(const ContactGraph& g, const ForceSortedContacts& sorted,
-                                   const SweepOptions& options) {
-  PercolationSweep out;
-  UnionFind sets(g.n_nodes);
-  const std::size_t n = sorted.size();
+namespace {
+
+// The sweep's state between contacts, so that it can go on as more sorted contacts arrive.
+class Sweep {
+ public:
+  Sweep(const ContactGraph& g, const ForceSortedContacts& sorted, const SweepOptions& options)
+      : m_graph(g), m_sorted(sorted), m_options(options), m_sets(g.n_nodes),
+        // Every contact has a gouge particle, so after the first one the largest cluster has >= 1.
+        m_largest_cluster(sorted.size() > 0 ? 1 : 0) {}
+
+  // Adds contacts up to end (exclusive), which must not split a group of equal forces.
+  void add_until(std::size_t end);
+  PercolationSweep take() { return std::move(m_out); }
+
+ private:
+  void record_event(double F, bool merge, std::uint32_t size, std::uint32_t spanning) {
+    if (m_out.events.size() < m_options.max_events)
+      m_out.events.push_back({F, merge, size, spanning});
+    else
+      m_out.events_truncated = true;
+  }
+
+  const ContactGraph& m_graph;
+  const ForceSortedContacts& m_sorted;
+  SweepOptions m_options;
+  UnionFind m_sets;
+  PercolationSweep m_out;
+  std::size_t m_next = 0;
+  std::uint32_t m_spanning = 0, m_largest_spanning = 0, m_spanning_particles = 0;
+  std::uint32_t m_largest_cluster;
+};
+
+void Sweep::add_until(std::size_t n) {
+  const ContactGraph& g = m_graph;
+  const ForceSortedContacts& sorted = m_sorted;
+  PercolationSweep& out = m_out;
+  UnionFind& sets = m_sets;
   const std::uint64_t* key = sorted.key.data();
   const std::uint32_t* node_a = sorted.node_a.data();
   const std::uint32_t* node_b = sorted.node_b.data();
-  // Every contact has a gouge particle, so after the first one the largest cluster has >= 1.
-  std::uint32_t spanning = 0, largest_spanning = 0, spanning_particles = 0;
-  std::uint32_t largest_cluster = n > 0 ? 1 : 0;
-
-  auto record_event = [&](double F, bool merge, std::uint32_t size) {
-    if (out.events.size() < options.max_events)
-      out.events.push_back({F, merge, size, spanning});
-    else
-      out.events_truncated = true;
-  };
+  std::uint32_t spanning = m_spanning, largest_spanning = m_largest_spanning;
+  std::uint32_t spanning_particles = m_spanning_particles, largest_cluster = m_largest_cluster;
   // The particles of contact k + ahead are fetched while contact k is added: the union-find is
   // read in random order, and this hides most of the memory latency.
   constexpr std::size_t ahead = 32;
 
-  std::size_t k = 0;
+  std::size_t k = m_next;
   while (k < n) {
     const std::uint64_t group_key = key[k];
     // The key holds F's bits without the sign: read a zero force itself (it may be -0.0).
@@ -65,7 +93,7 @@ PercolationSweep percolation_sweep(const ContactGraph& g, const ForceSortedConta
           ++spanning;
           spanning_particles += sets.size(ra);
           largest_spanning = std::max(largest_spanning, sets.size(ra));
-          record_event(F, false, sets.size(ra));
+          record_event(F, false, sets.size(ra), spanning);
         }
         continue;
       }
@@ -78,13 +106,13 @@ PercolationSweep percolation_sweep(const ContactGraph& g, const ForceSortedConta
       largest_cluster = std::max(largest_cluster, size);
       if (a_spans && b_spans) {
         --spanning;
-        record_event(F, true, size);
+        record_event(F, true, size, spanning);
       } else if (a_spans || b_spans) {
         spanning_particles += a_spans ? size_b : size_a;
       } else if (sets.mask(r) == touches_both) {
         ++spanning;
         spanning_particles += size;
-        record_event(F, false, size);
+        record_event(F, false, size, spanning);
       }
       if (sets.mask(r) == touches_both) largest_spanning = std::max(largest_spanning, size);
     }
@@ -110,7 +138,53 @@ PercolationSweep percolation_sweep(const ContactGraph& g, const ForceSortedConta
         out.curve.back().largest_cluster_size != now.largest_cluster_size;
     if (changed) out.curve.push_back(now);
   }
-  return out;
+  m_next = k;
+  m_spanning = spanning;
+  m_largest_spanning = largest_spanning;
+  m_spanning_particles = spanning_particles;
+  m_largest_cluster = largest_cluster;
+}
+
+}  // namespace
+
+PercolationSweep percolation_sweep(const ContactGraph& g, const ForceSortedContacts& sorted,
+                                   const SweepOptions& options) {
+  Sweep sweep(g, sorted, options);
+  sweep.add_until(sorted.size());
+  return sweep.take();
+}
+
+PercolationSweep sort_and_sweep(const ContactGraph& g, ForceSortedContacts& sorted, int threads,
+                                const SweepOptions& options) {
+  const std::vector<std::uint32_t> bounds = scatter_into_buckets(g, sorted, threads);
+  const std::size_t buckets = bounds.size() - 1;
+  Sweep sweep(g, sorted, options);
+  // Buckets sorted so far, in order; written by the sorting thread.
+  std::atomic<std::size_t> ready{0};
+#pragma omp parallel num_threads(threads >= 2 ? 2 : 1)
+  {
+    const bool alone = omp_get_num_threads() == 1;
+    if (alone || omp_get_thread_num() == 1) {
+      constexpr std::size_t step = 8;  // buckets per hand-over
+      for (std::size_t q = 0; q < buckets; q += step) {
+        const std::size_t last = std::min(q + step, buckets);
+        sort_buckets(sorted, bounds, q, last, 1);
+        ready.store(last, std::memory_order_release);
+      }
+    }
+    if (alone || omp_get_thread_num() == 0) {
+      for (std::size_t done = 0; done < buckets;) {
+        const std::size_t now = ready.load(std::memory_order_acquire);
+        if (now == done) {
+          std::this_thread::yield();
+          continue;
+        }
+        sweep.add_until(bounds[now]);
+        done = now;
+      }
+    }
+  }
+  return sweep.take();
 }
 
 }  // namespace gouge::analysis

@@ -55,4 +55,10 @@ struct SweepOptions {
 PercolationSweep percolation_sweep(const ContactGraph& graph, const ForceSortedContacts& sorted,
                                    const SweepOptions& options = {});
 
+// Sorts the graph's contacts into sorted (sort_contacts_by_force) and sweeps them. With
+// threads >= 2 the scatter is shared out and one thread sweeps each bucket of contacts as soon
+// as another has sorted it; the result is the same for any thread count.
+PercolationSweep sort_and_sweep(const ContactGraph& graph, ForceSortedContacts& sorted, int threads,
+                                const SweepOptions& options = {});
+
 }  // namespace gouge::analysis

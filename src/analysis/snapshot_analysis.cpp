@@ -65,8 +65,8 @@ SnapshotAnalysis analyze_snapshot(const Snapshot& s, const AnalysisOptions& opti
   out.graph = build_contact_graph(s, options.force);
   out.n_gouge_particles = out.graph.n_nodes;
   {
-    ForceSortedContacts sorted = sort_contacts_by_force(out.graph);
-    out.sweep = percolation_sweep(out.graph, sorted, SweepOptions{options.max_spanning_events});
+    ForceSortedContacts sorted;  // one thread: snapshots are analysed in parallel instead
+    out.sweep = sort_and_sweep(out.graph, sorted, 1, SweepOptions{options.max_spanning_events});
     out.order = std::move(sorted.order);  // the rest of the sorted arrays is freed here
   }
   out.forces = force_statistics(out.graph, out.order);

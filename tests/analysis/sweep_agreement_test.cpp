@@ -40,6 +40,11 @@ void expect_agreement(const ContactGraph& g) {
   EXPECT_EQ(fast.curve.size(), slow.curve.size());
   EXPECT_EQ(fast.events.size(), slow.events.size());
   EXPECT_TRUE(testing::same_sweep(fast, slow));
+  for (int threads : {1, 2}) {
+    ForceSortedContacts resorted;
+    EXPECT_TRUE(testing::same_sweep(sort_and_sweep(g, resorted, threads), slow)) << threads;
+    EXPECT_EQ(resorted.order, want) << threads;
+  }
 }
 
 TEST(SweepAgreement, MillionContactLatticeWithDistinctForces) {
