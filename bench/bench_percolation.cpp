@@ -150,7 +150,7 @@ void BM_BisectionBfs(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_Sweep)->Args({1'000'000, 1})->Args({10'000'000, 1})->Args({1'000'000, 2})->Args({10'000'000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Sweep)->Args({1'000'000, 1})->Args({10'000'000, 1})->Args({1'000'000, 2})->Args({10'000'000, 2})->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_SweepOnly)->Arg(1'000'000)->Arg(10'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_OrderOnly)->Arg(1'000'000)->Arg(10'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_BisectionBfs)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
