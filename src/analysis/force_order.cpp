@@ -77,8 +77,10 @@ void sort_bucket(const Columns& col, std::size_t begin, std::size_t n,
   for (std::size_t k = 0; k < n; ++k) col.set(begin + k, from[k]);
 }
 
-// With several threads, each scatters a contiguous block of contacts to its own offsets within
-// each bucket, so that the result does not depend on the thread count.
+// Scatters contacts 0..n-1 into buckets of consecutive key ranges (ascending index within a
+// bucket); returns the bucket bounds. With several threads, each scatters a contiguous block of
+// contacts to its own offsets within each bucket, so that the result does not depend on the
+// thread count.
 std::vector<std::uint32_t> scatter(const std::vector<double>& force_n, const std::uint32_t* node_a,
                                    const std::uint32_t* node_b, const Columns& col, int threads) {
   const std::size_t n = force_n.size();
@@ -97,9 +99,9 @@ std::vector<std::uint32_t> scatter(const std::vector<double>& force_n, const std
   const auto bin = [&](std::uint64_t key) { return std::size_t((key - lo) >> shift); };
   const auto block_begin = [&](int t) { return n * std::size_t(t) / std::size_t(threads); };
   std::vector<std::vector<std::uint32_t>> count(static_cast<std::size_t>(threads));  // [thread][bin]
+  // Blocks are dealt to the threads the runtime gives (fewer when nested in another region).
 #pragma omp parallel num_threads(threads)
-  {
-    const int t = omp_get_thread_num();
+  for (int t = omp_get_thread_num(); t < threads; t += omp_get_num_threads()) {
     auto& c = count[std::size_t(t)];
     c.assign(bins, 0);
     for (std::size_t k = block_begin(t); k < block_begin(t + 1); ++k)
@@ -131,8 +133,7 @@ std::vector<std::uint32_t> scatter(const std::vector<double>& force_n, const std
     for (std::size_t b = 0; b < bins; ++b) offset[bucket_of_bin[b]] += count[std::size_t(t)][b];
   }
 #pragma omp parallel num_threads(threads)
-  {
-    const int t = omp_get_thread_num();
+  for (int t = omp_get_thread_num(); t < threads; t += omp_get_num_threads()) {
     auto& at = next[std::size_t(t)];
     for (std::size_t k = block_begin(t); k < block_begin(t + 1); ++k) {
       const std::uint64_t key = descending_force_key(force_n[k]);

@@ -45,6 +45,15 @@ void expect_agreement(const ContactGraph& g) {
     EXPECT_TRUE(testing::same_sweep(sort_and_sweep(g, resorted, threads), slow)) << threads;
     EXPECT_EQ(resorted.order, want) << threads;
   }
+  // Asked for two threads inside a parallel region (as when snapshots run in parallel), the
+  // runtime gives one: the blocks of the scatter must still all be done.
+  std::vector<PercolationSweep> nested(2);
+#pragma omp parallel for num_threads(2)
+  for (int t = 0; t < 2; ++t) {
+    ForceSortedContacts resorted;
+    nested[std::size_t(t)] = sort_and_sweep(g, resorted, 2);
+  }
+  for (const PercolationSweep& sweep : nested) EXPECT_TRUE(testing::same_sweep(sweep, slow));
 }
 
 TEST(SweepAgreement, MillionContactLatticeWithDistinctForces) {
