@@ -64,19 +64,20 @@ ClusterGeometry cluster_geometry(const Snapshot& snapshot, const ContactGraph& g
     const std::uint32_t c = order[k];
     if (set.label_of_contact[c] == label && !is_boundary_end(g.node_b[c])) edges.push_back(c);
   }
-  // Local numbering of the cluster's nodes, so the work is proportional to the cluster.
+  // Local numbering of the cluster's nodes in node order: a table marks them (no sort, no
+  // binary search per edge end: on a million-grain snapshot those were most of the analysis).
+  constexpr std::uint32_t unmarked = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> local_of_node(g.n_nodes, unmarked);
+  local_of_node[info.first_node] = 0;
+  for (std::uint32_t c : edges) local_of_node[g.node_a[c]] = local_of_node[g.node_b[c]] = 0;
   std::vector<std::uint32_t> nodes;
   nodes.reserve(info.size);
-  nodes.push_back(info.first_node);
-  for (std::uint32_t c : edges) {
-    nodes.push_back(g.node_a[c]);
-    nodes.push_back(g.node_b[c]);
-  }
-  std::sort(nodes.begin(), nodes.end());
-  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-  auto local = [&](std::uint32_t v) {
-    return std::uint32_t(std::lower_bound(nodes.begin(), nodes.end(), v) - nodes.begin());
-  };
+  for (std::uint32_t v = 0; v < g.n_nodes; ++v)
+    if (local_of_node[v] != unmarked) {
+      local_of_node[v] = std::uint32_t(nodes.size());
+      nodes.push_back(v);
+    }
+  auto local = [&](std::uint32_t v) { return local_of_node[v]; };
   const std::size_t n = nodes.size();
   std::vector<std::uint32_t> start(n + 1, 0), adjacent(2 * edges.size());
   std::vector<std::uint32_t> ea(edges.size()), eb(edges.size());
