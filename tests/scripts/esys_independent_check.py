@@ -19,8 +19,6 @@ import numpy as np
 def read_master(path):
     lines = open(path).read().split("\n")
     box_lo = box_hi = periodic = None
-    step = None
-    dt = None
     words = [ln.split() for ln in lines]
     step = int(words[3][0])
     dt = float(words[2][0])

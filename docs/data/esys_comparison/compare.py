@@ -10,7 +10,6 @@ usage: compare.py --esys ESYS_DIR --gouge RUN_DIR [--gouge-bin build/gouge] [--o
 Needs numpy and h5py (Debian: python3-numpy, python3-h5py)."""
 import argparse
 import csv
-import glob
 import math
 import os
 import statistics

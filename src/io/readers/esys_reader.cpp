@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <regex>
+#include <fstream>
 #include <set>
 #include <unordered_map>
 
@@ -50,12 +51,15 @@ class PositionIndex {
   long find(const Vec3& x, const Vec3& tol, double r, double r_tol) const {
     long found = -1;
     const auto c = cell_of(x);
-    std::set<std::uint64_t> visited;  // a periodic axis of 1 or 2 cells wraps onto itself
+    // A periodic axis of 1 or 2 cells wraps onto itself: visit each of the 27 cells once.
+    std::array<std::uint64_t, 27> visited{};
+    std::size_t n_visited = 0;
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
           const std::uint64_t key = pack(wrap({c[0] + dx, c[1] + dy, c[2] + dz}));
-          if (!visited.insert(key).second) continue;
+          if (std::find(visited.begin(), visited.begin() + n_visited, key) != visited.begin() + n_visited) continue;
+          visited[n_visited++] = key;
           auto it = m_grid.find(key);
           if (it == m_grid.end()) continue;
           for (std::size_t k : it->second) {
@@ -172,9 +176,12 @@ std::int64_t esys_checkpoint_step(const fs::path& path) {
 }
 
 bool is_esys_master_file(const fs::path& path) {
-  TextFile file(path);
-  std::string_view line;
-  if (!file.next_nonblank_line(line)) return false;
+  // Only the first line: worker files are large, and this is asked of every file given.
+  std::ifstream in(path);
+  if (!in) throw Error(fmt::format("{}: cannot open the file for reading", path.string()));
+  std::string line;
+  while (std::getline(in, line) && trim(line).empty()) {
+  }
   const auto t = split_whitespace(line);
   double version = 0.0;
   return t.size() == 2 && t[0] == "V" && try_parse_double(t[1], version);
