@@ -14,6 +14,10 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 option(GOUGE_BUILD_TESTS "Build the tests" ON)
 option(GOUGE_BUILD_BENCH "Build the benchmarks" ON)
+# One run across ranks (mpirun -np N gouge run): on when Open MPI's development files are there
+# (scripts/install-deps.sh installs them); without them gouge runs on one rank.
+find_package(MPI COMPONENTS C QUIET)
+option(GOUGE_WITH_MPI "Build the MPI domain decomposition" ${MPI_C_FOUND})
 
 find_package(OpenMP REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
@@ -39,6 +43,13 @@ gouge_library(gouge_analysis analysis gouge_core gouge_io Eigen3::Eigen)
 gouge_library(gouge_physics physics gouge_core)
 gouge_library(gouge_model model gouge_core gouge_io gouge_physics)
 gouge_library(gouge_engine engine gouge_model gouge_physics gouge_io)
+if(GOUGE_WITH_MPI)
+  if(NOT MPI_C_FOUND)
+    message(FATAL_ERROR "GOUGE_WITH_MPI is ON but no MPI was found: apt-get install libopenmpi-dev")
+  endif()
+  target_link_libraries(gouge_engine PUBLIC MPI::MPI_C)
+  target_compile_definitions(gouge_engine PUBLIC GOUGE_WITH_MPI)
+endif()
 gouge_library(gouge_report report gouge_analysis gouge_io)
 gouge_library(gouge_bench bench gouge_engine)
 # The report page template is built from web/ by npm at configure time when available.

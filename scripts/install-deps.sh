@@ -5,7 +5,7 @@ set -euo pipefail
 SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 BUILD_PKGS=(build-essential cmake ninja-build pkg-config
   libhdf5-dev hdf5-tools libcli11-dev libtomlplusplus-dev libfmt-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev)
+  libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev libopenmpi-dev)
 TEST_PKGS=(python3 python3-h5py python3-numpy python3-vtk9 chromium liggghts lammps openmpi-bin)
 want=("${BUILD_PKGS[@]}")
 [ "${GOUGE_BUILD_ONLY:-0}" = 1 ] || want+=("${TEST_PKGS[@]}")

@@ -3,12 +3,16 @@
 // (README.md, "Exit status"): 0 done, 1 an input or runtime error, 2 a usage error (the
 // command line), 3 an internal error (a bug), 130 interrupted (a run stopped by Ctrl-C or
 // SIGTERM, with a checkpoint).
+#include <chrono>
 #include <iostream>
 #include <string>
+#include <thread>
 
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/memory_reuse.h"
+#include "engine/communicator.h"
+#include "engine/mpi_session.h"
 
 namespace {
 
@@ -26,15 +30,33 @@ std::string command_name(const CLI::App& app) {
   return name;
 }
 
+// An error on one rank of an MPI run: the others may be waiting for it in a collective, so the
+// whole job ends. Rank 0 says it; another rank waits a moment first, so that an error every
+// rank met is printed once.
+int end_job(const std::string& message, int code) {
+  gouge::Communicator& world = gouge::world_communicator();
+  if (world.size() == 1) {
+    std::cerr << message;
+    return code;
+  }
+  if (!world.is_root()) std::this_thread::sleep_for(std::chrono::seconds(2));
+  std::cerr << (world.is_root() ? "" : "(rank " + std::to_string(world.rank()) + ") ") << message;
+  std::cerr.flush();
+  world.abort(code);
+  return code;  // (abort does not return)
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   gouge::keep_freed_memory_for_reuse();
+  gouge::MpiSession mpi(argc, argv);  // `mpirun -np N gouge run ...`: one run on N ranks
   CLI::App app{
       "gouge: simulate sheared granular layers with the discrete element method and measure\n"
       "their strong force networks by percolation (Mair, Jettestuen & Abe, 2019)."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "gouge 0.1.0");
+  app.set_version_flag("--version", std::string("gouge 0.1.0") +
+                                        (gouge::built_with_mpi() ? " (with MPI)" : " (without MPI)"));
   gouge::cli::add_run_command(app);
   gouge::cli::add_analyze_command(app);
   gouge::cli::add_report_command(app);
@@ -53,11 +75,9 @@ int main(int argc, char** argv) {
               << "Run '" << command_name(app) << " --help' for the options.\n";
     return kExitUsageError;
   } catch (const gouge::Error& e) {
-    std::cerr << command_name(app) << ": error: " << e.what() << "\n";
-    return kExitInputError;
+    return end_job(command_name(app) + ": error: " + e.what() + "\n", kExitInputError);
   } catch (const std::exception& e) {
-    std::cerr << command_name(app) << ": internal error: " << e.what() << "\n";
-    return kExitInternalError;
+    return end_job(command_name(app) + ": internal error: " + e.what() + "\n", kExitInternalError);
   }
   return 0;
 }

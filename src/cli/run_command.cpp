@@ -1,12 +1,16 @@
 // gouge run: simulate a shear cell into a run folder.
+#include <cstdlib>
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "engine/communicator.h"
 #include "engine/shear_cell_run.h"
 #include "io/config_toml.h"
 
@@ -34,10 +38,19 @@ fs::path free_default_folder() {
   return p;
 }
 
-// --threads, else run.threads, else OpenMP's own default (OMP_NUM_THREADS or all cores).
+// --threads, else run.threads, else OMP_NUM_THREADS, else the cores shared among the ranks on
+// this node (mpirun says how many there are), else all cores.
 void set_threads(int from_command_line, const SimulationConfig& config) {
   if (from_command_line > 0) omp_set_num_threads(from_command_line);
   else if (config.run.threads > 0) omp_set_num_threads(config.run.threads);
+  else if (!std::getenv("OMP_NUM_THREADS")) {
+    for (const char* v : {"OMPI_COMM_WORLD_LOCAL_SIZE", "SLURM_NTASKS_PER_NODE", "MPI_LOCALNRANKS"}) {
+      if (const char* ranks = std::getenv(v); ranks && std::atoi(ranks) > 1) {
+        omp_set_num_threads(std::max(1, omp_get_num_procs() / std::atoi(ranks)));
+        break;
+      }
+    }
+  }
 }
 
 void execute(const RunArgs& a) {
@@ -60,14 +73,22 @@ void execute(const RunArgs& a) {
   } else {
     const SimulationConfig config = load_config(a.config, a.overrides);
     dir = a.output.empty() ? free_default_folder() : fs::path(a.output);
+    {  // on several ranks, rank 0's choice (the others would see its folder and pick the next)
+      const std::string chosen = dir.string();
+      const Bytes b = world_communicator().broadcast_from_root(Bytes(
+          reinterpret_cast<const std::byte*>(chosen.data()),
+          reinterpret_cast<const std::byte*>(chosen.data()) + chosen.size()));
+      dir = std::string(reinterpret_cast<const char*>(b.data()), b.size());
+    }
     set_threads(a.threads, config);
-    if (!a.quiet) std::cerr << "gouge run: writing " << dir.string() << "\n";
+    if (!a.quiet && world_communicator().is_root()) std::cerr << "gouge run: writing " << dir.string() << "\n";
     summary = start_run(config, dir, control);
   }
-  std::cout << fmt::format("{} {} steps={} shear_strain={:.4f} particle_steps_per_s={:.4g}\n",
+  if (world_communicator().is_root())
+    std::cout << fmt::format("{} {} steps={} shear_strain={:.4f} particle_steps_per_s={:.4g}\n",
                            summary.state, dir.string(), summary.steps, summary.shear_strain,
                            summary.particle_steps_per_second);
-  if (summary.state == "stopped" && stop_was_requested()) throw CLI::RuntimeError(kExitInterrupted);
+  if (summary.interrupted) throw CLI::RuntimeError(kExitInterrupted);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "engine/whole_state.h"
 #include "io/hdf5_file.h"
 
 namespace gouge {
@@ -18,7 +19,9 @@ const char* stage_name(Stage stage) {
 
 namespace {
 
-constexpr std::int64_t checkpoint_version = 1;
+// 2: particles in a fixed order (gouge, bottom, top, each by id) and pairs oriented by id,
+// whatever the rank count that wrote it.
+constexpr std::int64_t checkpoint_version = 2;
 
 std::vector<std::int64_t> widen(const std::vector<std::int32_t>& v) { return {v.begin(), v.end()}; }
 std::vector<std::int32_t> narrow(const std::vector<std::int64_t>& v) { return {v.begin(), v.end()}; }
@@ -33,11 +36,13 @@ std::vector<std::uint8_t> roles_to_bytes(const std::vector<Role>& roles) {
 
 void write_checkpoint(const std::filesystem::path& path, const Simulation& sim,
                       const RunProgress& pr) {
+  const WholeState whole = gather_whole_state(sim);
+  if (!sim.comm().is_root()) return;
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     h5::Location f = h5::create_file(tmp);
     f.set_attribute("format", std::string("gouge-checkpoint"));
     f.set_attribute("format_version", checkpoint_version);
-    const auto& c = sim.cell;
+    const auto& c = whole.cell;
     const auto& ps = c.particles;
     auto cell = f.create_group("cell");
     cell.write("box_lo", std::vector<Vec3>{c.box.lo});
@@ -61,19 +66,19 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim,
     p.write("angular_velocity", ps.angular_velocity_rad_per_s);
     p.write("force", ps.force_n);
     p.write("torque", ps.torque_n_m);
-    p.write("neighbour_reference_position", sim.neighbours.reference_positions());
+    p.write("neighbour_reference_position", whole.neighbour_reference_m);
     auto pairs = f.create_group("pairs");
-    pairs.write("i", widen(sim.pairs.i));
-    pairs.write("j", widen(sim.pairs.j));
-    pairs.write("spring", sim.pairs.spring_m);
-    pairs.write("force_on_i", sim.pairs.force_on_i_n);
-    pairs.write("torque_on_i", sim.pairs.torque_on_i_n_m);
-    pairs.write("torque_on_j", sim.pairs.torque_on_j_n_m);
+    pairs.write("i", widen(whole.pairs.i));
+    pairs.write("j", widen(whole.pairs.j));
+    pairs.write("spring", whole.pairs.spring_m);
+    pairs.write("force_on_i", whole.pairs.force_on_i_n);
+    pairs.write("torque_on_i", whole.pairs.torque_on_i_n_m);
+    pairs.write("torque_on_j", whole.pairs.torque_on_j_n_m);
     auto walls = f.create_group("walls");
-    walls.write("spring_lo", sim.walls.spring_lo_m);
-    walls.write("spring_hi", sim.walls.spring_hi_m);
-    walls.write("force_lo", sim.walls.force_lo_n);
-    walls.write("force_hi", sim.walls.force_hi_n);
+    walls.write("spring_lo", whole.wall_spring_lo_m);
+    walls.write("spring_hi", whole.wall_spring_hi_m);
+    walls.write("force_lo", whole.wall_force_lo_n);
+    walls.write("force_hi", whole.wall_force_hi_n);
     auto s = f.create_group("state");
     s.set_attribute("step", sim.step_count);
     s.set_attribute("time_s", sim.time_s);
@@ -103,6 +108,10 @@ ShearCell read_checkpoint_cell(const std::filesystem::path& path) {
   h5::Location f = h5::open_file(path);
   if (!f.has_attribute("format") || f.string_attribute("format") != "gouge-checkpoint")
     f.fail("not a gouge checkpoint");
+  if (f.int64_attribute("format_version") != checkpoint_version)
+    f.fail("written by another version of gouge (checkpoint format " +
+           std::to_string(f.int64_attribute("format_version")) + ", this gouge reads " +
+           std::to_string(checkpoint_version) + "): finish the run with the gouge that started it");
   ShearCell c;
   auto cell = f.open_group("cell");
   c.box.lo = cell.read_vec3s("box_lo").at(0);
@@ -135,26 +144,25 @@ ShearCell read_checkpoint_cell(const std::filesystem::path& path) {
 }
 
 void read_checkpoint(const std::filesystem::path& path, Simulation& sim, RunProgress& pr) {
-  sim.cell = read_checkpoint_cell(path);
+  WholeState whole;
+  whole.cell = read_checkpoint_cell(path);
   h5::Location f = h5::open_file(path);
   auto p = f.open_group("particles");
   auto s = f.open_group("state");
-  sim.neighbours.restore(p.read_vec3s("neighbour_reference_position"),
-                         s.int64_attribute("neighbour_builds"));
+  whole.neighbour_reference_m = p.read_vec3s("neighbour_reference_position");
   auto pairs = f.open_group("pairs");
-  sim.pairs = PairList{};
-  sim.pairs.i = narrow(pairs.read_int64s("i"));
-  sim.pairs.j = narrow(pairs.read_int64s("j"));
-  sim.pairs.spring_m = pairs.read_vec3s("spring");
-  index_pairs(sim.pairs, sim.cell.particles);
-  sim.pairs.force_on_i_n = pairs.read_vec3s("force_on_i");
-  sim.pairs.torque_on_i_n_m = pairs.read_vec3s("torque_on_i");
-  sim.pairs.torque_on_j_n_m = pairs.read_vec3s("torque_on_j");
+  whole.pairs.i = narrow(pairs.read_int64s("i"));
+  whole.pairs.j = narrow(pairs.read_int64s("j"));
+  whole.pairs.spring_m = pairs.read_vec3s("spring");
+  whole.pairs.force_on_i_n = pairs.read_vec3s("force_on_i");
+  whole.pairs.torque_on_i_n_m = pairs.read_vec3s("torque_on_i");
+  whole.pairs.torque_on_j_n_m = pairs.read_vec3s("torque_on_j");
   auto walls = f.open_group("walls");
-  sim.walls.spring_lo_m = walls.read_vec3s("spring_lo");
-  sim.walls.spring_hi_m = walls.read_vec3s("spring_hi");
-  sim.walls.force_lo_n = walls.read_vec3s("force_lo");
-  sim.walls.force_hi_n = walls.read_vec3s("force_hi");
+  whole.wall_spring_lo_m = walls.read_vec3s("spring_lo");
+  whole.wall_spring_hi_m = walls.read_vec3s("spring_hi");
+  whole.wall_force_lo_n = walls.read_vec3s("force_lo");
+  whole.wall_force_hi_n = walls.read_vec3s("force_hi");
+  sim.restore(std::move(whole), s.int64_attribute("neighbour_builds"));
   sim.step_count = s.int64_attribute("step");
   sim.time_s = s.double_attribute("time_s");
   if (s.double_attribute("dt_s") != sim.dt_s)

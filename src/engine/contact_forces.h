@@ -1,7 +1,7 @@
 #pragma once
 // The force pass: pair-major evaluation of every pair of the Verlet list (stored per pair),
-// then a per-particle sum in a fixed order plus the side walls. No atomics, and the same bits
-// whatever the number of threads.
+// then a per-particle sum in the order of the partners' ids plus the side walls. No atomics,
+// and the same bits whatever the number of threads or ranks.
 #include <cstdint>
 #include <vector>
 
@@ -25,8 +25,9 @@ struct ForcePassResult {
   std::int64_t worst_pair = -1;       // pair index of that maximum (-1: none or a wall)
 };
 
+// Forces and torques of the first `local_count` particles (the ghosts after them get none).
 ForcePassResult compute_contact_forces(const ContactLaw& law, double dt_s, const Box& box,
-                                       ParticleStore& particles, PairList& pairs,
-                                       SideWalls& walls);
+                                       ParticleStore& particles, std::size_t local_count,
+                                       PairList& pairs, SideWalls& walls);
 
 }  // namespace gouge

@@ -1,6 +1,8 @@
 #include "engine/parallel.h"
 #include "engine/neighbour_list.h"
 
+#include "engine/contact_history.h"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -16,11 +18,12 @@ inline bool excluded(Role a, Role b) { return a != Role::gouge && b != Role::gou
 
 }  // namespace
 
-void index_pairs(PairList& pairs, const ParticleStore& particles) {
-  const std::size_t total = pairs.i.size(), n = particles.size();
+void index_pairs(PairList& pairs, const ParticleStore& particles, std::size_t local_count) {
+  const std::size_t total = pairs.i.size();
   const double* r = particles.radius_m.data();
   const double* m = particles.mass_kg.data();
   const Role* role = particles.role.data();
+  const std::int64_t* id = particles.id.data();
   pairs.effective_radius_m.resize(total);
   pairs.effective_mass_kg.resize(total);
   for (std::size_t k = 0; k < total; ++k) {
@@ -38,26 +41,37 @@ void index_pairs(PairList& pairs, const ParticleStore& particles) {
   pairs.force_on_i_n.assign(total, Vec3{});
   pairs.torque_on_i_n_m.assign(total, Vec3{});
   pairs.torque_on_j_n_m.assign(total, Vec3{});
-  pairs.first_of_i.assign(n + 1, 0);
-  pairs.first_of_j.assign(n + 1, 0);
+  auto& first = pairs.first_ref;
+  first.assign(local_count + 1, 0);
   for (std::size_t k = 0; k < total; ++k) {
-    ++pairs.first_of_i[pairs.i[k] + 1];
-    ++pairs.first_of_j[pairs.j[k] + 1];
+    if (static_cast<std::size_t>(pairs.i[k]) < local_count) ++first[pairs.i[k] + 1];
+    if (static_cast<std::size_t>(pairs.j[k]) < local_count) ++first[pairs.j[k] + 1];
   }
-  for (std::size_t p = 0; p < n; ++p) {
-    pairs.first_of_i[p + 1] += pairs.first_of_i[p];
-    pairs.first_of_j[p + 1] += pairs.first_of_j[p];
+  for (std::size_t p = 0; p < local_count; ++p) first[p + 1] += first[p];
+  pairs.refs.resize(first[local_count]);
+  {
+    std::vector<std::int32_t> fill(first.begin(), first.end() - 1);
+    for (std::size_t k = 0; k < total; ++k) {
+      const auto a = pairs.i[k], b = pairs.j[k];
+      if (static_cast<std::size_t>(a) < local_count) pairs.refs[fill[a]++] = PairList::ref_as_i(k);
+      if (static_cast<std::size_t>(b) < local_count) pairs.refs[fill[b]++] = PairList::ref_as_j(k);
+    }
   }
-  pairs.pairs_of_j.resize(total);
-  std::vector<std::int32_t> fill(pairs.first_of_j.begin(), pairs.first_of_j.end() - 1);
-  for (std::size_t k = 0; k < total; ++k)
-    pairs.pairs_of_j[fill[pairs.j[k]]++] = static_cast<std::int32_t>(k);
+  // Each particle's pairs by partner id: the sum of its forces does not depend on the slots.
+  auto partner_id = [&](std::int32_t ref) {
+    const std::int32_t k = PairList::pair_of(ref);
+    return PairList::is_j(ref) ? id[pairs.i[k]] : id[pairs.j[k]];
+  };
+#pragma omp parallel for schedule(static) if (local_count > kParallelMinimum)
+  for (std::size_t p = 0; p < local_count; ++p)
+    std::sort(pairs.refs.begin() + first[p], pairs.refs.begin() + first[p + 1],
+              [&](std::int32_t x, std::int32_t y) { return partner_id(x) < partner_id(y); });
 }
 
-bool NeighbourList::needs_rebuild(const ParticleStore& particles, const Box& box) const {
-  if (m_reference.size() != particles.size()) return true;
+bool NeighbourList::needs_rebuild(const ParticleStore& particles, const Box& box,
+                                  std::size_t n) const {
+  if (m_reference.size() != n) return true;
   const double limit2 = 0.25 * m_skin * m_skin;
-  const std::size_t n = particles.size();
   const Vec3* x = particles.position_m.data();
   bool rebuild = false;
 #pragma omp parallel for schedule(static) reduction(|| : rebuild) if (n > kParallelMinimum)
@@ -68,21 +82,32 @@ bool NeighbourList::needs_rebuild(const ParticleStore& particles, const Box& box
 }
 
 void NeighbourList::build(const ParticleStore& particles, const Box& box, PairList& pairs) {
-  const std::size_t n = particles.size();
+  auto springs = spring_records(pairs, particles);
+  SearchLayout layout;
+  layout.local_count = particles.size();
+  layout.wrap = box.periodic;
+  build(particles, box, layout, pairs);
+  apply_spring_records(pairs, particles, springs);
+  index_pairs(pairs, particles, particles.size());
+}
+
+void NeighbourList::build(const ParticleStore& particles, const Box& box,
+                          const SearchLayout& layout, PairList& pairs) {
+  const std::size_t n = particles.size(), n_local = layout.local_count;
   const Vec3* x = particles.position_m.data();
+  const Vec3* bin = layout.bin_positions ? layout.bin_positions->data() : x;
   const double* r = particles.radius_m.data();
+  const std::int64_t* id = particles.id.data();
   double r_max = 0.0;
   Vec3 lo = box.lo, hi = box.hi;
-  lo.z = hi.z = n ? x[0].z : 0.0;
+  for (int k = 0; k < 3; ++k)
+    if (!layout.wrap[k]) lo[k] = hi[k] = n ? bin[0][k] : 0.0;
   for (std::size_t p = 0; p < n; ++p) {
     r_max = std::max(r_max, r[p]);
-    lo.z = std::min(lo.z, x[p].z);
-    hi.z = std::max(hi.z, x[p].z);
-  }
-  if (!box.periodic[1]) {  // particles may poke slightly through the side walls
-    for (std::size_t p = 0; p < n; ++p) {
-      lo.y = std::min(lo.y, x[p].y);
-      hi.y = std::max(hi.y, x[p].y);
+    for (int k = 0; k < 3; ++k) {
+      if (layout.wrap[k]) continue;  // the grid spans the extent of the particles
+      lo[k] = std::min(lo[k], bin[p][k]);
+      hi[k] = std::max(hi[k], bin[p][k]);
     }
   }
   const double cutoff = 2.0 * r_max + m_skin;
@@ -91,8 +116,8 @@ void NeighbourList::build(const ParticleStore& particles, const Box& box, PairLi
   for (int k = 0; k < 3; ++k) {
     const double len = std::max(hi[k] - lo[k], 1e-300);
     nc[k] = std::max(1, static_cast<int>(std::floor(len / cutoff)));
-    if (!box.periodic[k]) nc[k] = std::max(1, static_cast<int>(std::floor(len / cutoff)) + 1);
-    inv[k] = nc[k] / (box.periodic[k] ? len : std::max(len, nc[k] * cutoff));
+    if (!layout.wrap[k]) nc[k] = std::max(1, static_cast<int>(std::floor(len / cutoff)) + 1);
+    inv[k] = nc[k] / (layout.wrap[k] ? len : std::max(len, nc[k] * cutoff));
   }
   auto cell_coord = [&](const Vec3& p, int k) {
     const int c = static_cast<int>(std::floor((p[k] - lo[k]) * inv[k]));
@@ -108,7 +133,7 @@ void NeighbourList::build(const ParticleStore& particles, const Box& box, PairLi
   m_cell_start.assign(ncell + 1, 0);
   for (std::size_t p = 0; p < n; ++p) {
     cell_of[p] = static_cast<std::int32_t>(
-        cell_index(cell_coord(x[p], 0), cell_coord(x[p], 1), cell_coord(x[p], 2)));
+        cell_index(cell_coord(bin[p], 0), cell_coord(bin[p], 1), cell_coord(bin[p], 2)));
     ++m_cell_start[cell_of[p] + 1];
   }
   for (std::size_t c = 0; c < ncell; ++c) m_cell_start[c + 1] += m_cell_start[c];
@@ -127,7 +152,7 @@ void NeighbourList::build(const ParticleStore& particles, const Box& box, PairLi
   }
   const double skin = m_skin;
   const Role* role = particles.role.data();
-#pragma omp parallel num_threads(threads) if (n > kParallelMinimum)
+#pragma omp parallel num_threads(threads) if (n_local > kParallelMinimum)
   {
     const int t = omp_get_thread_num();
     auto& out_i = m_thread_i[t];
@@ -135,8 +160,8 @@ void NeighbourList::build(const ParticleStore& particles, const Box& box, PairLi
     std::vector<std::int32_t> candidates;
     std::array<std::size_t, 27> cells{};
 #pragma omp for schedule(static)
-    for (std::size_t p = 0; p < n; ++p) {
-      const int cx = cell_coord(x[p], 0), cy = cell_coord(x[p], 1), cz = cell_coord(x[p], 2);
+    for (std::size_t p = 0; p < n_local; ++p) {
+      const int cx = cell_coord(bin[p], 0), cy = cell_coord(bin[p], 1), cz = cell_coord(bin[p], 2);
       int count = 0;
       for (int dz = -1; dz <= 1; ++dz)
         for (int dy = -1; dy <= 1; ++dy)
@@ -145,7 +170,7 @@ void NeighbourList::build(const ParticleStore& particles, const Box& box, PairLi
             bool inside = true;
             for (int k = 0; k < 3; ++k) {
               if (c[k] < 0 || c[k] >= nc[k]) {
-                if (box.periodic[k]) c[k] = (c[k] + nc[k]) % nc[k]; else inside = false;
+                if (layout.wrap[k]) c[k] = (c[k] + nc[k]) % nc[k]; else inside = false;
               }
             }
             if (!inside) continue;
@@ -157,20 +182,28 @@ void NeighbourList::build(const ParticleStore& particles, const Box& box, PairLi
       for (int c = 0; c < count; ++c) {
         for (std::int32_t k = m_cell_start[cells[c]]; k < m_cell_start[cells[c] + 1]; ++k) {
           const std::int32_t q = m_cell_particles[k];
-          if (static_cast<std::size_t>(q) <= p || excluded(role[p], role[q])) continue;
+          // a local pair once (from its smaller id), a pair with a ghost from the local end
+          const bool local_q = static_cast<std::size_t>(q) < n_local;
+          if ((local_q ? id[q] <= id[p] : id[q] == id[p]) || excluded(role[p], role[q])) continue;
           const double reach = r[p] + r[q] + skin;
           if (norm2(minimum_image(box, x[p], x[q])) < reach * reach) candidates.push_back(q);
         }
       }
-      std::sort(candidates.begin(), candidates.end());
+      std::sort(candidates.begin(), candidates.end(),
+                [&](std::int32_t a, std::int32_t b) { return id[a] < id[b]; });
+      // A ghost may come twice (two periodic images of a narrow brick): one pair.
+      candidates.erase(std::unique(candidates.begin(), candidates.end(),
+                                   [&](std::int32_t a, std::int32_t b) { return id[a] == id[b]; }),
+                       candidates.end());
       for (std::int32_t q : candidates) {
-        out_i.push_back(static_cast<std::int32_t>(p));
-        out_j.push_back(q);
+        const bool p_first = id[p] < id[q];
+        out_i.push_back(p_first ? static_cast<std::int32_t>(p) : q);
+        out_j.push_back(p_first ? q : static_cast<std::int32_t>(p));
       }
     }
   }
 
-  // Concatenate in thread order (= particle order) and carry the history over by a merge.
+  // Concatenate in thread order (= particle order).
   PairList next;
   std::size_t total = 0;
   for (int t = 0; t < threads; ++t) total += m_thread_i[t].size();
@@ -181,17 +214,8 @@ void NeighbourList::build(const ParticleStore& particles, const Box& box, PairLi
     next.j.insert(next.j.end(), m_thread_j[t].begin(), m_thread_j[t].end());
   }
   next.spring_m.assign(total, Vec3{});
-  std::size_t old = 0;
-  for (std::size_t k = 0; k < total; ++k) {
-    while (old < pairs.size() &&
-           (pairs.i[old] < next.i[k] || (pairs.i[old] == next.i[k] && pairs.j[old] < next.j[k])))
-      ++old;
-    if (old < pairs.size() && pairs.i[old] == next.i[k] && pairs.j[old] == next.j[k])
-      next.spring_m[k] = pairs.spring_m[old];
-  }
-  index_pairs(next, particles);
   pairs = std::move(next);
-  m_reference.assign(x, x + n);
+  m_reference.assign(x, x + n_local);
   ++m_builds;
 }
 

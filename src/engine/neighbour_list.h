@@ -1,7 +1,10 @@
 #pragma once
 // Cell list feeding a Verlet list with a skin: building costs O(N); the list is rebuilt only when
-// some particle has moved more than half the skin since the last build. Contact history is
-// carried from the old list to the new one by merging the two sorted pair lists.
+// some particle has moved more than half the skin since the last build. Every pair is oriented
+// by global id (i has the smaller), whatever the slots, so that its force is the same bits on
+// any rank count. With a domain decomposition the list holds every pair with at least one
+// local particle (slots below `local_count`); ghosts sit after the local slots.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -11,17 +14,30 @@
 
 namespace gouge {
 
-// Fills the per-pair constants (R*, m*) and the per-particle indices of a pair list whose
-// (i, j, spring) are set: after a build, or after reading the pairs from a checkpoint.
-void index_pairs(PairList& pairs, const ParticleStore& particles);
+// Fills the per-pair constants (R*, m*) and each local particle's pairs in the order of the
+// partners' ids (the order its forces are summed in) for a pair list whose (i, j, spring) are
+// set: after a build, or after reading the pairs from a checkpoint.
+void index_pairs(PairList& pairs, const ParticleStore& particles, std::size_t local_count);
+
+// Where the grid of the search places the particles and which directions wrap around.
+struct SearchLayout {
+  std::size_t local_count = 0;                  // pairs are searched from these slots
+  const std::vector<Vec3>* bin_positions = nullptr;  // null: the positions themselves
+  std::array<bool, 3> wrap{};                   // periodic and not cut into bricks
+};
 
 class NeighbourList {
  public:
   explicit NeighbourList(double skin_m) : m_skin(skin_m) {}
 
-  // Rebuilds `pairs` for the current positions, keeping the history of pairs that stay.
+  // Rebuilds `pairs` for the current positions (springs zero: see contact_history).
+  void build(const ParticleStore& particles, const Box& box, const SearchLayout& layout,
+             PairList& pairs);
+  // One process, no ghosts: rebuilds and keeps the springs of the pairs that stay.
   void build(const ParticleStore& particles, const Box& box, PairList& pairs);
-  bool needs_rebuild(const ParticleStore& particles, const Box& box) const;
+  // Whether one of the first `local_count` particles moved more than half the skin.
+  bool needs_rebuild(const ParticleStore& particles, const Box& box,
+                     std::size_t local_count) const;
 
   double skin_m() const { return m_skin; }
   std::int64_t builds() const { return m_builds; }

@@ -34,8 +34,12 @@ namespace {
 
 std::atomic<bool> g_stop_requested{false};
 
+// Files are written by rank 0 only; every rank runs the same steps and the same collectives.
+bool is_root() { return world_communicator().is_root(); }
+
 void write_status(const fs::path& run_dir, const std::string& state, std::int64_t step,
                   double strain, const std::string& message = "") {
+  if (!is_root()) return;
   write_run_status(run_dir / "run_status.json", RunStatus{state, step, strain, message});
 }
 
@@ -48,6 +52,7 @@ double shear_strain(const Simulation& sim, const RunProgress& progress) {
 }
 
 void write_resolved_config(const fs::path& run_dir, const SimulationConfig& resolved) {
+  if (!is_root()) return;
   write_text_atomically(run_dir / "config.toml", config_to_toml(resolved));
 }
 
@@ -56,13 +61,13 @@ class Runner {
   Runner(const SimulationConfig& config, const fs::path& run_dir, Simulation sim,
          RunProgress progress, const RunControl& control)
       : m_config(config), m_dir(run_dir), m_sim(std::move(sim)), m_progress(progress),
-        m_control(control), m_line(control.progress && config.output.progress),
+        m_control(control), m_line(control.progress && config.output.progress && is_root()),
         m_resolved(resolved_config(config, m_sim)) {
     // A checkpoint holds the state after its step, so the strain of the step before the next
     // one is the restored strain: a resumed run sees the same crossings as one that never
     // stopped, and the checkpoint format needs nothing new.
     m_previous_strain = strain();
-    if (config.output.vtk) open_vtk_series();
+    if (config.output.vtk && is_root()) open_vtk_series();
   }
 
   RunSummary run(std::optional<TimeseriesWriter> timeseries) {
@@ -70,10 +75,17 @@ class Runner {
     const auto t0 = std::chrono::steady_clock::now();
     const std::int64_t first_step = m_sim.step_count;
     std::string state = "finished";
+    bool interrupted = false;
     try {
       while (m_progress.stage != Stage::finished) {
-        if (g_stop_requested || (m_control.stop_after_steps >= 0 &&
-                                 m_sim.step_count - first_step >= m_control.stop_after_steps)) {
+        // (ranks get a signal at slightly different times: they agree on the step to stop at)
+        if (stop_agreed()) {
+          state = "stopped";
+          interrupted = true;
+          break;
+        }
+        if (m_control.stop_after_steps >= 0 &&
+            m_sim.step_count - first_step >= m_control.stop_after_steps) {
           state = "stopped";
           break;
         }
@@ -89,10 +101,11 @@ class Runner {
     write_status(m_dir, state, m_sim.step_count, strain());
     RunSummary s;
     s.state = state;
+    s.interrupted = interrupted;
     s.steps = m_sim.step_count;
     s.shear_strain = strain();
     s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    s.particles = m_sim.cell.particles.size();
+    s.particles = m_sim.particle_count();
     if (s.wall_seconds > 0)
       s.particle_steps_per_second = static_cast<double>(m_sim.step_count - first_step) *
                                     s.particles / s.wall_seconds;
@@ -105,6 +118,14 @@ class Runner {
 
  private:
   double strain() const { return shear_strain(m_sim, m_progress); }
+
+  // Ranks get a signal at slightly different times: they agree on the step to stop at, every
+  // 50 steps on several ranks (a message each), every step on one.
+  bool stop_agreed() const {
+    Communicator& comm = m_sim.comm();
+    if (comm.size() == 1) return g_stop_requested;
+    return m_sim.step_count % 50 == 0 && comm.any(g_stop_requested);
+  }
 
   void after_step() {
     const auto& out = m_config.output;
@@ -207,7 +228,6 @@ class Runner {
   }
 
   void sample() {
-    if (!m_timeseries) return;
     const Measurement m = m_sim.measure();
     if (!std::isfinite(m.kinetic_energy_j) || !std::isfinite(m.normal_stress_top_pa))
       throw Error(fmt::format("the run went unstable at step {}: NaN in the state. Lower "
@@ -248,16 +268,17 @@ class Runner {
                                           : 0.0;
     r.kinetic_energy_j = m.kinetic_energy_j;
     r.contacts = m.contacts;
-    r.coordination = m_sim.cell.gouge_count
-                         ? static_cast<double>(m.contacts + m.gouge_contacts) / m_sim.cell.gouge_count
+    r.coordination = m_sim.gouge_count()
+                         ? static_cast<double>(m.contacts + m.gouge_contacts) / m_sim.gouge_count()
                          : 0.0;
-    m_timeseries->append(r);
+    if (m_timeseries) m_timeseries->append(r);
     m_last_friction = r.friction;
     m_last_normal = r.normal_stress_pa;
   }
 
   void snapshot() {
     const Snapshot s = snapshot_of(m_sim, strain());
+    if (!is_root()) return;
     fs::create_directories(m_dir / "snapshots");
     write_snapshot_hdf5(m_dir / "snapshots" / snapshot_file_name(s.step), s);
     if (m_vtk) m_vtk->write(s);
@@ -278,6 +299,7 @@ class Runner {
   }
 
   void show_progress() {
+    if (!is_root()) return;
     const double target = m_config.run.shear_strain;
     std::string text;
     double fraction = -1.0;
@@ -290,7 +312,7 @@ class Runner {
                          m_sim.plate_forces.top_n.z / m_sim.area_m2() * 1e-6,
                          m_config.loading.normal_stress_pa * 1e-6);
     }
-    m_line.update(text, m_sim.step_count, m_sim.cell.particles.size(), fraction);
+    m_line.update(text, m_sim.step_count, m_sim.particle_count(), fraction);
   }
 
   const SimulationConfig& m_config;
@@ -325,26 +347,29 @@ void stop_on_interrupt_signals() {
 
 RunSummary start_run(const SimulationConfig& config, const fs::path& run_dir,
                      const RunControl& control) {
-  if (!folder_is_empty_or_absent(run_dir))
+  Communicator& comm = world_communicator();
+  // every rank looks before rank 0 makes the folder (any() waits for all of them)
+  if (comm.any(!folder_is_empty_or_absent(run_dir)))
     throw Error(run_dir.string() + " already exists and is not empty: choose another -o, or "
                 "continue the run in it with gouge run --resume " + run_dir.string());
   // Everything that can fail on bad input happens before the folder is made.
   const auto diameters = sample_diameters(config.psd, config.cell.particles, config.seed);
   ShearCell cell = build_shear_cell(config, diameters, psd_mean_diameter(config.psd));
-  Simulation sim(config, std::move(cell));
+  Simulation sim(config, std::move(cell), comm);
   sim.motion.vertical = VerticalControl::approach;
   sim.motion.approach_velocity_m_per_s = config.loading.approach_velocity_m_per_s;
 
   const bool created = !fs::exists(run_dir);
   try {
-    fs::create_directories(run_dir);
+    if (comm.is_root()) fs::create_directories(run_dir);
     write_resolved_config(run_dir, resolved_config(config, sim));
     write_status(run_dir, "running", 0, 0.0);
     Runner runner(config, run_dir, std::move(sim), RunProgress{}, control);
-    return runner.run(TimeseriesWriter::create(run_dir / "timeseries.csv"));
+    return runner.run(comm.is_root() ? std::optional(TimeseriesWriter::create(run_dir / "timeseries.csv"))
+                                     : std::nullopt);
   } catch (...) {
     // A run that failed before its first checkpoint leaves nothing behind.
-    if (created && !fs::exists(run_dir / "checkpoint.h5")) {
+    if (comm.is_root() && created && !fs::exists(run_dir / "checkpoint.h5")) {
       std::error_code ignored;
       fs::remove_all(run_dir, ignored);
     }
@@ -357,7 +382,8 @@ RunSummary resume_run(const SimulationConfig& config, const fs::path& run_dir,
   const fs::path checkpoint = run_dir / "checkpoint.h5";
   if (!fs::exists(checkpoint))
     throw Error(run_dir.string() + ": no checkpoint.h5 to resume from");
-  Simulation sim(config, read_checkpoint_cell(checkpoint));
+  Communicator& comm = world_communicator();
+  Simulation sim(config, read_checkpoint_cell(checkpoint), comm);
   RunProgress progress;
   read_checkpoint(checkpoint, sim, progress);
   if (progress.stage == Stage::finished) {
@@ -365,13 +391,14 @@ RunSummary resume_run(const SimulationConfig& config, const fs::path& run_dir,
     s.state = "finished";
     s.steps = sim.step_count;
     s.shear_strain = shear_strain(sim, progress);
-    s.particles = sim.cell.particles.size();
+    s.particles = sim.particle_count();
     return s;
   }
   const std::int64_t step = sim.step_count;
   write_status(run_dir, "running", step, shear_strain(sim, progress));
   Runner runner(config, run_dir, std::move(sim), progress, control);
-  return runner.run(TimeseriesWriter::resume(run_dir / "timeseries.csv", step));
+  return runner.run(comm.is_root() ? std::optional(TimeseriesWriter::resume(run_dir / "timeseries.csv", step))
+                                   : std::nullopt);
 }
 
 }  // namespace gouge

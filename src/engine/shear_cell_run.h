@@ -18,6 +18,7 @@ struct RunControl {
 
 struct RunSummary {
   std::string state;          // "finished", or "stopped" (checkpointed, resumable)
+  bool interrupted = false;   // stopped by request_stop() (Ctrl-C, SIGTERM) on any rank
   std::int64_t steps = 0;     // total steps of the run so far
   double shear_strain = 0.0;
   double wall_seconds = 0.0;  // of this call

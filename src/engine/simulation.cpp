@@ -7,6 +7,8 @@
 
 #include "core/error.h"
 #include "physics/material.h"
+#include "engine/contact_history.h"
+#include "engine/exact_sum.h"
 #include "engine/spatial_sort.h"
 #include "engine/timestep.h"
 #include "physics/restitution.h"
@@ -52,9 +54,11 @@ ContactLaw make_law(const SimulationConfig& config, double friction, double mean
 
 }  // namespace
 
-Simulation::Simulation(const SimulationConfig& config, ShearCell shear_cell)
+Simulation::Simulation(const SimulationConfig& config, ShearCell shear_cell, Communicator& comm)
     : cell(std::move(shear_cell)),
-      neighbours(config.run.neighbour_skin_diameters * cell.mean_diameter_m) {
+      neighbours(config.run.neighbour_skin_diameters * cell.mean_diameter_m),
+      m_comm(&comm),
+      m_halo(BrickGrid{cell.box}, comm) {
   double r_min = std::numeric_limits<double>::max(), m_min = r_min, r_mean = 0.0;
   for (std::size_t p = 0; p < cell.gouge_count; ++p) {
     r_min = std::min(r_min, cell.particles.radius_m[p]);
@@ -72,11 +76,10 @@ Simulation::Simulation(const SimulationConfig& config, ShearCell shear_cell)
   walls.y_hi_m = cell.box.hi.y;
   walls.law = make_law(config, config.material.wall_friction, r_mean, Counterpart::rigid_wall);
   max_overlap_fraction_limit = config.run.max_overlap_fraction;
-  {
-    double r_max = 0.0;
-    for (double r : cell.particles.radius_m) r_max = std::max(r_max, r);
-    sort_cell_size_m = 2.0 * r_max + neighbours.skin_m();
-  }
+  double r_max = 0.0;
+  for (double r : cell.particles.radius_m) r_max = std::max(r_max, r);
+  sort_cell_size_m = 2.0 * r_max + neighbours.skin_m();
+  m_ghost_reach_m = 2.0 * r_max + neighbours.skin_m();
 
   const double area = area_m2();
   servo.target_force_n = config.loading.normal_stress_pa * area;
@@ -87,54 +90,80 @@ Simulation::Simulation(const SimulationConfig& config, ShearCell shear_cell)
 
   const Vec3 len = cell.box.length();
   const double min_box = cell.box.periodic[1] ? std::min(len.x, len.y) : len.x;
-  double r_max = 0.0;
-  for (double r : cell.particles.radius_m) r_max = std::max(r_max, r);
   if (min_box < 2.0 * (2.0 * r_max + neighbours.skin_m()))
     throw Error("the periodic box (" + std::to_string(min_box) +
                 " m) must be at least twice the neighbour cutoff: make cell.length_x_diameters "
                 "(and width_y_diameters when periodic) larger");
+  m_top_count = static_cast<std::int64_t>(cell.top_end - cell.top_begin);
+  m_bottom_count = static_cast<std::int64_t>(cell.bottom_end - cell.bottom_begin);
+  m_particle_count = cell.particles.size();
+  m_gouge_count = cell.gouge_count;
+  if (comm.size() > 1) {
+    // A brick twice the reach wide keeps a ghost from being sent back to where it came from
+    // within a stage and leaves room for the grains to move between builds.
+    m_halo = Halo(choose_brick_grid(comm.size(), cell.box, m_ghost_reach_m), comm);
+    m_halo.keep_own(cell, walls);
+    m_halo.build_ghosts(cell, m_ghost_reach_m);
+  }
   refresh_forces();
 }
 
+SearchLayout Simulation::search_layout() const {
+  SearchLayout layout;
+  layout.local_count = local_count();
+  if (m_halo.decomposed()) layout.bin_positions = &m_halo.bin_positions();
+  for (int k = 0; k < 3; ++k) layout.wrap[k] = cell.box.periodic[k] && m_halo.grid().count(k) == 1;
+  return layout;
+}
+
 void Simulation::refresh_forces() {
-  if (neighbours.needs_rebuild(cell.particles, cell.box))
-    neighbours.build(cell.particles, cell.box, pairs);
+  if (m_comm->any(neighbours.needs_rebuild(cell.particles, cell.box, local_count()))) {
+    neighbours.build(cell.particles, cell.box, search_layout(), pairs);
+    apply_spring_records(pairs, cell.particles, spring_records(pairs, cell.particles));
+    index_pairs(pairs, cell.particles, local_count());
+  }
   // Evaluate on copies of the springs: a refresh must not advance the contact history.
   const auto springs = pairs.spring_m;
   const auto wall_lo = walls.spring_lo_m, wall_hi = walls.spring_hi_m;
-  const ForcePassResult r = compute_contact_forces(law, 0.0, cell.box, cell.particles, pairs, walls);
+  const ForcePassResult r = compute_forces();
   pairs.spring_m = springs;
   if (!wall_lo.empty()) {
     walls.spring_lo_m = wall_lo;
     walls.spring_hi_m = wall_hi;
   }
   last_max_overlap_fraction = r.max_overlap_fraction;
-  sum_plate_forces();
+  reduce_plates();
 }
 
-double Simulation::thickness_m() const {
-  const auto& x = cell.particles.position_m;
-  double top = 0.0, bottom = 0.0;
-  for (std::size_t p = cell.top_begin; p < cell.top_end; ++p) top += x[p].z;
-  for (std::size_t p = cell.bottom_begin; p < cell.bottom_end; ++p) bottom += x[p].z;
-  top /= std::max<std::size_t>(1, cell.top_end - cell.top_begin);
-  bottom /= std::max<std::size_t>(1, cell.bottom_end - cell.bottom_begin);
-  return top - bottom - cell.plate_diameter_m;
+void Simulation::reduce_plates(double* max_overlap_fraction) {
+  const auto& ps = cell.particles;
+  std::vector<double> terms[8];
+  for (std::size_t p = cell.top_begin; p < cell.top_end; ++p) {
+    terms[0].push_back(ps.force_n[p].x);
+    terms[1].push_back(ps.force_n[p].y);
+    terms[2].push_back(ps.force_n[p].z);
+    terms[6].push_back(ps.position_m[p].z);
+  }
+  for (std::size_t p = cell.bottom_begin; p < cell.bottom_end; ++p) {
+    terms[3].push_back(ps.force_n[p].x);
+    terms[4].push_back(ps.force_n[p].y);
+    terms[5].push_back(ps.force_n[p].z);
+    terms[7].push_back(ps.position_m[p].z);
+  }
+  const std::vector<double> sum =
+      exact_sums(*m_comm, terms, max_overlap_fraction ? std::span(max_overlap_fraction, 1) : std::span<double>{});
+  plate_forces.top_n = {sum[0], sum[1], sum[2]};
+  plate_forces.bottom_n = {sum[3], sum[4], sum[5]};
+  const double top = sum[6] / static_cast<double>(std::max<std::int64_t>(1, m_top_count));
+  const double bottom = sum[7] / static_cast<double>(std::max<std::int64_t>(1, m_bottom_count));
+  m_thickness_m = top - bottom - cell.plate_diameter_m;
 }
 
-void Simulation::sum_plate_forces() {
-  PlateForces pf;
-  const auto& f = cell.particles.force_n;
-  for (std::size_t p = cell.top_begin; p < cell.top_end; ++p) pf.top_n += f[p];
-  for (std::size_t p = cell.bottom_begin; p < cell.bottom_end; ++p) pf.bottom_n += f[p];
-  plate_forces = pf;
-}
-
-void Simulation::check_overlap(const ForcePassResult& result) const {
-  if (result.max_overlap_fraction <= max_overlap_fraction_limit) return;
+void Simulation::check_overlap(double worst) const {
+  if (worst <= max_overlap_fraction_limit) return;
   std::ostringstream msg;
   msg << "the run went unstable at step " << step_count << " (t = " << time_s
-      << " s): a contact overlap reached " << result.max_overlap_fraction * 100.0
+      << " s): a contact overlap reached " << worst * 100.0
       << " % of the smaller radius (limit run.max_overlap_fraction = "
       << max_overlap_fraction_limit * 100.0 << " %). The time step (" << dt_s << " s, "
       << dt_s / rayleigh_time_s << " x the Rayleigh time of the smallest particle; the default is 0.2 of it, or less for a "
@@ -145,7 +174,7 @@ void Simulation::check_overlap(const ForcePassResult& result) const {
   throw Error(msg.str());
 }
 
-void Simulation::step() {
+void Simulation::integrate_first_half() {
   auto& ps = cell.particles;
   const std::size_t ng = cell.gouge_count;
   const double half = 0.5 * dt_s;
@@ -158,7 +187,6 @@ void Simulation::step() {
   const Vec3* t = ps.torque_n_m.data();
   const double* im = ps.inverse_mass.data();
   const double* ii = ps.inverse_inertia.data();
-
   const Vec3 g_half = body_acceleration_m_per_s2 * half;
 #pragma omp parallel for schedule(static) if (ng > kParallelMinimum)
   for (std::size_t p = 0; p < ng; ++p) {
@@ -168,8 +196,12 @@ void Simulation::step() {
     if (x[p].x >= len.x) x[p].x -= len.x; else if (x[p].x < 0.0) x[p].x += len.x;
     if (periodic_y) { if (x[p].y >= len.y) x[p].y -= len.y; else if (x[p].y < 0.0) x[p].y += len.y; }
   }
+}
 
-  // The top plate: velocity decided from the forces of the previous step.
+void Simulation::move_top_plate() {
+  auto& ps = cell.particles;
+  const Vec3 len = cell.box.length();
+  // The velocity is decided from the forces of the previous step (the same on every rank).
   Vec3 vt{motion.shear_velocity_m_per_s, 0.0, 0.0};
   switch (motion.vertical) {
     case VerticalControl::hold: break;
@@ -179,40 +211,65 @@ void Simulation::step() {
       break;
   }
   top_plate_velocity_m_per_s = vt;
+  Vec3* x = ps.position_m.data();
+  Vec3* v = ps.velocity_m_per_s.data();
   for (std::size_t p = cell.top_begin; p < cell.top_end; ++p) {
     v[p] = vt;
     x[p] += vt * dt_s;
     if (x[p].x >= len.x) x[p].x -= len.x; else if (x[p].x < 0.0) x[p].x += len.x;
   }
   top_plate_displacement_x_m += vt.x * dt_s;
+}
 
-  if (neighbours.needs_rebuild(ps, cell.box)) {
-    // Every so many builds the particles are put back in spatial order (cheap next to the
-    // build, and what keeps two threads from fighting over cache lines).
-    if (neighbours.builds() % kSortEveryBuilds == 0) {
-      sort_spatially(cell, pairs, walls, sort_cell_size_m);
-      x = ps.position_m.data();
-      v = ps.velocity_m_per_s.data();
-      w = ps.angular_velocity_rad_per_s.data();
-      f = ps.force_n.data();
-      t = ps.torque_n_m.data();
-      im = ps.inverse_mass.data();
-      ii = ps.inverse_inertia.data();
-    }
-    neighbours.build(ps, cell.box, pairs);
+void Simulation::update_neighbours() {
+  auto& ps = cell.particles;
+  if (!m_comm->any(neighbours.needs_rebuild(ps, cell.box, local_count()))) {
+    if (m_halo.decomposed()) m_halo.forward(ps);
+    return;
   }
-  const ForcePassResult r = compute_contact_forces(law, dt_s, cell.box, ps, pairs, walls);
-  last_max_overlap_fraction = r.max_overlap_fraction;
+  auto springs = spring_records(pairs, ps);
+  if (m_halo.decomposed()) m_halo.migrate(cell, walls, springs);
+  // Every so many builds the particles are put back in spatial order (cheap next to the
+  // build, and what keeps two threads from fighting over cache lines).
+  if (neighbours.builds() % kSortEveryBuilds == 0) sort_spatially(cell, walls, sort_cell_size_m);
+  if (m_halo.decomposed()) m_halo.build_ghosts(cell, m_ghost_reach_m);
+  neighbours.build(ps, cell.box, search_layout(), pairs);
+  apply_spring_records(pairs, ps, springs);
+  index_pairs(pairs, ps, local_count());
+}
 
+ForcePassResult Simulation::compute_forces() {
+  return compute_contact_forces(law, dt_s, cell.box, cell.particles, local_count(), pairs, walls);
+}
+
+void Simulation::integrate_second_half() {
+  auto& ps = cell.particles;
+  const std::size_t ng = cell.gouge_count;
+  const double half = 0.5 * dt_s;
+  Vec3* v = ps.velocity_m_per_s.data();
+  Vec3* w = ps.angular_velocity_rad_per_s.data();
+  const Vec3* f = ps.force_n.data();
+  const Vec3* t = ps.torque_n_m.data();
+  const double* im = ps.inverse_mass.data();
+  const double* ii = ps.inverse_inertia.data();
+  const Vec3 g_half = body_acceleration_m_per_s2 * half;
 #pragma omp parallel for schedule(static) if (ng > kParallelMinimum)
   for (std::size_t p = 0; p < ng; ++p) {
     v[p] += f[p] * (half * im[p]) + g_half;
     w[p] += t[p] * (half * ii[p]);
   }
-  sum_plate_forces();
+}
+
+void Simulation::step() {
+  integrate_first_half();
+  move_top_plate();
+  update_neighbours();
+  last_max_overlap_fraction = compute_forces().max_overlap_fraction;
+  integrate_second_half();
+  reduce_plates(&last_max_overlap_fraction);  // (the largest overlap of all ranks on the way)
   ++step_count;
   time_s += dt_s;
-  check_overlap(r);
+  check_overlap(last_max_overlap_fraction);
 }
 
 Measurement Simulation::measure_plates_only() const {
@@ -229,22 +286,95 @@ Measurement Simulation::measure() const {
   Measurement m = measure_plates_only();
   m.thickness_m = thickness_m();
   const auto& ps = cell.particles;
-  double ke = 0.0, vmax2 = 0.0;
+  std::vector<double> energy(cell.gouge_count);
+  double vmax2 = 0.0;
   for (std::size_t p = 0; p < cell.gouge_count; ++p) {
     const double v2 = norm2(ps.velocity_m_per_s[p]);
-    ke += 0.5 * ps.mass_kg[p] * v2 +
-          0.5 / ps.inverse_inertia[p] * norm2(ps.angular_velocity_rad_per_s[p]);
+    energy[p] = 0.5 * ps.mass_kg[p] * v2 +
+                0.5 / ps.inverse_inertia[p] * norm2(ps.angular_velocity_rad_per_s[p]);
     vmax2 = std::max(vmax2, v2);
   }
-  m.kinetic_energy_j = ke;
+  m.kinetic_energy_j = exact_sums(*m_comm, std::span(&energy, 1))[0];
+  m_comm->max_in_place({&vmax2, 1});
   m.max_speed_m_per_s = std::sqrt(vmax2);
+  std::int64_t counts[2] = {0, 0};
+  const std::size_t n = local_count();
   for (std::size_t k = 0; k < pairs.size(); ++k) {
-    if (norm2(pairs.force_on_i_n[k]) > 0.0) {
-      ++m.contacts;
-      if (ps.role[pairs.i[k]] == Role::gouge && ps.role[pairs.j[k]] == Role::gouge) ++m.gouge_contacts;
+    // each pair once: by the rank that holds its first particle
+    if (static_cast<std::size_t>(pairs.i[k]) < n && norm2(pairs.force_on_i_n[k]) > 0.0) {
+      ++counts[0];
+      if (ps.role[pairs.i[k]] == Role::gouge && ps.role[pairs.j[k]] == Role::gouge) ++counts[1];
     }
   }
+  m_comm->sum_in_place(counts);
+  m.contacts = counts[0];
+  m.gouge_contacts = counts[1];
   return m;
+}
+
+void Simulation::restore(WholeState whole, std::int64_t neighbour_builds) {
+  // The whole cell, then this rank's brick of it with ghosts reaching far enough for every
+  // pair of the stored list (its ends may have moved up to half the skin each since it was built).
+  const auto& all = whole.cell.particles;
+  std::vector<std::pair<std::int64_t, std::size_t>> whole_slot_of_id(all.size());
+  for (std::size_t p = 0; p < all.size(); ++p) whole_slot_of_id[p] = {all.id[p], p};
+  std::sort(whole_slot_of_id.begin(), whole_slot_of_id.end());
+  auto whole_slot = [&](std::int64_t id) {
+    return std::lower_bound(whole_slot_of_id.begin(), whole_slot_of_id.end(), std::make_pair(id, std::size_t{0}))->second;
+  };
+  const std::vector<std::int64_t> ids_before = all.id;
+  cell = whole.cell;
+  walls.spring_lo_m = whole.wall_spring_lo_m;
+  walls.spring_hi_m = whole.wall_spring_hi_m;
+  walls.force_lo_n = whole.wall_force_lo_n;
+  walls.force_hi_n = whole.wall_force_hi_n;
+  m_top_count = static_cast<std::int64_t>(cell.top_end - cell.top_begin);
+  m_bottom_count = static_cast<std::int64_t>(cell.bottom_end - cell.bottom_begin);
+  if (m_halo.decomposed()) {
+    m_halo.keep_own(cell, walls);
+    m_halo.build_ghosts(cell, m_ghost_reach_m + neighbours.skin_m());
+  }
+  auto& ps = cell.particles;
+  const std::size_t n = local_count();
+  // slots of the local particles and ghosts by id (a ghost seen twice: either copy)
+  std::vector<std::pair<std::int64_t, std::int32_t>> slot_of_id(ps.size());
+  for (std::size_t p = 0; p < ps.size(); ++p) slot_of_id[p] = {ps.id[p], static_cast<std::int32_t>(p)};
+  std::sort(slot_of_id.begin(), slot_of_id.end());
+  auto slot = [&](std::int64_t id) -> std::int32_t {
+    auto it = std::lower_bound(slot_of_id.begin(), slot_of_id.end(), std::make_pair(id, std::int32_t{-1}));
+    return it != slot_of_id.end() && it->first == id ? it->second : -1;
+  };
+  PairList restored;
+  for (std::size_t k = 0; k < whole.pairs.size(); ++k) {
+    const std::int32_t a = slot(ids_before[whole.pairs.i[k]]), b = slot(ids_before[whole.pairs.j[k]]);
+    const bool has_local = (a >= 0 && static_cast<std::size_t>(a) < n) || (b >= 0 && static_cast<std::size_t>(b) < n);
+    if (!has_local) continue;
+    if (a < 0 || b < 0)
+      throw Error("internal: a stored pair reaches beyond this rank's ghosts (particle " +
+                  std::to_string(ids_before[a < 0 ? whole.pairs.i[k] : whole.pairs.j[k]]) + ")");
+    restored.i.push_back(a);
+    restored.j.push_back(b);
+    restored.spring_m.push_back(whole.pairs.spring_m[k]);
+  }
+  index_pairs(restored, ps, n);
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < whole.pairs.size(); ++k) {
+    const std::int32_t a = slot(ids_before[whole.pairs.i[k]]), b = slot(ids_before[whole.pairs.j[k]]);
+    const bool has_local = (a >= 0 && static_cast<std::size_t>(a) < n) || (b >= 0 && static_cast<std::size_t>(b) < n);
+    if (!has_local) continue;
+    restored.force_on_i_n[kept] = whole.pairs.force_on_i_n[k];
+    restored.torque_on_i_n_m[kept] = whole.pairs.torque_on_i_n_m[k];
+    restored.torque_on_j_n_m[kept] = whole.pairs.torque_on_j_n_m[k];
+    ++kept;
+  }
+  pairs = std::move(restored);
+  std::vector<Vec3> reference;
+  if (!whole.neighbour_reference_m.empty()) {
+    reference.resize(n);
+    for (std::size_t p = 0; p < n; ++p) reference[p] = whole.neighbour_reference_m[whole_slot(ps.id[p])];
+  }
+  neighbours.restore(std::move(reference), neighbour_builds);
+  reduce_plates();
 }
 
 }  // namespace gouge

@@ -1,14 +1,21 @@
 #pragma once
 // The state of a shear cell and one velocity-Verlet step of it. Everything that changes in a
-// run lives here (so a checkpoint is this object); the stages and outputs are in ShearCellRun.
+// run lives here (so a checkpoint is this object); the run's stages and outputs are in
+// shear_cell_run. On several ranks each holds the particles of its brick of the box (the
+// local slots, then the ghosts: engine/halo) and every rank calls every method in the same
+// order; what a method returns is the whole cell's, the same on every rank.
 #include <cstdint>
 #include <string>
 
+#include "engine/brick_grid.h"
+#include "engine/communicator.h"
 #include "engine/contact_forces.h"
 #include "engine/contact_law.h"
+#include "engine/halo.h"
 #include "engine/neighbour_list.h"
 #include "engine/pair_list.h"
 #include "engine/plate_control.h"
+#include "engine/whole_state.h"
 #include "model/shear_cell.h"
 #include "core/simulation_config.h"
 
@@ -31,8 +38,11 @@ struct Measurement {
 
 class Simulation {
  public:
-  Simulation(const SimulationConfig& config, ShearCell cell);
+  // `cell` is the whole cell (every rank passes the same); each rank keeps its brick of it.
+  Simulation(const SimulationConfig& config, ShearCell cell,
+             Communicator& comm = serial_communicator());
 
+  // One step: the stages below, in this order.
   void step();
   Measurement measure() const;
   // The plate stresses only: cheap enough for every step.
@@ -58,15 +68,41 @@ class Simulation {
   static constexpr std::int64_t kSortEveryBuilds = 20;
   // A uniform body acceleration on the gouge particles (gravity); zero in the shear cell.
   Vec3 body_acceleration_m_per_s2{};
-  double last_max_overlap_fraction = 0.0;
+  double last_max_overlap_fraction = 0.0;  // of all ranks after a step; this rank's after a refresh
 
   double area_m2() const { return cell.box.length().x * cell.box.length().y; }
-  double thickness_m() const;
+  // Mean top-plate height minus mean bottom-plate height minus a plate diameter, as of the
+  // last force pass (the plates do not move in between).
+  double thickness_m() const { return m_thickness_m; }
   void refresh_forces();  // recompute forces for the current positions (after set-up or restore)
+  // Replaces the state with a whole one read from a checkpoint (any rank count wrote it).
+  void restore(WholeState whole, std::int64_t neighbour_builds);
+
+  Communicator& comm() const { return *m_comm; }
+  const BrickGrid& bricks() const { return m_halo.grid(); }
+  // This rank's particles: slots [0, local_count()) (gouge, bottom plate, top plate); ghosts after.
+  std::size_t local_count() const { return cell.top_end; }
+  std::size_t particle_count() const { return m_particle_count; }  // on all ranks
+  std::size_t gouge_count() const { return m_gouge_count; }        // on all ranks
 
  private:
-  void sum_plate_forces();
-  void check_overlap(const ForcePassResult& result) const;
+  // the stages of a step
+  void integrate_first_half();  // half kick and drift of the gouge, wrapped into the box
+  void move_top_plate();        // plate motion and the normal-stress servo
+  void update_neighbours();     // rebuild (migrate, sort, ghosts, list) or forward the ghosts
+  ForcePassResult compute_forces();
+  void integrate_second_half();
+  // plate forces and thickness over all ranks (and the largest overlap, when given)
+  void reduce_plates(double* max_overlap_fraction = nullptr);
+  void check_overlap(double max_overlap_fraction) const;
+  SearchLayout search_layout() const;
+
+  Communicator* m_comm;
+  Halo m_halo;
+  double m_ghost_reach_m = 0.0;
+  double m_thickness_m = 0.0;
+  std::int64_t m_top_count = 0, m_bottom_count = 0;  // plate particles on all ranks
+  std::size_t m_particle_count = 0, m_gouge_count = 0;
 };
 
 }  // namespace gouge

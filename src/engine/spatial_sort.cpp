@@ -18,7 +18,7 @@ void permute(std::vector<T>& v, const std::vector<std::size_t>& order) {
 
 }  // namespace
 
-void sort_spatially(ShearCell& cell, PairList& pairs, SideWalls& walls, double cell_size_m) {
+void sort_spatially(ShearCell& cell, SideWalls& walls, double cell_size_m) {
   auto& ps = cell.particles;
   const std::size_t ng = cell.gouge_count;
   if (ng < 2) return;
@@ -38,9 +38,6 @@ void sort_spatially(ShearCell& cell, PairList& pairs, SideWalls& walls, double c
   std::vector<std::size_t> order(ng);  // new slot -> old slot
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
-  std::vector<std::int32_t> new_slot(ps.size());
-  std::iota(new_slot.begin(), new_slot.end(), 0);
-  for (std::size_t k = 0; k < ng; ++k) new_slot[order[k]] = static_cast<std::int32_t>(k);
 
   permute(ps.id, order);
   permute(ps.role, order);
@@ -60,36 +57,6 @@ void sort_spatially(ShearCell& cell, PairList& pairs, SideWalls& walls, double c
     permute(walls.force_hi_n, order);
   }
 
-  // Remap the pairs (i < j again), carry the springs, sort by (i, j).
-  const std::size_t count = pairs.size();
-  std::vector<std::size_t> by_pair(count);
-  std::vector<std::int32_t> i(count), j(count);
-  std::vector<Vec3> spring(count);
-  for (std::size_t k = 0; k < count; ++k) {
-    std::int32_t a = new_slot[pairs.i[k]], b = new_slot[pairs.j[k]];
-    Vec3 s = pairs.spring_m[k];
-    if (a > b) {
-      std::swap(a, b);
-      s = -s;  // the spring is the displacement of i relative to j
-    }
-    i[k] = a;
-    j[k] = b;
-    spring[k] = s;
-  }
-  std::iota(by_pair.begin(), by_pair.end(), 0);
-  std::sort(by_pair.begin(), by_pair.end(), [&](std::size_t a, std::size_t b) {
-    return i[a] != i[b] ? i[a] < i[b] : j[a] < j[b];
-  });
-  PairList sorted;
-  sorted.i.resize(count);
-  sorted.j.resize(count);
-  sorted.spring_m.resize(count);
-  for (std::size_t k = 0; k < count; ++k) {
-    sorted.i[k] = i[by_pair[k]];
-    sorted.j[k] = j[by_pair[k]];
-    sorted.spring_m[k] = spring[by_pair[k]];
-  }
-  pairs = std::move(sorted);  // indexed by the neighbour-list build that follows
 }
 
 }  // namespace gouge

@@ -1,15 +1,19 @@
 #include "engine/state_snapshot.h"
 
+#include "engine/whole_state.h"
+
 namespace gouge {
 
 Snapshot snapshot_of(const Simulation& sim, double shear_strain) {
+  const WholeState whole = gather_whole_state(sim);
   Snapshot s;
+  if (!sim.comm().is_root()) return s;
   s.step = sim.step_count;
   s.time_s = sim.time_s;
   s.shear_strain = shear_strain;
   s.box = sim.cell.box;
   s.source = "gouge";
-  const auto& ps = sim.cell.particles;
+  const auto& ps = whole.cell.particles;
   s.particles.id = ps.id;
   s.particles.radius_m = ps.radius_m;
   s.particles.position_m = ps.position_m;
@@ -18,7 +22,7 @@ Snapshot snapshot_of(const Simulation& sim, double shear_strain) {
   s.particles.role = ps.role;
 
   auto& c = s.contacts;
-  const auto& pairs = sim.pairs;
+  const auto& pairs = whole.pairs;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const Vec3 f = pairs.force_on_i_n[k];
     if (norm2(f) == 0.0) continue;  // in the list but not touching
@@ -36,10 +40,10 @@ Snapshot snapshot_of(const Simulation& sim, double shear_strain) {
     c.branch_m.push_back(branch);
     c.overlap_m.push_back(overlap);
   }
-  if (sim.walls.present && !sim.walls.force_lo_n.empty()) {
-    for (std::size_t p = 0; p < sim.cell.gouge_count; ++p) {
+  if (sim.walls.present && !whole.wall_force_lo_n.empty()) {
+    for (std::size_t p = 0; p < whole.cell.gouge_count; ++p) {
       for (int side = 0; side < 2; ++side) {
-        const Vec3 f = side == 0 ? sim.walls.force_lo_n[p] : sim.walls.force_hi_n[p];
+        const Vec3 f = side == 0 ? whole.wall_force_lo_n[p] : whole.wall_force_hi_n[p];
         if (norm2(f) == 0.0) continue;
         const Vec3 x = ps.position_m[p];
         const double wall_y = side == 0 ? sim.walls.y_lo_m : sim.walls.y_hi_m;

@@ -1,6 +1,8 @@
 #pragma once
 // The snapshot (core/snapshot.h, docs/run-folder.md) of the current state of a simulation: all particles and
-// every touching contact, with the force split into its normal and tangential parts.
+// every touching contact, with the force split into its normal and tangential parts, in the
+// order of engine/whole_state (the same file for any rank count). Collective: the snapshot is
+// on rank 0, empty on the others.
 #include "core/snapshot.h"
 #include "engine/simulation.h"
 

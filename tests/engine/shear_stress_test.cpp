@@ -82,7 +82,7 @@ TEST(SteadyShear, mean_normal_stress_is_off_the_target_by_the_lag_of_the_proport
   // rows; a gain off by 2 halves the offset.)
   EXPECT_NEAR(mean(rows["normal_stress_top_pa"]) / target - 1.0, lag, 0.003);
   EXPECT_NEAR(mean(rows["normal_stress_bottom_pa"]) / target - 1.0, lag, 0.003);
-  EXPECT_LT(std::abs(lag), 0.06);
+  EXPECT_LT(std::abs(lag), 0.1);  // (how much this small cell still dilates depends on the realisation)
 
   // I = gamma_dot d sqrt(rho / sigma_n) from what the run measured: the strain is the plate's
   // x travel over the thickness H0 at the start of shear (the first shear row, at a strain

@@ -1,0 +1,65 @@
+#include "engine/brick_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/error.h"
+
+namespace gouge {
+
+int BrickGrid::index_along(int dim, double coordinate) const {
+  const int n = count(dim);
+  if (n == 1) return 0;
+  const double t = (coordinate - box.lo[dim]) / (box.hi[dim] - box.lo[dim]);
+  return std::clamp(static_cast<int>(std::floor(t * n)), 0, n - 1);
+}
+
+double BrickGrid::lower(int dim, int index) const {
+  return box.lo[dim] + (box.hi[dim] - box.lo[dim]) * index / count(dim);
+}
+
+int BrickGrid::neighbour(int rank, int dim, int step) const {
+  int ix = index_of_rank(rank, 0), iy = index_of_rank(rank, 1);
+  int& i = dim == 0 ? ix : iy;
+  const int n = count(dim);
+  i += step;
+  if (i < 0 || i >= n) {
+    if (!box.periodic[dim]) return -1;
+    i = (i + n) % n;
+  }
+  return rank_of(ix, iy);
+}
+
+BrickGrid choose_brick_grid(int ranks, const Box& box, double min_width_m) {
+  const Vec3 len = box.length();
+  BrickGrid best;
+  best.box = box;
+  double best_area = std::numeric_limits<double>::max();
+  bool found = false;
+  for (int nx = 1; nx <= ranks; ++nx) {
+    if (ranks % nx) continue;
+    const int ny = ranks / nx;
+    if ((nx > 1 && len.x / nx < min_width_m) || (ny > 1 && len.y / ny < min_width_m)) continue;
+    // faces between bricks (a periodic direction cut n times has n faces, a walled one n - 1)
+    const int faces_x = nx == 1 ? 0 : (box.periodic[0] ? nx : nx - 1);
+    const int faces_y = ny == 1 ? 0 : (box.periodic[1] ? ny : ny - 1);
+    const double area = faces_x * len.y * len.z + faces_y * len.x * len.z;
+    if (area < best_area) {
+      best_area = area;
+      best.nx = nx;
+      best.ny = ny;
+      found = true;
+    }
+  }
+  if (!found)
+    throw Error("the cell is too small for " + std::to_string(ranks) +
+                " ranks: a brick must be at least " + std::to_string(min_width_m) +
+                " m (two particle diameters plus the skin) wide along x and y, and the box is " +
+                std::to_string(len.x) + " x " + std::to_string(len.y) +
+                " m. Use fewer ranks or a larger cell (cell.length_x_diameters, cell.width_y_diameters)");
+  return best;
+}
+
+}  // namespace gouge

@@ -1,0 +1,24 @@
+#pragma once
+// The whole state of a simulation in one place, in an order that does not depend on how many
+// ranks ran it or how they numbered their slots: gouge, bottom plate, top plate, each by
+// global id; the pairs by (i, j) in those slots. What checkpoints store and snapshots show.
+#include <vector>
+
+#include "engine/pair_list.h"
+#include "model/shear_cell.h"
+
+namespace gouge {
+
+class Simulation;
+
+struct WholeState {
+  ShearCell cell;
+  PairList pairs;  // i, j, spring_m, force_on_i_n, torque_on_i_n_m, torque_on_j_n_m
+  std::vector<Vec3> wall_spring_lo_m, wall_spring_hi_m, wall_force_lo_n, wall_force_hi_n;
+  std::vector<Vec3> neighbour_reference_m;  // empty when the next step rebuilds anyway
+};
+
+// Collective: every rank calls it; the state is filled on rank 0 (empty elsewhere).
+WholeState gather_whole_state(const Simulation& sim);
+
+}  // namespace gouge
