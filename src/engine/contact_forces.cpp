@@ -105,15 +105,15 @@ ForcePassResult compute_contact_forces(const ContactLaw& law, double dt_s, const
 #pragma omp parallel for schedule(static) reduction(max : wall_worst) if (n > kParallelMinimum)
   for (std::size_t p = 0; p < n; ++p) {
     Vec3 fp{}, tp{};
-    for (std::int32_t q = pairs.first_ref[p]; q < pairs.first_ref[p + 1]; ++q) {
-      const std::int32_t ref = pairs.refs[q], k = PairList::pair_of(ref);
-      if (PairList::is_j(ref)) {
-        fp -= fk[k];
-        tp += tjk[k];
-      } else {
-        fp += fk[k];
-        tp += tik[k];
-      }
+    // partners by id: those with smaller ids (p is their j), then the larger (p is i)
+    for (std::int32_t q = pairs.first_of_j[p]; q < pairs.first_of_j[p + 1]; ++q) {
+      const std::int32_t k = pairs.pairs_of_j[q];
+      fp -= fk[k];
+      tp += tjk[k];
+    }
+    for (std::int32_t k = pairs.first_of_i[p]; k < pairs.first_of_i[p + 1]; ++k) {
+      fp += fk[k];
+      tp += tik[k];
     }
     if (walls.present && particles.role[p] == Role::gouge) {
       const double r = particles.radius_m[p];

@@ -32,7 +32,13 @@ std::vector<double> exact_sums(Communicator& comm, std::span<const std::vector<d
     exponent[s] = std::ilogb(largest[s]);
     const int shift = kQuantumBits - exponent[s];
     int128 total = 0;
-    for (double v : terms[s]) total += static_cast<int128>(std::ldexp(v, shift));
+    for (double v : terms[s]) {
+      // |v 2^shift| < 2^81: cut at 2^40 into two parts that convert exactly to 64 bits
+      const double scaled = std::ldexp(v, shift);
+      const double high = std::trunc(std::ldexp(scaled, -40));
+      total += (static_cast<int128>(static_cast<std::int64_t>(high)) << 40) +
+               static_cast<std::int64_t>(scaled - std::ldexp(high, 40));
+    }
     limbs[3 * s] = static_cast<std::int64_t>(total & mask);
     limbs[3 * s + 1] = static_cast<std::int64_t>((total >> kLimbBits) & mask);
     limbs[3 * s + 2] = static_cast<std::int64_t>(total >> (2 * kLimbBits));

@@ -18,7 +18,51 @@ inline bool excluded(Role a, Role b) { return a != Role::gouge && b != Role::gou
 
 }  // namespace
 
+namespace {
+
+template <class T>
+void permute(std::vector<T>& v, const std::vector<std::int32_t>& order) {
+  if (v.size() != order.size()) return;
+  std::vector<T> out(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
+  v = std::move(out);
+}
+
+// Puts the pairs in the order PairList describes: local first member first, by (i, id of j),
+// then those with a ghost first, by the same key. A build is already in that order but for its
+// pairs with a ghost first; a list read from a checkpoint is sorted whole.
+void order_pairs(PairList& pairs, const ParticleStore& particles, std::size_t local_count) {
+  const std::size_t total = pairs.size();
+  const std::int64_t* id = particles.id.data();
+  auto key_less = [&](std::int32_t a, std::int32_t b) {
+    const bool la = static_cast<std::size_t>(pairs.i[a]) < local_count;
+    const bool lb = static_cast<std::size_t>(pairs.i[b]) < local_count;
+    if (la != lb) return la;
+    if (pairs.i[a] != pairs.i[b]) return pairs.i[a] < pairs.i[b];
+    return id[pairs.j[a]] < id[pairs.j[b]];
+  };
+  std::vector<std::int32_t> order(total);
+  for (std::size_t k = 0; k < total; ++k) order[k] = static_cast<std::int32_t>(k);
+  auto ghost_first = std::stable_partition(order.begin(), order.end(), [&](std::int32_t k) {
+    return static_cast<std::size_t>(pairs.i[k]) < local_count;
+  });
+  if (!std::is_sorted(order.begin(), ghost_first, key_less)) std::sort(order.begin(), ghost_first, key_less);
+  std::sort(ghost_first, order.end(), key_less);
+  bool identity = true;
+  for (std::size_t k = 0; k < total && identity; ++k) identity = order[k] == static_cast<std::int32_t>(k);
+  if (identity) return;
+  permute(pairs.i, order);
+  permute(pairs.j, order);
+  permute(pairs.spring_m, order);
+  permute(pairs.force_on_i_n, order);
+  permute(pairs.torque_on_i_n_m, order);
+  permute(pairs.torque_on_j_n_m, order);
+}
+
+}  // namespace
+
 void index_pairs(PairList& pairs, const ParticleStore& particles, std::size_t local_count) {
+  order_pairs(pairs, particles, local_count);
   const std::size_t total = pairs.i.size();
   const double* r = particles.radius_m.data();
   const double* m = particles.mass_kg.data();
@@ -38,34 +82,34 @@ void index_pairs(PairList& pairs, const ParticleStore& particles, std::size_t lo
     else
       pairs.effective_mass_kg[k] = m[a] * m[b] / (m[a] + m[b]);
   }
-  pairs.force_on_i_n.assign(total, Vec3{});
-  pairs.torque_on_i_n_m.assign(total, Vec3{});
-  pairs.torque_on_j_n_m.assign(total, Vec3{});
-  auto& first = pairs.first_ref;
-  first.assign(local_count + 1, 0);
+  // force-pass results: kept when they came with the pairs (a checkpoint), else zero
+  if (pairs.force_on_i_n.size() != total) {
+    pairs.force_on_i_n.assign(total, Vec3{});
+    pairs.torque_on_i_n_m.assign(total, Vec3{});
+    pairs.torque_on_j_n_m.assign(total, Vec3{});
+  }
+  auto& first_i = pairs.first_of_i;
+  auto& first_j = pairs.first_of_j;
+  first_i.assign(local_count + 1, 0);
+  first_j.assign(local_count + 1, 0);
   for (std::size_t k = 0; k < total; ++k) {
-    if (static_cast<std::size_t>(pairs.i[k]) < local_count) ++first[pairs.i[k] + 1];
-    if (static_cast<std::size_t>(pairs.j[k]) < local_count) ++first[pairs.j[k] + 1];
+    if (static_cast<std::size_t>(pairs.i[k]) < local_count) ++first_i[pairs.i[k] + 1];
+    if (static_cast<std::size_t>(pairs.j[k]) < local_count) ++first_j[pairs.j[k] + 1];
   }
-  for (std::size_t p = 0; p < local_count; ++p) first[p + 1] += first[p];
-  pairs.refs.resize(first[local_count]);
-  {
-    std::vector<std::int32_t> fill(first.begin(), first.end() - 1);
-    for (std::size_t k = 0; k < total; ++k) {
-      const auto a = pairs.i[k], b = pairs.j[k];
-      if (static_cast<std::size_t>(a) < local_count) pairs.refs[fill[a]++] = PairList::ref_as_i(k);
-      if (static_cast<std::size_t>(b) < local_count) pairs.refs[fill[b]++] = PairList::ref_as_j(k);
-    }
+  for (std::size_t p = 0; p < local_count; ++p) {
+    first_i[p + 1] += first_i[p];
+    first_j[p + 1] += first_j[p];
   }
-  // Each particle's pairs by partner id: the sum of its forces does not depend on the slots.
-  auto partner_id = [&](std::int32_t ref) {
-    const std::int32_t k = PairList::pair_of(ref);
-    return PairList::is_j(ref) ? id[pairs.i[k]] : id[pairs.j[k]];
-  };
+  pairs.pairs_of_j.resize(first_j[local_count]);
+  std::vector<std::int32_t> fill(first_j.begin(), first_j.end() - 1);
+  for (std::size_t k = 0; k < total; ++k)
+    if (static_cast<std::size_t>(pairs.j[k]) < local_count)
+      pairs.pairs_of_j[fill[pairs.j[k]]++] = static_cast<std::int32_t>(k);
+  // (a build lists them by i's slot: the ids of the i's must be sorted within each particle)
 #pragma omp parallel for schedule(static) if (local_count > kParallelMinimum)
   for (std::size_t p = 0; p < local_count; ++p)
-    std::sort(pairs.refs.begin() + first[p], pairs.refs.begin() + first[p + 1],
-              [&](std::int32_t x, std::int32_t y) { return partner_id(x) < partner_id(y); });
+    std::sort(pairs.pairs_of_j.begin() + first_j[p], pairs.pairs_of_j.begin() + first_j[p + 1],
+              [&](std::int32_t x, std::int32_t y) { return id[pairs.i[x]] < id[pairs.i[y]]; });
 }
 
 bool NeighbourList::needs_rebuild(const ParticleStore& particles, const Box& box,

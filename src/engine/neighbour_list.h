@@ -14,9 +14,10 @@
 
 namespace gouge {
 
-// Fills the per-pair constants (R*, m*) and each local particle's pairs in the order of the
-// partners' ids (the order its forces are summed in) for a pair list whose (i, j, spring) are
-// set: after a build, or after reading the pairs from a checkpoint.
+// Orders a pair list whose (i, j, spring) are set as PairList describes (the force-pass
+// results too, when they are there: a list read from a checkpoint; else they are zeroed) and
+// fills the per-pair constants (R*, m*) and each local particle's pairs in the order of the
+// partners' ids (the order its forces are summed in).
 void index_pairs(PairList& pairs, const ParticleStore& particles, std::size_t local_count);
 
 // Where the grid of the search places the particles and which directions wrap around.

@@ -17,15 +17,13 @@ struct PairList {
   // results of the last force pass
   std::vector<Vec3> force_on_i_n;     // total contact force on i from j (j gets the opposite)
   std::vector<Vec3> torque_on_i_n_m, torque_on_j_n_m;
-  // local particle p's pairs: refs[first_ref[p] .. first_ref[p+1]), by partner id; a ref is
-  // 2 k for pair k with p as i, 2 k + 1 with p as j
-  std::vector<std::int32_t> first_ref, refs;
+  // The pairs with a local first member come first, by (i, id of j): local particle p's pairs
+  // as i are [first_of_i[p], first_of_i[p+1]); its pairs as j are pairs_of_j[first_of_j[p] ..
+  // first_of_j[p+1]), by id of i. Partners as j have the smaller ids, so "as j, then as i" is
+  // the order of the partners' ids.
+  std::vector<std::int32_t> first_of_i, first_of_j, pairs_of_j;
 
   std::size_t size() const { return i.size(); }
-  static std::int32_t ref_as_i(std::size_t k) { return static_cast<std::int32_t>(2 * k); }
-  static std::int32_t ref_as_j(std::size_t k) { return static_cast<std::int32_t>(2 * k + 1); }
-  static std::int32_t pair_of(std::int32_t ref) { return ref >> 1; }
-  static bool is_j(std::int32_t ref) { return ref & 1; }
 };
 
 }  // namespace gouge

@@ -355,18 +355,11 @@ void Simulation::restore(WholeState whole, std::int64_t neighbour_builds) {
     restored.i.push_back(a);
     restored.j.push_back(b);
     restored.spring_m.push_back(whole.pairs.spring_m[k]);
+    restored.force_on_i_n.push_back(whole.pairs.force_on_i_n[k]);
+    restored.torque_on_i_n_m.push_back(whole.pairs.torque_on_i_n_m[k]);
+    restored.torque_on_j_n_m.push_back(whole.pairs.torque_on_j_n_m[k]);
   }
   index_pairs(restored, ps, n);
-  std::size_t kept = 0;
-  for (std::size_t k = 0; k < whole.pairs.size(); ++k) {
-    const std::int32_t a = slot(ids_before[whole.pairs.i[k]]), b = slot(ids_before[whole.pairs.j[k]]);
-    const bool has_local = (a >= 0 && static_cast<std::size_t>(a) < n) || (b >= 0 && static_cast<std::size_t>(b) < n);
-    if (!has_local) continue;
-    restored.force_on_i_n[kept] = whole.pairs.force_on_i_n[k];
-    restored.torque_on_i_n_m[kept] = whole.pairs.torque_on_i_n_m[k];
-    restored.torque_on_j_n_m[kept] = whole.pairs.torque_on_j_n_m[k];
-    ++kept;
-  }
   pairs = std::move(restored);
   std::vector<Vec3> reference;
   if (!whole.neighbour_reference_m.empty()) {
