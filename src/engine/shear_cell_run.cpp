@@ -321,6 +321,8 @@ extern "C" void on_interrupt_signal(int) { request_stop(); }
 void stop_on_interrupt_signals() {
   std::signal(SIGINT, on_interrupt_signal);
   std::signal(SIGTERM, on_interrupt_signal);
+  // A batch system's warning before the time limit (Slurm: sbatch --signal=USR1@SECONDS).
+  std::signal(SIGUSR1, on_interrupt_signal);
 }
 
 RunSummary start_run(const SimulationConfig& config, const fs::path& run_dir,

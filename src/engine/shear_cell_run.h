@@ -41,7 +41,8 @@ void request_stop();
 // Whether request_stop() was called (a run that stopped for it was interrupted).
 bool stop_was_requested();
 
-// Ctrl-C and SIGTERM call request_stop(): the run checkpoints and can be resumed.
+// Ctrl-C, SIGTERM and SIGUSR1 (a batch system's warning before its time limit) call
+// request_stop(): the run checkpoints and can be resumed.
 void stop_on_interrupt_signals();
 
 }  // namespace gouge
