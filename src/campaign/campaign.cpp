@@ -1,9 +1,6 @@
 #include "campaign/campaign.h"
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <sys/file.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -14,18 +11,14 @@
 #include <set>
 #include <thread>
 
-#include <nlohmann/json.hpp>
-
-#include "campaign/campaign_page.h"
-#include "campaign/campaign_tables.h"
+#include "campaign/campaign_lock.h"
+#include "campaign/campaign_results.h"
 #include "campaign/paper_tables.h"
 #include "campaign/process_pool.h"
-#include "campaign/run_outcome.h"
-#include "core/atomic_file.h"
+#include "campaign/run_plan.h"
 #include "core/error.h"
-#include "engine/resolved_config.h"
-#include "io/config_toml.h"
-#include "io/readers/text_file.h"
+#include "campaign/run_position.h"
+#include "campaign/slurm_campaign.h"
 
 namespace gouge::campaign {
 
@@ -56,87 +49,10 @@ class SignalGuard {
   struct sigaction m_int {}, m_term {};
 };
 
-// flock on OUT/campaign.lock. The descriptor is inherited by the runs (no O_CLOEXEC), so the
-// lock is held while any of them lives, even if the campaign itself was killed.
-class CampaignLock {
- public:
-  explicit CampaignLock(const fs::path& out) {
-    const fs::path file = out / "campaign.lock";
-    m_fd = ::open(file.c_str(), O_RDWR | O_CREAT, 0644);
-    if (m_fd < 0) throw Error(file.string() + ": cannot create the campaign lock");
-    if (::flock(m_fd, LOCK_EX | LOCK_NB) != 0) {
-      ::close(m_fd);
-      throw Error(fmt::format("{}: another gouge campaign is running in this folder (or runs it "
-                              "started are still finishing): wait for it, or stop it",
-                              out.string()));
-    }
-  }
-  ~CampaignLock() { ::close(m_fd); }
-  CampaignLock(const CampaignLock&) = delete;
-  CampaignLock& operator=(const CampaignLock&) = delete;
-
- private:
-  int m_fd = -1;
-};
-
-struct Planned {
-  const CampaignRun* run = nullptr;
-  fs::path dir;
-  enum class Do { start, resume, nothing } what = Do::nothing;
-  std::string action;   // what this invocation did / does
-  std::string message;  // why not, when it does nothing
-  double wall_seconds = 0.0;
-};
-
 std::string duration_text(double s) {
   const long t = long(s + 0.5);
   return t >= 3600 ? fmt::format("{}h{:02d}m{:02d}s", t / 3600, (t / 60) % 60, t % 60)
                    : fmt::format("{}m{:02d}s", t / 60, t % 60);
-}
-
-// The configuration the campaign asks for, against the one the run folder was started with
-// (which holds the values the run derived).
-bool same_configuration(const CampaignRun& run, const fs::path& dir) {
-  return same_run_configuration(parse_config_toml(run.config, run.overrides),
-                                parse_config_toml(dir / "config.toml"));
-}
-
-Planned plan(const CampaignRun& run, const fs::path& dir, bool retry_failed) {
-  Planned p;
-  p.run = &run;
-  p.dir = dir;
-  const RunFolderState s = inspect_run_folder(dir);
-  if (s.kind != RunFolderKind::absent && fs::exists(dir / "config.toml") && !same_configuration(run, dir)) {
-    p.action = "config changed";
-    p.message = fmt::format("{} was started with another configuration than {} (with its --set "
-                            "overrides) gives now: remove the folder to start it again",
-                            dir.string(), run.config.string());
-    return p;
-  }
-  switch (s.kind) {
-    case RunFolderKind::absent: p.what = Planned::Do::start; p.action = "started"; break;
-    case RunFolderKind::incomplete:
-      remove_incomplete_run(dir);
-      p.what = Planned::Do::start;
-      p.action = "restarted (killed before its first checkpoint)";
-      break;
-    case RunFolderKind::resumable:
-      p.what = Planned::Do::resume;
-      p.action = fmt::format("resumed (from strain {:.3f})", s.shear_strain);
-      break;
-    case RunFolderKind::finished: p.action = "skipped (finished)"; break;
-    case RunFolderKind::failed:
-      if (retry_failed) {
-        remove_failed_run(dir);
-        p.what = Planned::Do::start;
-        p.action = "restarted (failed before)";
-      } else {
-        p.action = "failed before (not retried; --retry-failed starts it again)";
-        p.message = s.message;
-      }
-      break;
-  }
-  return p;
 }
 
 ChildSpec child_for(const Planned& p, int threads, std::int64_t stop_after, const fs::path& logs) {
@@ -144,49 +60,8 @@ ChildSpec child_for(const Planned& p, int threads, std::int64_t stop_after, cons
   c.name = p.run->name;
   c.threads = threads;
   c.log = logs / (p.run->name + ".log");
-  if (p.what == Planned::Do::resume) {
-    c.args = {"run", "--resume", p.dir.string()};
-  } else {
-    c.args = {"run", p.run->config.string(), "-o", p.dir.string()};
-    for (const auto& o : p.run->overrides) {
-      c.args.push_back("--set");
-      c.args.push_back(o);
-    }
-  }
-  c.args.push_back("--threads");
-  c.args.push_back(std::to_string(threads));
-  if (stop_after >= 0) {
-    c.args.push_back("--stop-after-steps");
-    c.args.push_back(std::to_string(stop_after));
-  }
+  c.args = run_arguments(p, threads, stop_after);
   return c;
-}
-
-// The last row of a run's timeseries.csv, as "strain 0.43" or "compaction". Only the end of
-// the file is read (this runs every few seconds on files that grow for days); the cells are
-// split as io/timeseries_table splits them, and a row still being written is left out.
-std::string where_is(const fs::path& dir) {
-  std::ifstream in(dir / "timeseries.csv", std::ios::binary);
-  std::string header;
-  if (!in || !std::getline(in, header)) return "starting";
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  in.seekg(std::max<std::streamoff>(0, size - 4096));
-  std::string tail((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto end = tail.rfind('\n');
-  tail.erase(end == std::string::npos ? 0 : end);  // the final newline and anything after it
-  while (!tail.empty() && tail.back() == '\n') tail.pop_back();
-  const auto nl = tail.rfind('\n');
-  const std::string last = nl == std::string::npos ? tail : tail.substr(nl + 1);
-  if (last == header) return "starting";
-  const auto names = readers::split_csv(header);
-  const auto cells = readers::split_csv(last);
-  std::map<std::string, std::string, std::less<>> row;
-  for (std::size_t k = 0; k < std::min(names.size(), cells.size()); ++k) row[std::string(names[k])] = cells[k];
-  if (row["stage"] != "shear") return row["stage"].empty() ? "starting" : row["stage"];
-  double strain = 0;
-  if (!readers::try_parse_double(row["shear_strain"], strain)) return "shear";
-  return fmt::format("strain {:.3f}", strain);
 }
 
 // The last "gouge run: error: ..." line of a run's log, for a run that left no status behind.
@@ -197,20 +72,6 @@ std::string last_error_line(const fs::path& log) {
   while (std::getline(in, line))
     if (line.rfind(prefix, 0) == 0) found = line.substr(prefix.size());
   return found;
-}
-
-void write_status_file(const fs::path& out, const std::vector<Planned>& plans,
-                       const std::map<std::string, RunFolderState>& states) {
-  nlohmann::json runs = nlohmann::json::array();
-  for (const auto& p : plans) {
-    const RunFolderState& s = states.at(p.run->name);
-    runs.push_back({{"name", p.run->name}, {"paper_row", p.run->paper_row},
-                    {"folder", fs::relative(p.dir, out).string()}, {"state", s.state},
-                    {"kind", kind_name(s.kind)}, {"shear_strain", s.shear_strain},
-                    {"action", p.action}, {"wall_seconds", p.wall_seconds},
-                    {"message", !p.message.empty() ? p.message : s.message}});
-  }
-  write_text_atomically(out / "campaign_status.json", nlohmann::json{{"runs", runs}}.dump(1) + "\n");
 }
 
 }  // namespace
@@ -243,21 +104,18 @@ int run_campaign(const CampaignSpec& spec, const CampaignOptions& options, std::
   fs::create_directories(folder / "runs");
   fs::create_directories(folder / "logs");
   CampaignLock lock(folder);
+  // A folder submitted to Slurm: its queued or running tasks would write the same run folders.
+  for (const auto& [name, s] : slurm_run_statuses(spec, folder))
+    if (s.active)
+      throw Error(fmt::format("{}: run {} is {} as Slurm task {}: let the Slurm campaign end (gouge "
+                              "campaign --status {}), or scancel it, before running here",
+                              folder.string(), name, s.status, s.scheduler, folder.string()));
   SignalGuard signals;
 
   std::vector<Planned> plans;
   for (const auto& r : spec.runs) {
     if (!is_selected(r)) continue;
-    try {
-      plans.push_back(plan(r, folder / "runs" / r.name, options.retry_failed));
-    } catch (const Error& e) {  // e.g. a folder with foreign files: this run only
-      Planned p;
-      p.run = &r;
-      p.dir = folder / "runs" / r.name;
-      p.action = "not run";
-      p.message = e.what();
-      plans.push_back(p);
-    }
+    plans.push_back(plan_run(r, folder / "runs" / r.name, options.retry_failed));
   }
   std::size_t to_run = 0;
   for (const auto& p : plans) to_run += p.what != Planned::Do::nothing;
@@ -320,7 +178,7 @@ int run_campaign(const CampaignSpec& spec, const CampaignOptions& options, std::
         last_progress = now;
         std::string line;
         for (const auto& name : pool.running_names())
-          line += fmt::format("{}{} ({})", line.empty() ? "" : ", ", name, where_is(by_name[name]->dir));
+          line += fmt::format("{}{} ({})", line.empty() ? "" : ", ", name, run_position(by_name[name]->dir));
         out << "  running: " << line << "\n";
         out.flush();
       }
@@ -328,56 +186,13 @@ int run_campaign(const CampaignSpec& spec, const CampaignOptions& options, std::
     }
   }
 
-  std::map<std::string, RunFolderState> states;
-  for (const auto& r : spec.runs) states[r.name] = inspect_run_folder(folder / "runs" / r.name);
-  write_status_file(folder, plans, states);
   if (interrupted) {
+    write_campaign_status(folder, plans, run_folder_states(spec, folder));
     out << fmt::format("gouge campaign: interrupted; run the same command again to continue "
                        "(finished runs are skipped, the others resume from their checkpoints)\n");
     return 130;
   }
-
-  bool all_good = true;
-  for (const auto& r : spec.runs)
-    if (states[r.name].kind != RunFolderKind::finished) all_good = false;
-  for (const auto& p : plans)
-    if (p.action == "config changed" || p.action == "not run") all_good = false;
-  if (options.analyse) {
-    std::vector<RunOutcome> outcomes;
-    for (const auto& r : spec.runs) {
-      RunOutcome o;
-      o.run = r;
-      o.dir = folder / "runs" / r.name;
-      o.state = states[r.name];
-      for (const auto& p : plans)
-        if (p.run->name == r.name) o.action = p.action;
-      if (o.state.kind == RunFolderKind::finished) {
-        out << fmt::format("  analysing {}\n", r.name);
-        out.flush();
-        collect_outcome(o, spec.steady_state_strain, jobs * threads);
-        if (!o.error.empty()) {
-          out << fmt::format("  {}: analysis: {}\n", r.name, o.error);
-          all_good = false;
-        }
-      }
-      outcomes.push_back(std::move(o));
-    }
-    const CampaignTables tables = campaign_tables(outcomes, paper ? &*paper : nullptr, spec.steady_state_strain);
-    write_campaign_tables(folder, tables, spec.steady_state_strain);
-    const fs::path page = write_campaign_page(folder, spec, tables, outcomes);
-    out << fmt::format("gouge campaign: tables in {} (table1, table2, figs_s1_s2, figs_7_8, statements .csv/.md), "
-                       "page {}\n", folder.string(), page.string());
-  }
-  std::size_t finished = 0;
-  for (const auto& [name, s] : states) finished += s.kind == RunFolderKind::finished;
-  out << fmt::format("gouge campaign: {} of {} runs finished\n", finished, spec.runs.size());
-  for (const auto& r : spec.runs) {
-    const RunFolderState& s = states[r.name];
-    if (s.kind == RunFolderKind::failed) out << fmt::format("  {}: FAILED: {}\n", r.name, s.message);
-    else if (s.kind != RunFolderKind::finished)
-      out << fmt::format("  {}: {} ({})\n", r.name, kind_name(s.kind), s.state.empty() ? "not started" : s.state);
-  }
-  return all_good ? 0 : 1;
+  return finish_campaign(spec, folder, plans, paper ? &*paper : nullptr, options.analyse, jobs * threads, out);
 }
 
 }  // namespace gouge::campaign
