@@ -6,7 +6,8 @@ SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 BUILD_PKGS=(build-essential cmake ninja-build pkg-config
   libhdf5-dev hdf5-tools libcli11-dev libtomlplusplus-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev)
-TEST_PKGS=(python3 python3-h5py python3-numpy python3-vtk9 chromium liggghts lammps openmpi-bin)
+TEST_PKGS=(python3 python3-h5py python3-numpy python3-vtk9 chromium liggghts lammps openmpi-bin
+  slurmctld slurmd slurm-client)
 want=("${BUILD_PKGS[@]}")
 [ "${GOUGE_BUILD_ONLY:-0}" = 1 ] || want+=("${TEST_PKGS[@]}")
 # Node.js may come from elsewhere (it is preinstalled on some images); only ask Debian when absent.

@@ -17,6 +17,7 @@
 #include "campaign/process_pool.h"
 #include "campaign/run_plan.h"
 #include "core/error.h"
+#include "campaign/run_log.h"
 #include "campaign/run_position.h"
 #include "campaign/slurm_campaign.h"
 
@@ -62,16 +63,6 @@ ChildSpec child_for(const Planned& p, int threads, std::int64_t stop_after, cons
   c.log = logs / (p.run->name + ".log");
   c.args = run_arguments(p, threads, stop_after);
   return c;
-}
-
-// The last "gouge run: error: ..." line of a run's log, for a run that left no status behind.
-std::string last_error_line(const fs::path& log) {
-  static const std::string prefix = "gouge run: error: ";
-  std::ifstream in(log);
-  std::string line, found;
-  while (std::getline(in, line))
-    if (line.rfind(prefix, 0) == 0) found = line.substr(prefix.size());
-  return found;
 }
 
 }  // namespace

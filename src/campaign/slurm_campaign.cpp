@@ -11,6 +11,7 @@
 #include "campaign/campaign_results.h"
 #include "campaign/command_output.h"
 #include "campaign/paper_tables.h"
+#include "campaign/run_log.h"
 #include "campaign/run_plan.h"
 #include "campaign/run_position.h"
 #include "campaign/slurm_queue.h"
@@ -54,6 +55,7 @@ std::map<std::string, SlurmRunStatus> statuses_from(const CampaignSpec& spec, co
       e.unreachable = queue.unreachable;
       if (auto rec = read_task_record(folder, r.name); rec && rec->task == e.task) e.record = rec;
       if (e.scheduler && e.scheduler->state == "RUNNING") e.position = run_position(dir);
+      if (e.folder.kind != RunFolderKind::finished) e.log_error = last_error_line(e.log);
     }
     statuses[r.name] = slurm_run_status(e);
   }

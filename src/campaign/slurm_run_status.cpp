@@ -55,6 +55,7 @@ SlurmRunStatus ended(const RunEvidence& e, SlurmRunStatus s) {
   } else {
     why = "Slurm no longer knows the task and it left no record: it may never have started";
   }
+  if (!e.log_error.empty()) why += "; gouge run: " + e.log_error;
   s.detail = fmt::format("{}; {}; {}", why, resumable_text(e.folder), logs_text(e));
   return s;
 }

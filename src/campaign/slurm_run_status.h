@@ -22,6 +22,7 @@ struct RunEvidence {
   std::optional<TaskRecord> record;        // the task's own record, when it is of that task
   std::filesystem::path log, slurm_output; // the run's log, the task's Slurm output
   std::string position;                    // where the run is ("strain 0.43"), for a running one
+  std::string log_error;                   // the log's last "gouge run: error:" message
 };
 
 struct SlurmRunStatus {

@@ -39,3 +39,11 @@ add_test(NAME esys_real_output_analyzed
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/esys_real_output_test.py)
 set_tests_properties(esys_real_output_analyzed PROPERTIES LABELS "scripts;interop" SKIP_RETURN_CODE 77
   TIMEOUT 120 ENVIRONMENT "GOUGE_BINARY=$<TARGET_FILE:gouge>;GOUGE_ESYS_REAL_DIR=${GOUGE_ESYS_REAL_DIR}")
+# gouge campaign --scheduler slurm on a real one-node Slurm started (and stopped) by the test
+# under a temporary folder: submission, scancel, the time-limit warning, --status,
+# resubmission, --chain, and tables equal to the local mode's (~30 s). Skipped (77) only when
+# Slurm is not installed; scripts/install-deps.sh installs it.
+add_test(NAME slurm_campaign
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm_campaign_test.py)
+set_tests_properties(slurm_campaign PROPERTIES LABELS "scripts;campaign;slurm" SKIP_RETURN_CODE 77
+  TIMEOUT 240 RUN_SERIAL TRUE ENVIRONMENT "GOUGE_SOURCE_DIR=${PROJECT_SOURCE_DIR};GOUGE_BINARY=$<TARGET_FILE:gouge>")
