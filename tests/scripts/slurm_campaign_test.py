@@ -268,6 +268,7 @@ def run_campaigns(tmp):
 
     step('first array ended')
     runs, text = status_lines(out)
+    print(text, flush=True)
     check(runs['quick'][0] == 'done', 'quick done', text)
     check(runs['bad'][0] == 'failed' and 'FAILED' in runs['bad'][1] and 'exit 1:0' in runs['bad'][1],
           'bad failed, with Slurm\'s state and exit code', text)
