@@ -88,9 +88,13 @@ std::vector<std::string> chain_arguments(const CampaignSpec& spec, const fs::pat
 // sbatch --parsable SCRIPT: the job id ("12", or "12;cluster" on a federation).
 std::string submit(const fs::path& script) {
   const CommandOutput r = run_command({"sbatch", "--parsable", script.string()});
-  if (!r.succeeded())
+  if (!r.succeeded()) {
+    std::string said = r.text;  // one line, as every gouge error
+    while (!said.empty() && said.back() == '\n') said.pop_back();
+    for (std::size_t k = said.find('\n'); k != std::string::npos; k = said.find('\n', k)) said.replace(k, 1, "; ");
     throw Error(fmt::format("sbatch {} failed{}: {}", script.string(),
-                            r.started ? fmt::format(" (exit status {})", r.exit_code) : "", r.text));
+                            r.started ? fmt::format(" (exit status {})", r.exit_code) : "", said));
+  }
   std::string id = r.text.substr(0, r.text.find_first_of(";\n"));
   if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
     throw Error(fmt::format("sbatch {}: expected a job id, got: {}", script.string(), r.text));
