@@ -256,14 +256,7 @@ TEST(Campaign, SigtermStopsTheRunsWithACheckpointAndTheyResume) {
 TEST(Campaign, AKilledRunsStatusIsItsLastCheckpoint) {
   TempFolder tmp;
   const fs::path dir = tmp.path() / "long", log = tmp.path() / "log.txt";
-  std::vector<std::string> args{"run", (examples_dir / "om015.toml").string(), "-o", dir.string()};
-  for (const char* s : {"cell.particles=200", "cell.length_x_diameters=6", "cell.width_y_diameters=4",
-                        "cell.initial_solid_fraction=0.35", "output.snapshot_every_steps=0",
-                        "output.checkpoint_every_steps=1000", "run.shear_strain=5"}) {
-    args.push_back("--set");
-    args.push_back(s);
-  }
-  const pid_t run = spawn_gouge(args, log);
+  const pid_t run = spawn_gouge(long_tiny_run(dir, 1000), log);
   const fs::path status_file = dir / "run_status.json";
   const auto strain_now = [&] {
     try {

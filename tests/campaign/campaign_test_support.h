@@ -42,6 +42,21 @@ inline int wait_exit_code(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
+// `gouge run` of a 200-grain om015 cell into `dir` that shears for long (strain 5), with these
+// snapshot and checkpoint intervals: a run to stop or kill while it runs.
+inline std::vector<std::string> long_tiny_run(const std::filesystem::path& dir, int checkpoint_every_steps) {
+  std::vector<std::string> args{"run", (examples_dir / "om015.toml").string(), "-o", dir.string()};
+  for (const std::string s : {"cell.particles=200", "cell.length_x_diameters=6", "cell.width_y_diameters=4",
+                              "cell.initial_solid_fraction=0.35", "output.snapshot_every_steps=0",
+                              "run.shear_strain=5"}) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  args.push_back("--set");
+  args.push_back("output.checkpoint_every_steps=" + std::to_string(checkpoint_every_steps));
+  return args;
+}
+
 inline int run_gouge(const std::vector<std::string>& args, const std::filesystem::path& log) {
   return wait_exit_code(spawn_gouge(args, log));
 }

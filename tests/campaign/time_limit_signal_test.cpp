@@ -15,14 +15,8 @@ using namespace gouge::test;
 TEST(TimeLimitSignal, Sigusr1CheckpointsAndStopsTheRun) {
   TempFolder tmp;
   const fs::path dir = tmp.path() / "run", log = tmp.path() / "log.txt";
-  std::vector<std::string> args{"run", (examples_dir / "om015.toml").string(), "-o", dir.string()};
-  for (const char* s : {"cell.particles=200", "cell.length_x_diameters=6", "cell.width_y_diameters=4",
-                        "cell.initial_solid_fraction=0.35", "output.snapshot_every_steps=0",
-                        "output.checkpoint_every_steps=1000000", "run.shear_strain=5"}) {
-    args.push_back("--set");
-    args.push_back(s);
-  }
-  const pid_t run = spawn_gouge(args, log);
+  // No periodic checkpoint: the one after the signal is what resumes.
+  const pid_t run = spawn_gouge(long_tiny_run(dir, 1000000), log);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (std::chrono::steady_clock::now() < deadline && read_text(dir / "timeseries.csv").find(",shear,") == std::string::npos)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
