@@ -5,7 +5,6 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
-#include <fstream>
 #include <map>
 #include <ostream>
 #include <set>
@@ -15,11 +14,11 @@
 #include "campaign/campaign_results.h"
 #include "campaign/paper_tables.h"
 #include "campaign/process_pool.h"
-#include "campaign/run_plan.h"
-#include "core/error.h"
 #include "campaign/run_log.h"
+#include "campaign/run_plan.h"
 #include "campaign/run_position.h"
 #include "campaign/slurm_campaign.h"
+#include "core/error.h"
 
 namespace gouge::campaign {
 
