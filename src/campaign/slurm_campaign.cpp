@@ -200,15 +200,21 @@ int submit_slurm_campaign(const CampaignSpec& spec, const CampaignOptions& optio
         p.action = fmt::format("submitted as Slurm task {}_{} ({})", sub.job, t.index, p.action);
       }
   }
+  // Recorded before anything else can fail: an unrecorded array would be submitted again.
+  record.submissions.push_back(sub);
+  write_slurm_record(folder, record);
+  write_campaign_status(folder, plans, run_folder_states(spec, folder));
   if (slurm.chain > 0) {
     const std::string chain = fmt::format("slurm/chain_{}.sh", n);
     write_text_atomically(folder / chain,
                           follow_up_script_text(script, sub.job, chain_arguments(spec, folder, options, slurm, threads)));
-    sub.follow_up_job = submit(folder / chain);
+    try {
+      sub.follow_up_job = record.submissions.back().follow_up_job = submit(folder / chain);
+    } catch (const Error& e) {
+      throw Error(fmt::format("job array {} is submitted, but its follow-up (--chain) is not: {}", sub.job, e.what()));
+    }
+    write_slurm_record(folder, record);
   }
-  record.submissions.push_back(sub);
-  write_slurm_record(folder, record);
-  write_campaign_status(folder, plans, run_folder_states(spec, folder));
   for (const auto& p : plans)
     if (p.what != Planned::Do::nothing) out << fmt::format("  {}: {}\n", p.run->name, p.action);
   out << fmt::format("gouge campaign: submitted job array {} ({}){}; `gouge campaign --status {}` shows "
