@@ -56,7 +56,7 @@ BrickGrid choose_brick_grid(int ranks, const Box& box, double min_width_m) {
   if (!found)
     throw Error("the cell is too small for " + std::to_string(ranks) +
                 " ranks: a brick must be at least " + std::to_string(min_width_m) +
-                " m (two particle diameters plus the skin) wide along x and y, and the box is " +
+                " m (the largest particle diameter plus the neighbour skin) wide along each cut direction, and the box is " +
                 std::to_string(len.x) + " x " + std::to_string(len.y) +
                 " m. Use fewer ranks or a larger cell (cell.length_x_diameters, cell.width_y_diameters)");
   return best;

@@ -68,6 +68,10 @@ class Runner {
     // stopped, and the checkpoint format needs nothing new.
     m_previous_strain = strain();
     if (config.output.vtk && is_root()) open_vtk_series();
+    const BrickGrid& bricks = m_sim.bricks();
+    if (m_sim.comm().size() > 1 && is_root() && control.progress)
+      fmt::print(stderr, "gouge run: {} ranks, the box cut into {} x {} bricks (x, y)\n",
+                 m_sim.comm().size(), bricks.nx, bricks.ny);
   }
 
   RunSummary run(std::optional<TimeseriesWriter> timeseries) {
