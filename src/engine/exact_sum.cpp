@@ -30,14 +30,16 @@ std::vector<double> exact_sums(Communicator& comm, std::span<const std::vector<d
   for (std::size_t s = 0; s < n; ++s) {
     if (!(largest[s] > 0.0) || !std::isfinite(largest[s])) continue;
     exponent[s] = std::ilogb(largest[s]);
-    const int shift = kQuantumBits - exponent[s];
+    // (multiplying by a power of two is exact)
+    const double scale = std::ldexp(1.0, kQuantumBits - exponent[s]);
+    constexpr double kCut = 1099511627776.0, kInverseCut = 1.0 / kCut;  // 2^40
     int128 total = 0;
     for (double v : terms[s]) {
-      // |v 2^shift| < 2^81: cut at 2^40 into two parts that convert exactly to 64 bits
-      const double scaled = std::ldexp(v, shift);
-      const double high = std::trunc(std::ldexp(scaled, -40));
+      // |v scale| < 2^81: cut at 2^40 into two parts that convert exactly to 64 bits
+      const double scaled = v * scale;
+      const double high = std::trunc(scaled * kInverseCut);
       total += (static_cast<int128>(static_cast<std::int64_t>(high)) << 40) +
-               static_cast<std::int64_t>(scaled - std::ldexp(high, 40));
+               static_cast<std::int64_t>(scaled - high * kCut);
     }
     limbs[3 * s] = static_cast<std::int64_t>(total & mask);
     limbs[3 * s + 1] = static_cast<std::int64_t>((total >> kLimbBits) & mask);
