@@ -14,6 +14,14 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 option(GOUGE_BUILD_TESTS "Build the tests" ON)
 option(GOUGE_BUILD_BENCH "Build the benchmarks" ON)
+# The Python package (python/gouge + the pybind11 module _gouge) is built into build/python
+# when Debian's pybind11-dev is there; GOUGE_PYTHON is the interpreter it is built for and the
+# one `gouge figures` runs (Debian's, with numpy/pandas/matplotlib from Debian packages).
+set(GOUGE_PYTHON /usr/bin/python3 CACHE FILEPATH "The Python interpreter of the gouge package")
+set(PYBIND11_FINDPYTHON ON)
+set(Python_EXECUTABLE ${GOUGE_PYTHON})
+find_package(pybind11 CONFIG QUIET)
+option(GOUGE_BUILD_PYTHON "Build the Python package (needs pybind11-dev)" ${pybind11_FOUND})
 
 find_package(OpenMP REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
@@ -28,6 +36,8 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 function(gouge_library name folder)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${folder}/*.cpp)
   add_library(${name} STATIC ${srcs})
+  # Position-independent so that the Python module (a shared object) can link them too.
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(${name} PUBLIC ${ARGN})
 endfunction()
@@ -54,6 +64,12 @@ add_executable(gouge ${cli_srcs})
 target_link_libraries(gouge PRIVATE gouge_engine gouge_analysis gouge_report gouge_campaign gouge_bench CLI11::CLI11)
 # Where the source tree is: `gouge bench` finds the peers' decks in bench/peers.
 target_compile_definitions(gouge PRIVATE GOUGE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# `gouge figures` runs this interpreter with the package of build/python.
+target_compile_definitions(gouge PRIVATE GOUGE_PYTHON="${GOUGE_PYTHON}")
+
+if(GOUGE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(GOUGE_BUILD_TESTS)
   enable_testing()

@@ -5,8 +5,11 @@ set -euo pipefail
 SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 BUILD_PKGS=(build-essential cmake ninja-build pkg-config
   libhdf5-dev hdf5-tools libcli11-dev libtomlplusplus-dev libfmt-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev)
-TEST_PKGS=(python3 python3-h5py python3-numpy python3-vtk9 chromium liggghts lammps openmpi-bin)
+  libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev
+  pybind11-dev python3-dev)
+# python3-numpy, -pandas, -matplotlib: the Python package (docs/python.md) needs them to run.
+TEST_PKGS=(python3 python3-h5py python3-numpy python3-pandas python3-matplotlib python3-pytest
+  python3-vtk9 chromium liggghts lammps openmpi-bin)
 want=("${BUILD_PKGS[@]}")
 [ "${GOUGE_BUILD_ONLY:-0}" = 1 ] || want+=("${TEST_PKGS[@]}")
 # Node.js may come from elsewhere (it is preinstalled on some images); only ask Debian when absent.

@@ -24,6 +24,10 @@ foreach(dir ${test_dirs})
     endif()
   endif()
 endforeach()
+# The Python package's pytest files (tests/python), when the package is built.
+if(GOUGE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 # Script tests (browser, VTK reader) register themselves from tests/scripts/CMakeLists.txt.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/CMakeLists.txt)
   add_subdirectory(scripts)

@@ -15,5 +15,6 @@ void add_bench_command(CLI::App& app);       // bench_command.cpp: speed against
 void add_demo_command(CLI::App& app);        // demo_command.cpp: run + analyze + report
 void add_campaign_command(CLI::App& app);    // campaign_command.cpp: many runs, paper tables
 void add_convert_command(CLI::App& app);     // convert_command.cpp: other codes' dumps -> run folder
+void add_figures_command(CLI::App& app);     // figures_command.cpp: the paper's figures (matplotlib)
 
 }  // namespace gouge::cli

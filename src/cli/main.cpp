@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   gouge::cli::add_demo_command(app);
   gouge::cli::add_campaign_command(app);
   gouge::cli::add_convert_command(app);
+  gouge::cli::add_figures_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

@@ -72,7 +72,7 @@ class Runner {
     std::string state = "finished";
     try {
       while (m_progress.stage != Stage::finished) {
-        if (g_stop_requested || (m_control.stop_after_steps >= 0 &&
+        if (g_stop_requested || m_stop_asked || (m_control.stop_after_steps >= 0 &&
                                  m_sim.step_count - first_step >= m_control.stop_after_steps)) {
           state = "stopped";
           break;
@@ -291,6 +291,9 @@ class Runner {
                          m_config.loading.normal_stress_pa * 1e-6);
     }
     m_line.update(text, m_sim.step_count, m_sim.cell.particles.size(), fraction);
+    if (m_control.on_progress &&
+        !m_control.on_progress({stage_name(m_progress.stage), m_sim.step_count, strain(), fraction, text}))
+      m_stop_asked = true;
   }
 
   const SimulationConfig& m_config;
@@ -303,6 +306,7 @@ class Runner {
   std::optional<vtk::SeriesWriter> m_vtk;
   double m_last_friction = 0.0, m_last_normal = 0.0;
   double m_previous_strain = 0.0;  // strain() after the previous step (for snapshot_every_strain)
+  bool m_stop_asked = false;       // by RunControl::on_progress
   SimulationConfig m_resolved;     // what config.toml says: m_config with the derived values
 };
 

@@ -4,16 +4,30 @@
 // checkpoints, progress; resumable with the same bits as an uninterrupted run.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "core/simulation_config.h"
 
 namespace gouge {
 
+// Where a run is, as its progress line shows it (for a caller's own progress display).
+struct RunProgressReport {
+  std::string stage;           // "approach", "compaction" or "shear"
+  std::int64_t step = 0;
+  double shear_strain = 0.0;
+  double fraction_done = -1.0; // of the current stage, < 0 when unknown
+  std::string text;            // the progress line's text
+};
+
 struct RunControl {
   bool progress = true;
   // For tests and benchmarks: stop (with a checkpoint) after this many steps of this call.
   std::int64_t stop_after_steps = -1;
+  // Called where the progress line is updated (every 200 steps, on the thread that runs the
+  // steps); returning false stops the run with a checkpoint (state "stopped"), as
+  // request_stop() does but for this run only (the Python package's Ctrl-C).
+  std::function<bool(const RunProgressReport&)> on_progress;
 };
 
 struct RunSummary {

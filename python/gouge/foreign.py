@@ -1,0 +1,47 @@
+"""gouge.read: another code's dumps (docs/readers.md) as gouge.Snapshot objects."""
+import os
+import warnings
+
+from . import _gouge
+
+
+def _text(key, value):
+    """A keyword's value as the command line would spell it."""
+    if isinstance(value, (bool, float)) or key in ("box",):
+        return value
+    if isinstance(value, range) and value.step == 1 and len(value):
+        return f"{value.start}-{value.stop - 1}"
+    if isinstance(value, (list, tuple, set, frozenset)):
+        items = sorted(value) if isinstance(value, (set, frozenset)) else value
+        return (" " if key in ("columns", "plate_force_columns") else ",").join(str(v) for v in items)
+    return str(value)
+
+
+def _paths(value):
+    if isinstance(value, (str, os.PathLike)):
+        return [os.fspath(value)]
+    return [os.fspath(v) for v in value]
+
+
+def read(format, contacts, particles, **options):
+    """Reads another code's run with gouge's readers, exactly as `gouge convert` and
+    `gouge analyze --format` do, and returns its snapshots (gouge.Snapshot) in step order.
+
+    format     "liggghts", "lammps", "esys-raw-with-id", "esys-raw-with-pos-id", "esys-raw2",
+               "mercury" or "csv"
+    contacts   file(s) or shell patterns ("post/contacts_*.dump"); particles likewise
+    options    the command's options, "--" dropped and "-" written "_": columns="id force
+               contactPoint", plate_types=2, top_ids=range(241, 481), bottom_ids="1-240",
+               top_wall, bottom_wall, shear_axis="x", normal_axis="z", periodic="x",
+               box=[xlo, xhi, ylo, yhi, zlo, zhi], timestep_s, esys_steps="0:1000",
+               position_tolerance_m, allow_step_mismatch, drop_untouching_forces,
+               csv_native_walls, pair_style, plate_forces (the snapshots then get the series'
+               shear strain), plate_force_columns, plate_positions, plate_force_steps,
+               esys_wall_order.
+    Errors raise gouge.Error with the command's message (it names the option as --plate-types).
+    What the reading infers (a step mapping) is told as a warning.
+    """
+    kwargs = {"format": format, "contacts": _paths(contacts), "particles": _paths(particles)}
+    for key, value in options.items():
+        kwargs[key] = None if value is None else _text(key, value)
+    return _gouge.read_foreign(kwargs, lambda note: warnings.warn(note, stacklevel=3))

@@ -1,0 +1,137 @@
+"""A gouge run folder (docs/run-folder.md) and its analysis (docs/analysis-files.md)."""
+import json
+import os
+import tomllib
+from collections.abc import Sequence
+from functools import cached_property
+from pathlib import Path
+
+import pandas as pd
+
+from . import _gouge
+from ._gouge import Error
+
+
+def read_snapshot(path):
+    """One gouge snapshot file (.h5) as a gouge.Snapshot."""
+    return _gouge.read_snapshot(os.fspath(path))
+
+
+def read_timeseries(path):
+    """timeseries.csv as a DataFrame: the columns of the file in its order (units in their
+    names), read by gouge's own reader (a last line still being written is left out)."""
+    path = Path(path)
+    table = _gouge.read_timeseries(os.fspath(path))
+    with open(path, encoding="utf-8") as f:
+        header = [name.strip() for name in f.readline().rstrip("\r\n").split(",")]
+    data = {}
+    for name in header:
+        if name == "stage" and table["stage"] is not None:
+            data[name] = table["stage"]
+        elif name in table["columns"]:
+            data[name] = table["columns"][name]
+    frame = pd.DataFrame(data)
+    for name in ("step", "contacts"):  # whole numbers in the file
+        if name in frame and frame[name].notna().all():
+            frame[name] = frame[name].astype("int64")
+    return frame
+
+
+class SnapshotList(Sequence):
+    """The snapshots of a run, in step order, read from their files only when indexed."""
+
+    def __init__(self, files):
+        self.files = list(files)
+
+    def __len__(self):
+        return len(self.files)
+
+    def __getitem__(self, index):
+        if isinstance(index, slice):
+            return SnapshotList(self.files[index])
+        return read_snapshot(self.files[index])
+
+    @property
+    def steps(self):
+        """The step of each snapshot, from its file name (snapshot_<step>.h5)."""
+        return [int(f.stem.split("_")[-1]) for f in self.files]
+
+    def __repr__(self):
+        return f"<{len(self)} snapshots>"
+
+
+class Run:
+    """A run folder: gouge.Run("my_run").
+
+    config            the resolved configuration (config.toml) as a dict
+    status            run_status.json as a dict
+    timeseries        timeseries.csv as a DataFrame (SI units in the column names)
+    snapshots         the snapshots (lazy: each file is read when indexed)
+    per_snapshot      analysis/per_snapshot.csv as a DataFrame (after `gouge analyze`)
+    table2, correlations, friction_drops   the other analysis tables as DataFrames
+    snapshot_analyses analysis/snapshots.jsonl: one dict per snapshot (curves, histograms)
+    """
+
+    def __init__(self, path):
+        self.path = Path(path)
+        if not self.path.is_dir():
+            raise Error(f"{self.path}: no such run folder")
+
+    def __repr__(self):
+        return f"gouge.Run({os.fspath(self.path)!r})"
+
+    def _file(self, name, made_by):
+        f = self.path / name
+        if not f.is_file():
+            raise Error(f"{f}: not there ({made_by})")
+        return f
+
+    def _analysis_file(self, name):
+        return self._file(Path("analysis") / name, f"run `gouge analyze {self.path}` first")
+
+    @cached_property
+    def config(self):
+        f = self._file("config.toml", "written by gouge run")
+        try:
+            with open(f, "rb") as fh:
+                return tomllib.load(fh)
+        except tomllib.TOMLDecodeError as e:
+            raise Error(f"{f}: {e}") from None
+
+    @property
+    def status(self):
+        with open(self._file("run_status.json", "written by gouge run"), encoding="utf-8") as fh:
+            return json.load(fh)
+
+    @cached_property
+    def timeseries(self):
+        return read_timeseries(self._file("timeseries.csv", "written by gouge run"))
+
+    @property
+    def snapshots(self):
+        return SnapshotList(sorted((self.path / "snapshots").glob("snapshot_*.h5")))
+
+    @property
+    def has_analysis(self):
+        return (self.path / "analysis" / "per_snapshot.csv").is_file()
+
+    @cached_property
+    def per_snapshot(self):
+        return pd.read_csv(self._analysis_file("per_snapshot.csv"))
+
+    @cached_property
+    def table2(self):
+        return pd.read_csv(self._analysis_file("summary_table2.csv"))
+
+    @cached_property
+    def correlations(self):
+        return pd.read_csv(self._analysis_file("correlations.csv"))
+
+    @cached_property
+    def friction_drops(self):
+        return pd.read_csv(self._analysis_file("friction_drops.csv"))
+
+    @cached_property
+    def snapshot_analyses(self):
+        with open(self._analysis_file("snapshots.jsonl"), encoding="utf-8") as fh:
+            return [json.loads(line) for line in fh if line.strip()]
