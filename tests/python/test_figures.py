@@ -37,6 +37,11 @@ def line_data(ax, label):
     return line.get_xdata(), line.get_ydata()
 
 
+@pytest.fixture(scope="module")
+def figures(tiny_run):
+    return paper_figures.make_figures(tiny_run)
+
+
 def test_png_files_one_column_wide(tiny_run, tmp_path):
     paths = gouge.figures(gouge.Run(tiny_run), out_dir=tmp_path)
     names = {p.stem for p in paths}
@@ -65,8 +70,8 @@ def test_gouge_figures_on_a_folder_without_data(tmp_path):
     assert p.stderr.startswith("gouge figures: error: ") and str(tmp_path) in p.stderr
 
 
-def test_fig4_is_the_shear_rows_of_timeseries_csv(tiny_run):
-    fig = paper_figures.make_figures(tiny_run)["fig4_friction"]
+def test_fig4_is_the_shear_rows_of_timeseries_csv(tiny_run, figures):
+    fig = figures["fig4_friction"]
     shear = [r for r in rows(tiny_run / "timeseries.csv") if r["stage"] == "shear"]
     strain = [float(r["shear_strain"]) for r in shear]
     for label, column in (("mean", "friction"), ("top plate", "friction_top"), ("bottom plate", "friction_bottom")):
@@ -76,8 +81,8 @@ def test_fig4_is_the_shear_rows_of_timeseries_csv(tiny_run):
     assert np.allclose(y, [float(r["normal_stress_pa"]) * 1e-6 for r in shear], rtol=1e-15)
 
 
-def test_fig6_and_s2_are_per_snapshot_csv(tiny_run):
-    figs = paper_figures.make_figures(tiny_run)
+def test_fig6_and_s2_are_per_snapshot_csv(tiny_run, figures):
+    figs = figures
     ps = rows(tiny_run / "analysis" / "per_snapshot.csv")
     strain = [number(r["shear_strain"]) for r in ps]
     x, y = line_data(figs["fig6a_kp1_fc_friction"].axes[0], "K+1")
@@ -91,14 +96,14 @@ def test_fig6_and_s2_are_per_snapshot_csv(tiny_run):
     assert np.array_equal(offsets[:, 0], [number(r["F_c_rel"]) for r in ps])
 
 
-def test_force_distribution_is_the_last_snapshots_histogram(tiny_run):
+def test_force_distribution_is_the_last_snapshots_histogram(tiny_run, figures):
     with open(tiny_run / "analysis" / "snapshots.jsonl") as f:
         last = [json.loads(line) for line in f][-1]
     h = last["force_histogram"]
     width = (h["hi"] - h["lo"]) / h["bins"]
     expected = [(h["lo"] + (k + 0.5) * width, n / (last["n_force_contacts"] * width))
                 for k, n in enumerate(h["counts"]) if n > 0]
-    x, y = paper_figures.make_figures(tiny_run)["force_distribution"].axes[0].get_lines()[0].get_data()
+    x, y = figures["force_distribution"].axes[0].get_lines()[0].get_data()
     assert np.allclose(np.column_stack([x, y]), expected, rtol=1e-12)
     # a density: it integrates to the fraction of forces inside the histogram's range
     assert np.sum(y) * width == pytest.approx(1 - h["overflow"] / last["n_force_contacts"])
