@@ -7,6 +7,7 @@ from ._gouge import Error, Snapshot
 
 ROLE_GOUGE, ROLE_TOP, ROLE_BOTTOM = 0, 1, 2
 WALL_BOTTOM, WALL_TOP = -1, -2  # a contact's second end may be a wall (core/snapshot.h)
+WALL_LOWEST = -5                 # -3 / -4 side walls, -5 any other wall: not in the network
 
 # What a spanning cluster's entry keeps when the particles have no positions.
 _TOPOLOGY_KEYS = ("label", "size", "contacts", "top_particles", "bottom_particles", "particle_ids")
@@ -121,8 +122,9 @@ def analyze(snapshot=None, *, ends=None, forces=None, roles=None, top=None, bott
             n_particles = int(ends.max()) + 1 if c and particle_ids is None else 0
     n = int(n_particles)
     ids = np.arange(n, dtype=np.int64) if particle_ids is None else _array(particle_ids, "particle_ids", np.int64, f"({n},)", (1,))
-    if particle_ids is None and c and (ends[:, 0].min() < 0 or ends.max() >= n or ends[:, 1].min() < WALL_TOP):
-        raise Error(f"ends: particle indices must be in 0..{n - 1} (a second end may be -1 bottom wall, -2 top wall)")
+    if particle_ids is None and c and (ends[:, 0].min() < 0 or ends.max() >= n or ends[:, 1].min() < WALL_LOWEST):
+        raise Error(f"ends: particle indices must be in 0..{n - 1} (a second end may be a wall: -1 bottom, "
+                    "-2 top, -3 to -5 others)")
     has_positions = positions is not None
     pos = np.zeros((n, 3)) if positions is None else _array(positions, "positions", np.float64, f"({n}, 3)", (2,))
     rad = np.zeros(n) if radii is None else _array(radii, "radii", np.float64, f"({n},)", (1,))

@@ -110,14 +110,19 @@ def fig5_orientation(run, window=None):
     return fig
 
 
-def fig6a_kp1_fc_friction(run):
+def _against_strain(run, name):
+    """per_snapshot.csv, a figure with one axes whose x is the shear strain, and that strain."""
     ps = run.per_snapshot
-    fig = _figure("fig6a_kp1_fc_friction")
+    fig = _figure(name)
     ax = fig.subplots()
-    x = ps["shear_strain"].to_numpy()
+    ax.set_xlabel(STRAIN)
+    return ps, fig, ax, ps["shear_strain"].to_numpy()
+
+
+def fig6a_kp1_fc_friction(run):
+    ps, fig, ax, x = _against_strain(run, "fig6a_kp1_fc_friction")
     ax.plot(x, ps["K_plus_1"].to_numpy(), "o-", color="C3", label="K+1")
     _log_if_wide(ax, ps["K_plus_1"])
-    ax.set_xlabel(STRAIN)
     ax.set_ylabel("K+1 (particles)", color="C3")
     fc = ax.twinx()
     fc.plot(x, ps["F_c_rel"].to_numpy(), "s-", color="C0", label="F$_c$/F$_{max}$")
@@ -147,14 +152,10 @@ def fig6b_kp1_vs_fc(run):
 
 
 def figS2_forces(run):
-    ps = run.per_snapshot
-    fig = _figure("figS2_forces")
-    ax = fig.subplots()
-    x = ps["shear_strain"].to_numpy()
+    ps, fig, ax, x = _against_strain(run, "figS2_forces")
     for column, label, marker in (("F_max", "F$_{max}$", "^-"), ("F_c", "F$_c$", "o-"), ("F_mean", "F$_{mean}$", "s-")):
         ax.plot(x, ps[column].to_numpy(), marker, label=label)
     _log_if_wide(ax, pd.concat([ps["F_max"], ps["F_mean"]]))
-    ax.set_xlabel(STRAIN)
     ax.set_ylabel("force (N)")
     ax.legend(ncols=3)
     return fig

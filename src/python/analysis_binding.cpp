@@ -54,7 +54,8 @@ py::dict analyze(const Snapshot& s, const std::optional<std::vector<std::string>
     py::list spanning = results[k].cast<py::dict>()["spanning"];
     const auto ids = spanning_particle_ids(s, a, a.thresholds[k]);
     for (std::size_t l = 0; l < ids.size() && l < spanning.size(); ++l)
-      spanning[l].cast<py::dict>()["particle_ids"] = py::array_t<std::int64_t>(py::ssize_t(ids[l].size()), ids[l].data());
+      spanning[l].cast<py::dict>()["particle_ids"] =
+          py::array_t<std::int64_t>(py::ssize_t(ids[l].size()), ids[l].data());
   }
   return out;
 }

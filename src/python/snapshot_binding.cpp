@@ -43,10 +43,14 @@ py::array_t<std::uint8_t> view(const std::vector<Role>& v, py::handle owner) {
                                              reinterpret_cast<const std::uint8_t*>(v.data()), owner));
 }
 
-// A read-only property returning a view of the member that `get` picks.
-template <typename Get>
-auto array_property(Get get) {
-  return [get](py::object self) { return view(get(self.cast<const Snapshot&>()), self); };
+// Getters of read-only properties: a view of one array of the particles or the contacts.
+template <typename T>
+auto particle_array(std::vector<T> SnapshotParticles::*member) {
+  return [member](py::object self) { return view(self.cast<const Snapshot&>().particles.*member, self); };
+}
+template <typename T>
+auto contact_array(std::vector<T> SnapshotContacts::*member) {
+  return [member](py::object self) { return view(self.cast<const Snapshot&>().contacts.*member, self); };
 }
 
 // Copies an (n, 3) array of doubles (any n; `what` names it in messages).
@@ -138,25 +142,32 @@ void bind_snapshot(py::module_& m) {
       .def_property_readonly("periodic", [](const Snapshot& s) { return s.box.periodic; })
       .def_property_readonly("n_particles", [](const Snapshot& s) { return s.particles.size(); })
       .def_property_readonly("n_contacts", [](const Snapshot& s) { return s.contacts.size(); })
-      .def_property_readonly("particle_id", array_property([](const Snapshot& s) -> auto& { return s.particles.id; }))
-      .def_property_readonly("radius_m", array_property([](const Snapshot& s) -> auto& { return s.particles.radius_m; }))
-      .def_property_readonly("position_m", array_property([](const Snapshot& s) -> auto& { return s.particles.position_m; }))
-      .def_property_readonly("velocity_m_per_s",
-                             array_property([](const Snapshot& s) -> auto& { return s.particles.velocity_m_per_s; }))
-      .def_property_readonly("angular_velocity_rad_per_s", array_property([](const Snapshot& s) -> auto& {
-                               return s.particles.angular_velocity_rad_per_s;
-                             }))
-      .def_property_readonly("role", array_property([](const Snapshot& s) -> auto& { return s.particles.role; }))
-      .def_property_readonly("contact_id_i", array_property([](const Snapshot& s) -> auto& { return s.contacts.id_i; }))
-      .def_property_readonly("contact_id_j", array_property([](const Snapshot& s) -> auto& { return s.contacts.id_j; }))
-      .def_property_readonly("contact_point_m",
-                             array_property([](const Snapshot& s) -> auto& { return s.contacts.contact_point_m; }))
-      .def_property_readonly("force_normal_n",
-                             array_property([](const Snapshot& s) -> auto& { return s.contacts.force_normal_n; }))
-      .def_property_readonly("force_tangential_n",
-                             array_property([](const Snapshot& s) -> auto& { return s.contacts.force_tangential_n; }))
-      .def_property_readonly("branch_m", array_property([](const Snapshot& s) -> auto& { return s.contacts.branch_m; }))
-      .def_property_readonly("overlap_m", array_property([](const Snapshot& s) -> auto& { return s.contacts.overlap_m; }))
+      .def_property_readonly("particle_id", particle_array(&SnapshotParticles::id))
+      .def_property_readonly("radius_m", particle_array(&SnapshotParticles::radius_m))
+      .def_property_readonly("position_m", particle_array(&SnapshotParticles::position_m))
+      .def_property_readonly("velocity_m_per_s", particle_array(&SnapshotParticles::velocity_m_per_s))
+      .def_property_readonly("angular_velocity_rad_per_s",
+                             particle_array(&SnapshotParticles::angular_velocity_rad_per_s))
+      .def_property_readonly("role", particle_array(&SnapshotParticles::role))
+      .def_property_readonly("contact_id_i", contact_array(&SnapshotContacts::id_i))
+      .def_property_readonly("contact_id_j", contact_array(&SnapshotContacts::id_j))
+      .def_property_readonly("contact_point_m", contact_array(&SnapshotContacts::contact_point_m))
+      .def_property_readonly("force_normal_n", contact_array(&SnapshotContacts::force_normal_n))
+      .def_property_readonly("force_tangential_n", contact_array(&SnapshotContacts::force_tangential_n))
+      .def_property_readonly("branch_m", contact_array(&SnapshotContacts::branch_m))
+      .def_property_readonly("overlap_m", contact_array(&SnapshotContacts::overlap_m))
+      .def_property_readonly(
+          "contact_ends",
+          [](const Snapshot& s) {  // a new (C, 2) array: the snapshot keeps the two ends apart
+            py::array_t<std::int64_t> ends({py::ssize_t(s.contacts.size()), py::ssize_t(2)});
+            auto e = ends.mutable_unchecked<2>();
+            for (std::size_t c = 0; c < s.contacts.size(); ++c) {
+              e(py::ssize_t(c), 0) = s.contacts.id_i[c];
+              e(py::ssize_t(c), 1) = s.contacts.id_j[c];
+            }
+            return ends;
+          },
+          "(C, 2) contact_id_i and contact_id_j side by side (a copy), as gouge.analyze(ends=...) takes them")
       .def("write", [](const Snapshot& s, const std::filesystem::path& path) { write_snapshot_hdf5(path, s); },
            py::arg("path"), "Writes the snapshot as a gouge snapshot file (HDF5), atomically.")
       .def("__repr__", [](const Snapshot& s) {

@@ -59,7 +59,8 @@ def test_arrays_of_a_snapshot_give_its_numbers(tiny_run):
     run = gouge.Run(tiny_run)
     s = run.snapshots[-1]
     whole = gouge.analyze(s, force="normal")
-    ends = np.column_stack([s.contact_id_i, s.contact_id_j])
+    ends = s.contact_ends
+    assert np.array_equal(ends, np.column_stack([s.contact_id_i, s.contact_id_j]))
     by_arrays = gouge.analyze(ends=ends, forces=s.force_normal_n, particle_ids=s.particle_id,
                               roles=s.role, positions=s.position_m, force="normal")
     for key in ("F_c", "F_max", "F_mean", "K_plus_1", "spanning_sizes_at_F_c", "n_force_contacts"):
