@@ -26,7 +26,7 @@ import numpy as np
 import pandas as pd
 from matplotlib import colormaps, rc_context
 from matplotlib.figure import Figure
-from matplotlib.ticker import MaxNLocator
+from matplotlib.ticker import FuncFormatter, LogLocator, MaxNLocator, NullFormatter
 
 from ._gouge import Error
 from .run import Run
@@ -45,12 +45,21 @@ def _figure(name):
     return Figure(figsize=(COLUMN_WIDTH_IN, HEIGHT_IN.get(name, DEFAULT_HEIGHT_IN)), layout="constrained")
 
 
+def _log_axis(ax, axis="y"):
+    """A log axis whose ticks 1, 2, 5, 10, 20, ... are written as numbers (as the report's)."""
+    (ax.set_yscale if axis == "y" else ax.set_xscale)("log")
+    a = ax.yaxis if axis == "y" else ax.xaxis
+    a.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+    a.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    a.set_minor_formatter(NullFormatter())
+
+
 def _log_if_wide(ax, values, axis="y"):
     """A log axis where the values span at least a factor of 10 (as the report's plots)."""
     v = np.asarray(values, dtype=float)
     v = v[np.isfinite(v) & (v > 0)]
     if len(v) and v.max() >= 10 * v.min():
-        (ax.set_yscale if axis == "y" else ax.set_xscale)("log")
+        _log_axis(ax, axis)
 
 
 def fig4_friction(run):
@@ -207,7 +216,7 @@ def force_distribution(run):
     ax = fig.subplots()
     x, y = force_distribution_points(r)
     ax.plot(x, y, "o", color="k")  # markers only: empty bins are not drawn as zero
-    ax.set_yscale("log")
+    _log_axis(ax)
     ax.set_xlabel("F/F$_{mean}$")
     ax.set_ylabel("P(F/F$_{mean}$)")
     ax.set_title(f"step {r['step']}, strain {r['shear_strain']:.3g}", fontsize=7)
@@ -224,7 +233,7 @@ def figS1_kp1_vs_stress(table):
     for d, rows in _by_diameter(table):
         ax.errorbar(rows["sigma_n_mpa"].to_numpy(), rows["Kp1_mean"].to_numpy(), yerr=rows["Kp1_std"].to_numpy(),
                     fmt="o-", capsize=2, label=f"d = {d:.0f} µm")
-    ax.set_yscale("log")
+    _log_axis(ax)
     ax.set_xlabel("σ$_n$ (MPa)")
     ax.set_ylabel("K+1 (particles)")
     ax.legend()
@@ -241,7 +250,7 @@ def figS2_forces_vs_stress(table):
                     color="C3", capsize=2, label=f"F$_c$, {d:.0f} µm")
         ax.plot(x, rows["F_mean_n"].to_numpy(), "s" + ls, color="C0", label=f"F$_{{mean}}$, {d:.0f} µm")
         ax.plot(x, rows["F_max_n"].to_numpy(), "^" + ls, color="C2", label=f"F$_{{max}}$, {d:.0f} µm")
-    ax.set_yscale("log")
+    _log_axis(ax)
     ax.set_xlabel("σ$_n$ (MPa)")
     ax.set_ylabel("force (N)")
     ax.legend(ncols=2, fontsize=6)
