@@ -85,7 +85,7 @@ class Runner {
         // (ranks get a signal at slightly different times: they agree on the step to stop at)
         if (stop_agreed()) {
           state = "stopped";
-          interrupted = true;
+          interrupted = !m_stop_asked;  // (a progress callback that said stop is not an interruption)
           break;
         }
         if (m_control.stop_after_steps >= 0 &&
@@ -127,8 +127,9 @@ class Runner {
   // 50 steps on several ranks (a message each), every step on one.
   bool stop_agreed() const {
     Communicator& comm = m_sim.comm();
-    if (comm.size() == 1) return g_stop_requested;
-    return m_sim.step_count % 50 == 0 && comm.any(g_stop_requested);
+    const bool asked = g_stop_requested || m_stop_asked;
+    if (comm.size() == 1) return asked;
+    return m_sim.step_count % 50 == 0 && comm.any(asked);
   }
 
   void after_step() {
@@ -317,6 +318,9 @@ class Runner {
                          m_config.loading.normal_stress_pa * 1e-6);
     }
     m_line.update(text, m_sim.step_count, m_sim.particle_count(), fraction);
+    if (m_control.on_progress &&
+        !m_control.on_progress({stage_name(m_progress.stage), m_sim.step_count, strain(), fraction, text}))
+      m_stop_asked = true;
   }
 
   const SimulationConfig& m_config;
@@ -329,6 +333,7 @@ class Runner {
   std::optional<vtk::SeriesWriter> m_vtk;
   double m_last_friction = 0.0, m_last_normal = 0.0;
   double m_previous_strain = 0.0;  // strain() after the previous step (for snapshot_every_strain)
+  bool m_stop_asked = false;       // by RunControl::on_progress
   SimulationConfig m_resolved;     // what config.toml says: m_config with the derived values
 };
 
