@@ -1,7 +1,8 @@
 #pragma once
 // The whole state of a simulation in one place, in an order that does not depend on how many
-// ranks ran it or how they numbered their slots: gouge, bottom plate, top plate, each by
-// global id; the pairs by (i, j) in those slots. What checkpoints store and snapshots show.
+// ranks ran it or how they numbered their slots: gouge, bottom plate, top plate, each in the
+// cells of the spatial sort (z, y, x) and by global id within a cell; the pairs by (i, j) in
+// those slots. What checkpoints store and snapshots show.
 #include <vector>
 
 #include "engine/pair_list.h"
