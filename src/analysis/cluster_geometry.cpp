@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 
 #include "analysis/axis_angle.h"
@@ -54,73 +53,126 @@ ClusterGeometry geometry_of_points(const std::vector<Vec3>& points, int shear_ax
   return out;
 }
 
-ClusterGeometry cluster_geometry(const Snapshot& snapshot, const ContactGraph& g,
-                                 const std::vector<std::uint32_t>& order, const ClusterSet& set,
-                                 std::int32_t label) {
-  const ClusterInfo& info = set.clusters.at(std::size_t(label));
-  // Adjacency (CSR) of this cluster's edges.
-  std::vector<std::uint32_t> edges;
-  for (std::uint32_t k = 0; k < set.network_contacts; ++k) {
-    const std::uint32_t c = order[k];
-    if (set.label_of_contact[c] == label && !is_boundary_end(g.node_b[c])) edges.push_back(c);
+namespace {
+
+// The geometry of the clusters labelled first .. last-1, from one pass over the nodes and one
+// over the network contacts (instead of one pass per cluster: a million-grain snapshot has
+// hundreds of spanning clusters at the lower thresholds).
+std::vector<ClusterGeometry> geometry_of_labels(const Snapshot& snapshot, const ContactGraph& g,
+                                                const std::vector<std::uint32_t>& order,
+                                                const ClusterSet& set, std::uint32_t first,
+                                                std::uint32_t last) {
+  const std::uint32_t labels = last - first;
+  const auto slot = [&](std::int32_t label) {  // 0 .. labels-1, or labels for any other
+    const auto l = std::uint32_t(label) - first;  // -1 wraps to a large number
+    return label >= 0 && l < labels ? l : labels;
+  };
+  // Each cluster's nodes in node order (local node k of a cluster is its k-th lowest node) and
+  // its edges in force order: what the walk of one cluster always saw.
+  std::vector<std::uint32_t> node_start(labels + 2, 0), edge_start(labels + 2, 0);
+  for (std::uint32_t v = 0; v < g.n_nodes; ++v) ++node_start[slot(set.label_of_node[v]) + 1];
+  const auto is_edge = [&](std::uint32_t c) { return !is_boundary_end(g.node_b[c]); };
+  for (std::uint32_t k = 0; k < set.network_contacts; ++k)
+    if (is_edge(order[k])) ++edge_start[slot(set.label_of_contact[order[k]]) + 1];
+  for (std::uint32_t l = 0; l <= labels; ++l) {
+    node_start[l + 1] += node_start[l];
+    edge_start[l + 1] += edge_start[l];
   }
-  // Local numbering of the cluster's nodes in node order: a table marks them (no sort, no
-  // binary search per edge end: on a million-grain snapshot those were most of the analysis).
-  constexpr std::uint32_t unmarked = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint32_t> local_of_node(g.n_nodes, unmarked);
-  local_of_node[info.first_node] = 0;
-  for (std::uint32_t c : edges) local_of_node[g.node_a[c]] = local_of_node[g.node_b[c]] = 0;
-  std::vector<std::uint32_t> nodes;
-  nodes.reserve(info.size);
-  for (std::uint32_t v = 0; v < g.n_nodes; ++v)
-    if (local_of_node[v] != unmarked) {
-      local_of_node[v] = std::uint32_t(nodes.size());
-      nodes.push_back(v);
+  std::vector<std::uint32_t> nodes(node_start[labels]), edges(edge_start[labels]);
+  std::vector<std::uint32_t> local_of_node(g.n_nodes, 0);
+  {
+    std::vector<std::uint32_t> fill(node_start.begin(), node_start.begin() + labels);
+    for (std::uint32_t v = 0; v < g.n_nodes; ++v) {
+      const std::uint32_t l = slot(set.label_of_node[v]);
+      if (l == labels) continue;
+      local_of_node[v] = fill[l] - node_start[l];
+      nodes[fill[l]++] = v;
     }
-  auto local = [&](std::uint32_t v) { return local_of_node[v]; };
-  const std::size_t n = nodes.size();
-  std::vector<std::uint32_t> start(n + 1, 0), adjacent(2 * edges.size());
-  std::vector<std::uint32_t> ea(edges.size()), eb(edges.size());
-  for (std::size_t e = 0; e < edges.size(); ++e) {
-    ea[e] = local(g.node_a[edges[e]]);
-    eb[e] = local(g.node_b[edges[e]]);
-    ++start[ea[e] + 1];
-    ++start[eb[e] + 1];
-  }
-  for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-  for (std::size_t e = 0; e < edges.size(); ++e) {
-    adjacent[fill[ea[e]]++] = std::uint32_t(e);
-    adjacent[fill[eb[e]]++] = std::uint32_t(e);
+    fill.assign(edge_start.begin(), edge_start.begin() + labels);
+    for (std::uint32_t k = 0; k < set.network_contacts; ++k) {
+      const std::uint32_t c = order[k];
+      const std::uint32_t l = slot(set.label_of_contact[c]);
+      if (l < labels && is_edge(c)) edges[fill[l]++] = c;
+    }
   }
 
   const auto& position = snapshot.particles.position_m;
-  auto centre = [&](std::uint32_t local_node) {
-    return position[g.particle_of_node[nodes[local_node]]];
-  };
-  std::vector<Vec3> unwrapped(n);
-  std::vector<std::uint8_t> seen(n, 0);
-  std::vector<std::uint32_t> queue;
-  queue.reserve(n);
-  const std::uint32_t root = local(info.first_node);
-  unwrapped[root] = centre(root);
-  seen[root] = 1;
-  queue.push_back(root);
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const std::uint32_t u = queue[head];
-    for (std::uint32_t q = start[u]; q < start[u + 1]; ++q) {
-      const std::uint32_t e = adjacent[q];
-      const bool forward = ea[e] == u;  // branch runs from a to b
-      const std::uint32_t v = forward ? eb[e] : ea[e];
-      if (seen[v]) continue;
-      Vec3 branch = g.branch_m[edges[e]];
-      if (branch == Vec3{}) branch = minimum_image(snapshot.box, centre(ea[e]), centre(eb[e]));
-      unwrapped[v] = forward ? unwrapped[u] + branch : unwrapped[u] - branch;
-      seen[v] = 1;
-      queue.push_back(v);
+  std::vector<ClusterGeometry> out;
+  out.reserve(labels);
+  std::vector<std::uint32_t> start, adjacent, ea, eb, queue;
+  std::vector<Vec3> unwrapped;
+  std::vector<std::uint8_t> seen;
+  for (std::uint32_t l = 0; l < labels; ++l) {
+    const std::uint32_t* my_nodes = nodes.data() + node_start[l];
+    const std::uint32_t* my_edges = edges.data() + edge_start[l];
+    const std::size_t n = node_start[l + 1] - node_start[l];
+    const std::size_t n_edges = edge_start[l + 1] - edge_start[l];
+    // Adjacency (CSR) of this cluster's edges.
+    start.assign(n + 1, 0);
+    adjacent.resize(2 * n_edges);
+    ea.resize(n_edges);
+    eb.resize(n_edges);
+    for (std::size_t e = 0; e < n_edges; ++e) {
+      ea[e] = local_of_node[g.node_a[my_edges[e]]];
+      eb[e] = local_of_node[g.node_b[my_edges[e]]];
+      ++start[ea[e] + 1];
+      ++start[eb[e] + 1];
     }
+    for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+    {
+      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+      for (std::size_t e = 0; e < n_edges; ++e) {
+        adjacent[fill[ea[e]]++] = std::uint32_t(e);
+        adjacent[fill[eb[e]]++] = std::uint32_t(e);
+      }
+    }
+    auto centre = [&](std::uint32_t local_node) {
+      return position[g.particle_of_node[my_nodes[local_node]]];
+    };
+    // Breadth first from the cluster's lowest node (local 0), which stays where the snapshot
+    // has it.
+    unwrapped.assign(n, Vec3{});
+    seen.assign(n, 0);
+    queue.clear();
+    if (n > 0) {
+      unwrapped[0] = centre(0);
+      seen[0] = 1;
+      queue.push_back(0);
+    }
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const std::uint32_t u = queue[head];
+      for (std::uint32_t q = start[u]; q < start[u + 1]; ++q) {
+        const std::uint32_t e = adjacent[q];
+        const bool forward = ea[e] == u;  // branch runs from a to b
+        const std::uint32_t v = forward ? eb[e] : ea[e];
+        if (seen[v]) continue;
+        Vec3 branch = g.branch_m[my_edges[e]];
+        if (branch == Vec3{}) branch = minimum_image(snapshot.box, centre(ea[e]), centre(eb[e]));
+        unwrapped[v] = forward ? unwrapped[u] + branch : unwrapped[u] - branch;
+        seen[v] = 1;
+        queue.push_back(v);
+      }
+    }
+    out.push_back(geometry_of_points(unwrapped, snapshot.shear_axis, snapshot.normal_axis));
   }
-  return geometry_of_points(unwrapped, snapshot.shear_axis, snapshot.normal_axis);
+  return out;
+}
+
+}  // namespace
+
+ClusterGeometry cluster_geometry(const Snapshot& snapshot, const ContactGraph& g,
+                                 const std::vector<std::uint32_t>& order, const ClusterSet& set,
+                                 std::int32_t label) {
+  set.clusters.at(std::size_t(label));  // throws for a label the set does not have
+  return geometry_of_labels(snapshot, g, order, set, std::uint32_t(label),
+                            std::uint32_t(label) + 1).front();
+}
+
+std::vector<ClusterGeometry> spanning_cluster_geometry(const Snapshot& snapshot,
+                                                       const ContactGraph& g,
+                                                       const std::vector<std::uint32_t>& order,
+                                                       const ClusterSet& set) {
+  return geometry_of_labels(snapshot, g, order, set, 0, set.spanning_clusters);
 }
 
 }  // namespace gouge::analysis

@@ -36,6 +36,13 @@ ClusterGeometry cluster_geometry(const Snapshot& snapshot, const ContactGraph& g
                                  const std::vector<std::uint32_t>& order, const ClusterSet& set,
                                  std::int32_t label);
 
+// The same for every spanning cluster of set (labels 0 .. spanning_clusters-1), in label order,
+// from one pass over the network contacts for all of them.
+std::vector<ClusterGeometry> spanning_cluster_geometry(const Snapshot& snapshot,
+                                                       const ContactGraph& graph,
+                                                       const std::vector<std::uint32_t>& order,
+                                                       const ClusterSet& set);
+
 // From already unwrapped positions (used by the above; public for tests).
 ClusterGeometry geometry_of_points(const std::vector<Vec3>& points, int shear_axis,
                                    int normal_axis);

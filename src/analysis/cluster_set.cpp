@@ -20,46 +20,68 @@ std::uint32_t network_contact_count(const ContactGraph& g, const std::vector<std
   return std::uint32_t(it - order.begin());
 }
 
-ClusterSet clusters_at_threshold(const ContactGraph& g, const std::vector<std::uint32_t>& order,
-                                 double F_t) {
-  ClusterSet out;
-  out.F_t = F_t;
-  const std::uint32_t m = network_contact_count(g, order, F_t);
-  out.network_contacts = m;
-  UnionFind sets(g.n_nodes);
-  std::vector<std::uint8_t> node_touch(g.n_nodes, 0);  // boundary bits of the node itself
-  std::vector<std::uint8_t> active(g.n_nodes, 0);
-  for (std::uint32_t k = 0; k < m; ++k) {
-    const std::uint32_t c = order[k];
-    const std::uint32_t a = g.node_a[c], b = g.node_b[c];
-    active[a] = 1;
-    if (is_boundary_end(b)) {
-      const std::uint8_t bit = b == top_boundary ? touches_top : touches_bottom;
-      node_touch[a] |= bit;
-      sets.add_mask(sets.find(a), bit);
-    } else {
-      active[b] = 1;
-      const std::uint32_t ra = sets.find(a), rb = sets.find(b);
-      if (ra != rb) sets.join_roots(ra, rb);
+namespace {
+
+// The network while contacts are added strongest first; read at each threshold on the way
+// down, so that one union-find serves every threshold.
+class GrowingNetwork {
+ public:
+  GrowingNetwork(const ContactGraph& g, const std::vector<std::uint32_t>& order)
+      : m_graph(g), m_order(order), m_sets(g.n_nodes), m_node_touch(g.n_nodes, 0),
+        m_active(g.n_nodes, 0) {}
+
+  // Adds order[added .. m).
+  void add_until(std::uint32_t m) {
+    const ContactGraph& g = m_graph;
+    for (; m_added < m; ++m_added) {
+      const std::uint32_t c = m_order[m_added];
+      const std::uint32_t a = g.node_a[c], b = g.node_b[c];
+      m_active[a] = 1;
+      if (is_boundary_end(b)) {
+        const std::uint8_t bit = b == top_boundary ? touches_top : touches_bottom;
+        m_node_touch[a] |= bit;  // boundary bits of the node itself
+        m_sets.add_mask(m_sets.find(a), bit);
+      } else {
+        m_active[b] = 1;
+        const std::uint32_t ra = m_sets.find(a), rb = m_sets.find(b);
+        if (ra != rb) m_sets.join_roots(ra, rb);
+      }
     }
   }
+
+  // The clusters of the contacts added so far.
+  ClusterSet read(double F_t);
+
+ private:
+  const ContactGraph& m_graph;
+  const std::vector<std::uint32_t>& m_order;
+  UnionFind m_sets;
+  std::vector<std::uint8_t> m_node_touch, m_active;
+  std::uint32_t m_added = 0;
+};
+
+ClusterSet GrowingNetwork::read(double F_t) {
+  const ContactGraph& g = m_graph;
+  ClusterSet out;
+  out.F_t = F_t;
+  out.network_contacts = m_added;
   // One provisional cluster per root, in node order.
   std::vector<std::int32_t> provisional(g.n_nodes, -1);
   std::vector<ClusterInfo> found;
   for (std::uint32_t v = 0; v < g.n_nodes; ++v) {
-    if (!active[v]) continue;
-    const std::uint32_t r = sets.find(v);
+    if (!m_active[v]) continue;
+    const std::uint32_t r = m_sets.find(v);
     if (provisional[r] < 0) {
       provisional[r] = std::int32_t(found.size());
       ClusterInfo info;
-      info.size = sets.size(r);
+      info.size = m_sets.size(r);
       info.first_node = v;
-      info.spanning = sets.mask(r) == touches_both;
+      info.spanning = m_sets.mask(r) == touches_both;
       found.push_back(info);
     }
     ClusterInfo& info = found[std::size_t(provisional[r])];
-    if (node_touch[v] & touches_top) ++info.top_particles;
-    if (node_touch[v] & touches_bottom) ++info.bottom_particles;
+    if (m_node_touch[v] & touches_top) ++info.top_particles;
+    if (m_node_touch[v] & touches_bottom) ++info.bottom_particles;
   }
   std::vector<std::uint32_t> rank(found.size());
   std::iota(rank.begin(), rank.end(), 0u);
@@ -77,15 +99,48 @@ ClusterSet clusters_at_threshold(const ContactGraph& g, const std::vector<std::u
   }
   out.label_of_node.assign(g.n_nodes, -1);
   for (std::uint32_t v = 0; v < g.n_nodes; ++v)
-    if (active[v]) out.label_of_node[v] = label_of_provisional[provisional[sets.find(v)]];
+    if (m_active[v]) out.label_of_node[v] = label_of_provisional[provisional[m_sets.find(v)]];
   out.label_of_contact.assign(g.size(), -1);
-  for (std::uint32_t k = 0; k < m; ++k) {
-    const std::uint32_t c = order[k];
+  for (std::uint32_t k = 0; k < m_added; ++k) {
+    const std::uint32_t c = m_order[k];
     const std::int32_t label = out.label_of_node[g.node_a[c]];
     out.label_of_contact[c] = label;
     ++out.clusters[std::size_t(label)].contacts;
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<ClusterSet> clusters_at_thresholds(const ContactGraph& g,
+                                               const std::vector<std::uint32_t>& order,
+                                               const std::vector<double>& F_t) {
+  // The thresholds strongest first (fewest network contacts first); equal counts read once.
+  std::vector<std::uint32_t> m(F_t.size());
+  for (std::size_t t = 0; t < F_t.size(); ++t) m[t] = network_contact_count(g, order, F_t[t]);
+  std::vector<std::size_t> by_count(F_t.size());
+  std::iota(by_count.begin(), by_count.end(), std::size_t(0));
+  std::stable_sort(by_count.begin(), by_count.end(),
+                   [&](std::size_t x, std::size_t y) { return m[x] < m[y]; });
+  std::vector<ClusterSet> out(F_t.size());
+  GrowingNetwork network(g, order);
+  const ClusterSet* previous = nullptr;
+  for (std::size_t t : by_count) {
+    if (previous && previous->network_contacts == m[t]) {
+      out[t] = *previous;
+      out[t].F_t = F_t[t];
+    } else {
+      network.add_until(m[t]);
+      out[t] = network.read(F_t[t]);
+    }
+    previous = &out[t];
+  }
+  return out;
+}
+
+ClusterSet clusters_at_threshold(const ContactGraph& g, const std::vector<std::uint32_t>& order,
+                                 double F_t) {
+  return std::move(clusters_at_thresholds(g, order, {F_t}).front());
 }
 
 }  // namespace gouge::analysis

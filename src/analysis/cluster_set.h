@@ -33,6 +33,12 @@ struct ClusterSet {
 ClusterSet clusters_at_threshold(const ContactGraph& graph, const std::vector<std::uint32_t>& order,
                                  double F_t);
 
+// The same at several thresholds (in any order, repeats allowed), out[t] at F_t[t]: one
+// union-find grows through the thresholds strongest first instead of one labelling each.
+std::vector<ClusterSet> clusters_at_thresholds(const ContactGraph& graph,
+                                               const std::vector<std::uint32_t>& order,
+                                               const std::vector<double>& F_t);
+
 // How many of order's contacts have F >= F_t.
 std::uint32_t network_contact_count(const ContactGraph& graph,
                                     const std::vector<std::uint32_t>& order, double F_t);

@@ -71,19 +71,21 @@ SnapshotAnalysis analyze_snapshot(const Snapshot& s, const AnalysisOptions& opti
   }
   out.forces = force_statistics(out.graph, out.order);
   out.orientation = contact_orientation(out.graph, out.forces.F_mean, s.shear_axis, s.normal_axis);
+  std::vector<double> levels;  // the resolved thresholds, labelled in one pass
   for (const ThresholdSpec& spec : options.thresholds) {
     ThresholdResult t;
     t.spec = spec;
     t.F_t = spec.resolve(out.sweep.F_c, out.forces.F_max, out.forces.F_mean);
-    if (t.F_t && out.graph.size() > 0) {
-      t.clusters = clusters_at_threshold(out.graph, out.order, *t.F_t);
-      for (std::uint32_t label = 0; label < t.clusters.spanning_clusters; ++label)
-        t.spanning_geometry.push_back(
-            cluster_geometry(s, out.graph, out.order, t.clusters, std::int32_t(label)));
-    } else if (t.F_t) {
-      t.clusters.F_t = *t.F_t;
-    }
+    if (t.F_t) t.clusters.F_t = *t.F_t;
+    if (t.F_t && out.graph.size() > 0) levels.push_back(*t.F_t);
     out.thresholds.push_back(std::move(t));
+  }
+  std::vector<ClusterSet> sets = clusters_at_thresholds(out.graph, out.order, levels);
+  std::size_t next = 0;
+  for (ThresholdResult& t : out.thresholds) {
+    if (!t.F_t || out.graph.size() == 0) continue;
+    t.clusters = std::move(sets[next++]);
+    t.spanning_geometry = spanning_cluster_geometry(s, out.graph, out.order, t.clusters);
   }
   return out;
 }
