@@ -6,6 +6,7 @@
 
 #include "analysis/axis_angle.h"
 #include "analysis/symmetric_eigen.h"
+#include "core/large_buffer.h"
 
 namespace gouge::analysis {
 
@@ -71,16 +72,25 @@ std::vector<ClusterGeometry> geometry_of_labels(const Snapshot& snapshot, const 
   // its edges in force order: what the walk of one cluster always saw.
   std::vector<std::uint32_t> node_start(labels + 2, 0), edge_start(labels + 2, 0);
   for (std::uint32_t v = 0; v < g.n_nodes; ++v) ++node_start[slot(set.label_of_node[v]) + 1];
-  const auto is_edge = [&](std::uint32_t c) { return !is_boundary_end(g.node_b[c]); };
-  for (std::uint32_t k = 0; k < set.network_contacts; ++k)
-    if (is_edge(order[k])) ++edge_start[slot(set.label_of_contact[order[k]]) + 1];
+  for (std::uint32_t k = 0; k < set.network_contacts; ++k) {
+    const std::uint32_t c = order[k];
+    if (!is_boundary_end(g.node_b[c])) ++edge_start[slot(set.label_of_node[g.node_a[c]]) + 1];
+  }
   for (std::uint32_t l = 0; l <= labels; ++l) {
     node_start[l + 1] += node_start[l];
     edge_start[l + 1] += edge_start[l];
   }
-  std::vector<std::uint32_t> nodes(node_start[labels]), edges(edge_start[labels]);
-  std::vector<std::uint32_t> local_of_node(g.n_nodes, 0);
+  struct Edge {
+    std::uint32_t a, b;  // local node numbers in the cluster
+    std::uint32_t contact;
+  };
+  std::vector<std::uint32_t> nodes;
+  std::vector<Edge> edges;
+  resize_large(nodes, node_start[labels]);
+  resize_large(edges, edge_start[labels]);
   {
+    std::vector<std::uint32_t> local_of_node;
+    resize_large(local_of_node, g.n_nodes);
     std::vector<std::uint32_t> fill(node_start.begin(), node_start.begin() + labels);
     for (std::uint32_t v = 0; v < g.n_nodes; ++v) {
       const std::uint32_t l = slot(set.label_of_node[v]);
@@ -91,64 +101,87 @@ std::vector<ClusterGeometry> geometry_of_labels(const Snapshot& snapshot, const 
     fill.assign(edge_start.begin(), edge_start.begin() + labels);
     for (std::uint32_t k = 0; k < set.network_contacts; ++k) {
       const std::uint32_t c = order[k];
-      const std::uint32_t l = slot(set.label_of_contact[c]);
-      if (l < labels && is_edge(c)) edges[fill[l]++] = c;
+      const std::uint32_t a = g.node_a[c], b = g.node_b[c];
+      if (is_boundary_end(b)) continue;
+      const std::uint32_t l = slot(set.label_of_node[a]);
+      if (l < labels) edges[fill[l]++] = {local_of_node[a], local_of_node[b], c};
     }
   }
 
+  // One step of the walk: to a neighbour through a contact whose branch runs from this node
+  // (forward) or towards it. Each node's steps are in the order of its edges.
+  struct Step {
+    std::uint32_t to;
+    std::uint32_t contact;
+    bool forward;
+  };
   const auto& position = snapshot.particles.position_m;
   std::vector<ClusterGeometry> out;
   out.reserve(labels);
-  std::vector<std::uint32_t> start, adjacent, ea, eb, queue;
+  std::vector<std::uint32_t> start, fill, queue;
+  std::vector<Step> steps;
   std::vector<Vec3> unwrapped;
   std::vector<std::uint8_t> seen;
   for (std::uint32_t l = 0; l < labels; ++l) {
     const std::uint32_t* my_nodes = nodes.data() + node_start[l];
-    const std::uint32_t* my_edges = edges.data() + edge_start[l];
+    const Edge* my_edges = edges.data() + edge_start[l];
     const std::size_t n = node_start[l + 1] - node_start[l];
     const std::size_t n_edges = edge_start[l + 1] - edge_start[l];
     // Adjacency (CSR) of this cluster's edges.
-    start.assign(n + 1, 0);
-    adjacent.resize(2 * n_edges);
-    ea.resize(n_edges);
-    eb.resize(n_edges);
+    assign_large(start, n + 1, 0u);
     for (std::size_t e = 0; e < n_edges; ++e) {
-      ea[e] = local_of_node[g.node_a[my_edges[e]]];
-      eb[e] = local_of_node[g.node_b[my_edges[e]]];
-      ++start[ea[e] + 1];
-      ++start[eb[e] + 1];
+      ++start[my_edges[e].a + 1];
+      ++start[my_edges[e].b + 1];
     }
     for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-    {
-      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-      for (std::size_t e = 0; e < n_edges; ++e) {
-        adjacent[fill[ea[e]]++] = std::uint32_t(e);
-        adjacent[fill[eb[e]]++] = std::uint32_t(e);
-      }
+    resize_large(fill, n);
+    std::copy(start.begin(), start.end() - 1, fill.begin());
+    resize_large(steps, 2 * n_edges);
+    for (std::size_t e = 0; e < n_edges; ++e) {
+      const Edge& edge = my_edges[e];
+      steps[fill[edge.a]++] = {edge.b, edge.contact, true};
+      steps[fill[edge.b]++] = {edge.a, edge.contact, false};
     }
     auto centre = [&](std::uint32_t local_node) {
       return position[g.particle_of_node[my_nodes[local_node]]];
     };
     // Breadth first from the cluster's lowest node (local 0), which stays where the snapshot
     // has it.
-    unwrapped.assign(n, Vec3{});
-    seen.assign(n, 0);
+    assign_large(unwrapped, n, Vec3{});
+    assign_large(seen, n, std::uint8_t(0));
     queue.clear();
+    reserve_large(queue, n);
     if (n > 0) {
       unwrapped[0] = centre(0);
       seen[0] = 1;
       queue.push_back(0);
     }
     for (std::size_t head = 0; head < queue.size(); ++head) {
+      // The walk reads memory in random order: fetch the steps of the node `ahead` places on
+      // in the queue, and the branches and positions those steps will read a few nodes later.
+      constexpr std::size_t ahead = 8;
+      if (head + ahead < queue.size()) {
+        const std::uint32_t w = queue[head + ahead];
+        __builtin_prefetch(&steps[start[w]]);
+        __builtin_prefetch(&unwrapped[w]);
+      }
+      if (head + ahead / 2 < queue.size()) {
+        const std::uint32_t w = queue[head + ahead / 2];
+        for (std::uint32_t q = start[w]; q < start[w + 1]; ++q) {
+          __builtin_prefetch(&g.branch_m[steps[q].contact]);
+          __builtin_prefetch(&seen[steps[q].to]);
+        }
+      }
       const std::uint32_t u = queue[head];
       for (std::uint32_t q = start[u]; q < start[u + 1]; ++q) {
-        const std::uint32_t e = adjacent[q];
-        const bool forward = ea[e] == u;  // branch runs from a to b
-        const std::uint32_t v = forward ? eb[e] : ea[e];
+        const Step step = steps[q];
+        const std::uint32_t v = step.to;
         if (seen[v]) continue;
-        Vec3 branch = g.branch_m[my_edges[e]];
-        if (branch == Vec3{}) branch = minimum_image(snapshot.box, centre(ea[e]), centre(eb[e]));
-        unwrapped[v] = forward ? unwrapped[u] + branch : unwrapped[u] - branch;
+        Vec3 branch = g.branch_m[step.contact];  // from a to b
+        if (branch == Vec3{})
+          branch = step.forward ? minimum_image(snapshot.box, centre(u), centre(v))
+                                : minimum_image(snapshot.box, centre(v), centre(u));
+        unwrapped[v] = step.forward ? unwrapped[u] + branch : unwrapped[u] - branch;
         seen[v] = 1;
         queue.push_back(v);
       }

@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "analysis/union_find.h"
+#include "core/large_buffer.h"
 
 namespace gouge::analysis {
 
@@ -66,7 +67,8 @@ ClusterSet GrowingNetwork::read(double F_t) {
   out.F_t = F_t;
   out.network_contacts = m_added;
   // One provisional cluster per root, in node order.
-  std::vector<std::int32_t> provisional(g.n_nodes, -1);
+  std::vector<std::int32_t> provisional;
+  assign_large(provisional, g.n_nodes, -1);
   std::vector<ClusterInfo> found;
   for (std::uint32_t v = 0; v < g.n_nodes; ++v) {
     if (!m_active[v]) continue;
@@ -97,10 +99,10 @@ ClusterSet GrowingNetwork::read(double F_t) {
     out.clusters.push_back(found[rank[k]]);
     if (found[rank[k]].spanning) ++out.spanning_clusters;
   }
-  out.label_of_node.assign(g.n_nodes, -1);
+  assign_large(out.label_of_node, g.n_nodes, -1);
   for (std::uint32_t v = 0; v < g.n_nodes; ++v)
     if (m_active[v]) out.label_of_node[v] = label_of_provisional[provisional[m_sets.find(v)]];
-  out.label_of_contact.assign(g.size(), -1);
+  assign_large(out.label_of_contact, g.size(), -1);
   for (std::uint32_t k = 0; k < m_added; ++k) {
     const std::uint32_t c = m_order[k];
     const std::int32_t label = out.label_of_node[g.node_a[c]];

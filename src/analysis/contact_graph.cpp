@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/large_buffer.h"
 
 namespace gouge::analysis {
 
@@ -67,12 +68,12 @@ ContactGraph build_contact_graph(const Snapshot& s, ForceMeasure measure) {
     }
   }
   g.n_contacts_total = c.size();
-  g.contact_index.reserve(c.size());
-  g.force_n.reserve(c.size());
-  g.node_a.reserve(c.size());
-  g.node_b.reserve(c.size());
-  g.branch_m.reserve(c.size());
-  g.force_vector_n.reserve(c.size());
+  reserve_large(g.contact_index, c.size());
+  reserve_large(g.force_n, c.size());
+  reserve_large(g.node_a, c.size());
+  reserve_large(g.node_b, c.size());
+  reserve_large(g.branch_m, c.size());
+  reserve_large(g.force_vector_n, c.size());
 
   auto resolve = [&](std::int64_t id, std::size_t contact, std::uint32_t& node) -> End {
     if (is_wall(id)) {

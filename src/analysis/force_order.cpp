@@ -4,7 +4,7 @@
 #include <array>
 #include <omp.h>
 
-#include "analysis/large_buffer.h"
+#include "core/large_buffer.h"
 
 namespace gouge::analysis {
 

@@ -19,7 +19,7 @@ namespace gouge::analysis {
 namespace fs = std::filesystem;
 
 SnapshotSource hdf5_snapshot_source(const fs::path& path, const std::string& name) {
-  return {name, [path] { return read_snapshot_hdf5(path); }};
+  return {name, [path] { return read_snapshot_hdf5(path, SnapshotContent::analysis); }};
 }
 
 std::string network_file_name(std::int64_t step) { return snapshot_file_stem(step) + ".json"; }

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "analysis/large_buffer.h"
+#include "core/large_buffer.h"
 
 namespace gouge::analysis {
 

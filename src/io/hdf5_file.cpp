@@ -1,6 +1,7 @@
 #include "io/hdf5_file.h"
 
 #include "core/error.h"
+#include "core/large_buffer.h"
 
 namespace gouge::h5 {
 
@@ -58,7 +59,8 @@ std::pair<Handle, hsize_t> open_dataset(const Location& loc, const std::string& 
 template <typename T>
 std::vector<T> read_1d(const Location& loc, const std::string& name) {
   auto [dset, rows] = open_dataset(loc, name, 1, 0);
-  std::vector<T> out(rows);
+  std::vector<T> out;
+  resize_large(out, rows);
   if (rows > 0 &&
       H5Dread(dset.id(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
     loc.fail("cannot read dataset " + name);
@@ -157,7 +159,8 @@ std::vector<std::uint8_t> Location::read_uint8s(const std::string& name) const {
 }
 std::vector<Vec3> Location::read_vec3s(const std::string& name) const {
   auto [dset, rows] = open_dataset(*this, name, 2, 3);
-  std::vector<Vec3> out(rows);
+  std::vector<Vec3> out;
+  resize_large(out, rows);
   if (rows > 0 &&
       H5Dread(dset.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
     fail("cannot read dataset " + name);

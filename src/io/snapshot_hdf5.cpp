@@ -1,5 +1,6 @@
 #include "io/snapshot_hdf5.h"
 
+#include <algorithm>
 #include <string>
 
 #include "core/atomic_file.h"
@@ -82,7 +83,8 @@ void write_snapshot_hdf5(const std::filesystem::path& path, const Snapshot& s) {
   });
 }
 
-Snapshot read_snapshot_hdf5(const std::filesystem::path& path) {
+Snapshot read_snapshot_hdf5(const std::filesystem::path& path, SnapshotContent content) {
+  const bool everything = content == SnapshotContent::everything;
   const h5::Location root = h5::open_file(path);
   if (!root.has_attribute("format"))
     root.fail("not a gouge snapshot (no 'format' attribute on '/')");
@@ -119,10 +121,12 @@ Snapshot read_snapshot_hdf5(const std::filesystem::path& path) {
   expect_rows(particles, "radius", p.radius_m, n, "id");
   p.position_m = particles.read_vec3s("position");
   expect_rows(particles, "position", p.position_m, n, "id");
-  p.velocity_m_per_s = particles.read_vec3s("velocity");
-  expect_rows(particles, "velocity", p.velocity_m_per_s, n, "id");
-  p.angular_velocity_rad_per_s = particles.read_vec3s("angular_velocity");
-  expect_rows(particles, "angular_velocity", p.angular_velocity_rad_per_s, n, "id");
+  if (everything) {
+    p.velocity_m_per_s = particles.read_vec3s("velocity");
+    expect_rows(particles, "velocity", p.velocity_m_per_s, n, "id");
+    p.angular_velocity_rad_per_s = particles.read_vec3s("angular_velocity");
+    expect_rows(particles, "angular_velocity", p.angular_velocity_rad_per_s, n, "id");
+  }
   const auto role = particles.read_uint8s("role");
   expect_rows(particles, "role", role, n, "id");
   p.role.resize(n);
@@ -139,16 +143,24 @@ Snapshot read_snapshot_hdf5(const std::filesystem::path& path) {
   const std::size_t m = c.id_i.size();
   c.id_j = contacts.read_int64s("id_j");
   expect_rows(contacts, "id_j", c.id_j, m, "id_i");
-  c.contact_point_m = contacts.read_vec3s("contact_point");
-  expect_rows(contacts, "contact_point", c.contact_point_m, m, "id_i");
+  const auto names_top_or_bottom_wall = [](const std::vector<std::int64_t>& ids) {
+    return std::any_of(ids.begin(), ids.end(),
+                       [](std::int64_t id) { return id == wall_id::top || id == wall_id::bottom; });
+  };
+  if (everything || names_top_or_bottom_wall(c.id_i) || names_top_or_bottom_wall(c.id_j)) {
+    c.contact_point_m = contacts.read_vec3s("contact_point");
+    expect_rows(contacts, "contact_point", c.contact_point_m, m, "id_i");
+  }
   c.force_normal_n = contacts.read_vec3s("force_normal");
   expect_rows(contacts, "force_normal", c.force_normal_n, m, "id_i");
   c.force_tangential_n = contacts.read_vec3s("force_tangential");
   expect_rows(contacts, "force_tangential", c.force_tangential_n, m, "id_i");
   c.branch_m = contacts.read_vec3s("branch");
   expect_rows(contacts, "branch", c.branch_m, m, "id_i");
-  c.overlap_m = contacts.read_doubles("overlap");
-  expect_rows(contacts, "overlap", c.overlap_m, m, "id_i");
+  if (everything) {
+    c.overlap_m = contacts.read_doubles("overlap");
+    expect_rows(contacts, "overlap", c.overlap_m, m, "id_i");
+  }
   return s;
 }
 
