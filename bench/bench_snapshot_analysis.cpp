@@ -97,11 +97,16 @@ int main(int argc, char** argv) {
       for (const auto& spec : options.thresholds)
         if (auto F_t = spec.resolve(sweep.F_c, f.F_max, f.F_mean)) levels.push_back(*F_t);
       const auto sets = times.time("  labels at the thresholds", [&] {
-        return clusters_at_thresholds(g, sorted.order, levels);
+        return clusters_at_thresholds(g, sorted, levels);
+      });
+      const ForceAdjacency adjacency = times.time("  force adjacency", [&] {
+        std::uint32_t walked = 0;
+        for (const auto& set : sets) walked = std::max(walked, set.network_contacts);
+        return force_adjacency(g, sorted, walked);
       });
       times.time("  spanning geometry", [&] {
         std::size_t n = 0;
-        for (const auto& set : sets) n += spanning_cluster_geometry(s, g, sorted.order, set).size();
+        for (const auto& set : sets) n += spanning_cluster_geometry(s, g, adjacency, set).size();
         return n;
       });
     }

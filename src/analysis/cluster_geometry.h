@@ -7,6 +7,7 @@
 
 #include "analysis/cluster_set.h"
 #include "analysis/contact_graph.h"
+#include "analysis/force_adjacency.h"
 #include "core/snapshot.h"
 
 namespace gouge::analysis {
@@ -28,19 +29,15 @@ struct ClusterGeometry {
   Vec3 extent_m;                            // bounding box of the unwrapped particle centres
 };
 
-// Positions of `nodes` of one connected cluster, unwrapped: the first node stays where the
-// snapshot has it; every other is reached through network contacts (label_of_contact == label).
-// A contact's branch vector is used when it is set, the minimum image of the two centres when
-// it is zero (a foreign dump without branch vectors).
-ClusterGeometry cluster_geometry(const Snapshot& snapshot, const ContactGraph& graph,
-                                 const std::vector<std::uint32_t>& order, const ClusterSet& set,
-                                 std::int32_t label);
-
-// The same for every spanning cluster of set (labels 0 .. spanning_clusters-1), in label order,
-// from one pass over the network contacts for all of them.
+// The shape of every spanning cluster of set (labels 0 .. spanning_clusters-1), in label order.
+// A cluster's particles are unwrapped by a breadth-first walk from its lowest node, which stays
+// where the snapshot has it, through its network contacts, each particle's strongest first
+// (adjacency: force_adjacency of at least set.network_contacts contacts). A contact's branch
+// vector is used when it is set, the minimum image of the two centres when it is zero (a
+// foreign dump without branch vectors).
 std::vector<ClusterGeometry> spanning_cluster_geometry(const Snapshot& snapshot,
                                                        const ContactGraph& graph,
-                                                       const std::vector<std::uint32_t>& order,
+                                                       const ForceAdjacency& adjacency,
                                                        const ClusterSet& set);
 
 // From already unwrapped positions (used by the above; public for tests).

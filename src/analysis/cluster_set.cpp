@@ -27,16 +27,14 @@ namespace {
 // down, so that one union-find serves every threshold.
 class GrowingNetwork {
  public:
-  GrowingNetwork(const ContactGraph& g, const std::vector<std::uint32_t>& order)
-      : m_graph(g), m_order(order), m_sets(g.n_nodes), m_node_touch(g.n_nodes, 0),
+  GrowingNetwork(const ContactGraph& g, const ForceSortedContacts& sorted)
+      : m_graph(g), m_sorted(sorted), m_sets(g.n_nodes), m_node_touch(g.n_nodes, 0),
         m_active(g.n_nodes, 0) {}
 
-  // Adds order[added .. m).
+  // Adds the contacts of rank added .. m-1 (their ends in force order: read in sequence).
   void add_until(std::uint32_t m) {
-    const ContactGraph& g = m_graph;
     for (; m_added < m; ++m_added) {
-      const std::uint32_t c = m_order[m_added];
-      const std::uint32_t a = g.node_a[c], b = g.node_b[c];
+      const std::uint32_t a = m_sorted.node_a[m_added], b = m_sorted.node_b[m_added];
       m_active[a] = 1;
       if (is_boundary_end(b)) {
         const std::uint8_t bit = b == top_boundary ? touches_top : touches_bottom;
@@ -55,7 +53,7 @@ class GrowingNetwork {
 
  private:
   const ContactGraph& m_graph;
-  const std::vector<std::uint32_t>& m_order;
+  const ForceSortedContacts& m_sorted;
   UnionFind m_sets;
   std::vector<std::uint8_t> m_node_touch, m_active;
   std::uint32_t m_added = 0;
@@ -104,9 +102,8 @@ ClusterSet GrowingNetwork::read(double F_t) {
     if (m_active[v]) out.label_of_node[v] = label_of_provisional[provisional[m_sets.find(v)]];
   assign_large(out.label_of_contact, g.size(), -1);
   for (std::uint32_t k = 0; k < m_added; ++k) {
-    const std::uint32_t c = m_order[k];
-    const std::int32_t label = out.label_of_node[g.node_a[c]];
-    out.label_of_contact[c] = label;
+    const std::int32_t label = out.label_of_node[m_sorted.node_a[k]];
+    out.label_of_contact[m_sorted.order[k]] = label;
     ++out.clusters[std::size_t(label)].contacts;
   }
   return out;
@@ -115,8 +112,9 @@ ClusterSet GrowingNetwork::read(double F_t) {
 }  // namespace
 
 std::vector<ClusterSet> clusters_at_thresholds(const ContactGraph& g,
-                                               const std::vector<std::uint32_t>& order,
+                                               const ForceSortedContacts& sorted,
                                                const std::vector<double>& F_t) {
+  const std::vector<std::uint32_t>& order = sorted.order;
   // The thresholds strongest first (fewest network contacts first); equal counts read once.
   std::vector<std::uint32_t> m(F_t.size());
   for (std::size_t t = 0; t < F_t.size(); ++t) m[t] = network_contact_count(g, order, F_t[t]);
@@ -125,7 +123,7 @@ std::vector<ClusterSet> clusters_at_thresholds(const ContactGraph& g,
   std::stable_sort(by_count.begin(), by_count.end(),
                    [&](std::size_t x, std::size_t y) { return m[x] < m[y]; });
   std::vector<ClusterSet> out(F_t.size());
-  GrowingNetwork network(g, order);
+  GrowingNetwork network(g, sorted);
   const ClusterSet* previous = nullptr;
   for (std::size_t t : by_count) {
     if (previous && previous->network_contacts == m[t]) {
@@ -142,7 +140,15 @@ std::vector<ClusterSet> clusters_at_thresholds(const ContactGraph& g,
 
 ClusterSet clusters_at_threshold(const ContactGraph& g, const std::vector<std::uint32_t>& order,
                                  double F_t) {
-  return std::move(clusters_at_thresholds(g, order, {F_t}).front());
+  ForceSortedContacts sorted;  // the ends in force order, as the sort lays them out
+  sorted.order = order;
+  sorted.node_a.resize(order.size());
+  sorted.node_b.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    sorted.node_a[k] = g.node_a[order[k]];
+    sorted.node_b[k] = g.node_b[order[k]];
+  }
+  return std::move(clusters_at_thresholds(g, sorted, {F_t}).front());
 }
 
 }  // namespace gouge::analysis

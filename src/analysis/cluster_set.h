@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "analysis/contact_graph.h"
+#include "analysis/force_order.h"
 
 namespace gouge::analysis {
 
@@ -35,8 +36,10 @@ ClusterSet clusters_at_threshold(const ContactGraph& graph, const std::vector<st
 
 // The same at several thresholds (in any order, repeats allowed), out[t] at F_t[t]: one
 // union-find grows through the thresholds strongest first instead of one labelling each.
+// sorted: the graph's contacts strongest first with their ends (sort_contacts_by_force; the
+// keys are not read).
 std::vector<ClusterSet> clusters_at_thresholds(const ContactGraph& graph,
-                                               const std::vector<std::uint32_t>& order,
+                                               const ForceSortedContacts& sorted,
                                                const std::vector<double>& F_t);
 
 // How many of order's contacts have F >= F_t.

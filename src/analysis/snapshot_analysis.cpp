@@ -1,6 +1,7 @@
 #include "analysis/snapshot_analysis.h"
 
 #include "analysis/force_order.h"
+#include <algorithm>
 #include <limits>
 
 #include "core/error.h"
@@ -64,12 +65,10 @@ SnapshotAnalysis analyze_snapshot(const Snapshot& s, const AnalysisOptions& opti
   out.force = options.force;
   out.graph = build_contact_graph(s, options.force);
   out.n_gouge_particles = out.graph.n_nodes;
-  {
-    ForceSortedContacts sorted;  // one thread: snapshots are analysed in parallel instead
-    out.sweep = sort_and_sweep(out.graph, sorted, 1, SweepOptions{options.max_spanning_events});
-    out.order = std::move(sorted.order);  // the rest of the sorted arrays is freed here
-  }
-  out.forces = force_statistics(out.graph, out.order);
+  ForceSortedContacts sorted;  // one thread: snapshots are analysed in parallel instead
+  out.sweep = sort_and_sweep(out.graph, sorted, 1, SweepOptions{options.max_spanning_events});
+  sorted.key = {};  // the thresholds read the order and the ends, not the keys
+  out.forces = force_statistics(out.graph, sorted.order);
   out.orientation = contact_orientation(out.graph, out.forces.F_mean, s.shear_axis, s.normal_axis);
   std::vector<double> levels;  // the resolved thresholds, labelled in one pass
   for (const ThresholdSpec& spec : options.thresholds) {
@@ -80,13 +79,19 @@ SnapshotAnalysis analyze_snapshot(const Snapshot& s, const AnalysisOptions& opti
     if (t.F_t && out.graph.size() > 0) levels.push_back(*t.F_t);
     out.thresholds.push_back(std::move(t));
   }
-  std::vector<ClusterSet> sets = clusters_at_thresholds(out.graph, out.order, levels);
+  std::vector<ClusterSet> sets = clusters_at_thresholds(out.graph, sorted, levels);
+  // One adjacency, strongest first, for the walks of every threshold with a spanning cluster.
+  std::uint32_t walked = 0;
+  for (const ClusterSet& set : sets)
+    if (set.spanning_clusters > 0) walked = std::max(walked, set.network_contacts);
+  const ForceAdjacency adjacency = force_adjacency(out.graph, sorted, walked);
   std::size_t next = 0;
   for (ThresholdResult& t : out.thresholds) {
     if (!t.F_t || out.graph.size() == 0) continue;
     t.clusters = std::move(sets[next++]);
-    t.spanning_geometry = spanning_cluster_geometry(s, out.graph, out.order, t.clusters);
+    t.spanning_geometry = spanning_cluster_geometry(s, out.graph, adjacency, t.clusters);
   }
+  out.order = std::move(sorted.order);
   return out;
 }
 
