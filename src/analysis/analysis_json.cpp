@@ -184,14 +184,39 @@ json snapshot_json(const SnapshotAnalysis& a, const std::optional<FrictionSample
 
 namespace {
 
+// The network file's text, built in fmt's own buffer: fmt formats into it in place (into a
+// std::string's back_inserter it formats into a small buffer and copies, which was most of the
+// time of a network file).
+class JsonText {
+ public:
+  JsonText& operator+=(std::string_view s) {
+    m_buf.append(s.data(), s.data() + s.size());
+    return *this;
+  }
+  JsonText& operator+=(char c) {
+    m_buf.push_back(c);
+    return *this;
+  }
+  template <typename... Args>
+  void format(fmt::format_string<Args...> f, Args&&... args) {
+    fmt::format_to(fmt::appender(m_buf), f, std::forward<Args>(args)...);
+  }
+  void integer(long long v) { *this += std::string_view(fmt::format_int(v).c_str()); }
+  void reserve(std::size_t n) { m_buf.reserve(n); }
+  std::string str() const { return fmt::to_string(m_buf); }
+
+ private:
+  fmt::memory_buffer m_buf;
+};
+
 // Compact numbers for the browser: 7 significant digits.
-void append_number(std::string& out, double x) {
+void append_number(JsonText& out, double x) {
   if (!std::isfinite(x)) out += "null";
-  else fmt::format_to(std::back_inserter(out), "{:.7g}", x);
+  else out.format("{:.7g}", x);
 }
 
 template <typename T, typename F>
-void append_array(std::string& out, const std::vector<T>& v, F&& put) {
+void append_array(JsonText& out, const std::vector<T>& v, F&& put) {
   out += '[';
   for (std::size_t k = 0; k < v.size(); ++k) {
     if (k) out += ',';
@@ -200,7 +225,7 @@ void append_array(std::string& out, const std::vector<T>& v, F&& put) {
   out += ']';
 }
 
-void append_vec3s(std::string& out, const std::vector<Vec3>& v) {
+void append_vec3s(JsonText& out, const std::vector<Vec3>& v) {
   out += '[';
   for (std::size_t k = 0; k < v.size(); ++k) {
     if (k) out += ',';
@@ -289,15 +314,15 @@ std::string network_json(const Snapshot& s, const SnapshotAnalysis& a, std::size
                       : s.particles.position_m[pa] + g.branch_m[c]);
   }
 
-  std::string out;
+  JsonText out;
   out.reserve(256 + contact_list.size() * 120 + ids.size() * 60);
-  out += fmt::format(R"({{"format":"gouge-network","format_version":1,"step":{},"shear_strain":)", a.step);
+  out.format(R"({{"format":"gouge-network","format_version":1,"step":{},"shear_strain":)", a.step);
   append_number(out, a.shear_strain);
-  out += fmt::format(R"(,"shear_axis":{},"normal_axis":{},"box":{{"lo":)", a.shear_axis, a.normal_axis);
+  out.format(R"(,"shear_axis":{},"normal_axis":{},"box":{{"lo":)", a.shear_axis, a.normal_axis);
   append_vec3s(out, {s.box.lo});
   out += R"(,"hi":)";
   append_vec3s(out, {s.box.hi});
-  out += fmt::format(R"(,"periodic":[{},{},{}]}})", s.box.periodic[0], s.box.periodic[1], s.box.periodic[2]);
+  out.format(R"(,"periodic":[{},{},{}]}})", s.box.periodic[0], s.box.periodic[1], s.box.periodic[2]);
   out += R"(,"F_mean":)";
   append_number(out, a.forces.F_mean);
   out += R"(,"F_max":)";
@@ -306,32 +331,32 @@ std::string network_json(const Snapshot& s, const SnapshotAnalysis& a, std::size
   append_number(out, a.sweep.F_c);
   out += R"(,"F_cut":)";
   append_number(out, cut);
-  out += fmt::format(R"(,"truncated":{},"thresholds":[)", truncated);
+  out.format(R"(,"truncated":{},"thresholds":[)", truncated);
   for (std::size_t t = 0; t < a.thresholds.size(); ++t) {
     const auto& th = a.thresholds[t];
     if (t) out += ',';
     out += R"({"name":)" + json(th.spec.name).dump() + R"(,"F_t":)";
     append_number(out, th.F_t ? *th.F_t : NAN);
-    out += fmt::format(R"(,"spanning_clusters":{},"spanning_sizes":[)", th.clusters.spanning_clusters);
+    out.format(R"(,"spanning_clusters":{},"spanning_sizes":[)", th.clusters.spanning_clusters);
     for (std::uint32_t l = 0; l < th.clusters.spanning_clusters; ++l)
-      out += fmt::format("{}{}", l ? "," : "", th.clusters.clusters[l].size);
+      out.format("{}{}", l ? "," : "", th.clusters.clusters[l].size);
     out += "]}";
   }
   out += R"(],"particles":{"id":)";
-  append_array(out, ids, [](std::string& o, std::int64_t v) { fmt::format_to(std::back_inserter(o), "{}", v); });
+  append_array(out, ids, [](JsonText& o, std::int64_t v) { o.integer(v); });
   out += R"(,"role":)";
-  append_array(out, roles, [](std::string& o, int v) { fmt::format_to(std::back_inserter(o), "{}", v); });
+  append_array(out, roles, [](JsonText& o, int v) { o.integer(v); });
   out += R"(,"radius":)";
-  append_array(out, radii, [](std::string& o, double v) { append_number(o, v); });
+  append_array(out, radii, [](JsonText& o, double v) { append_number(o, v); });
   out += R"(,"position":)";
   append_vec3s(out, positions);
   out += R"(},"contacts":{"i":)";
-  const auto put_int = [](std::string& o, std::int32_t v) { fmt::format_to(std::back_inserter(o), "{}", v); };
+  const auto put_int = [](JsonText& o, std::int32_t v) { o.integer(v); };
   append_array(out, ci, put_int);
   out += R"(,"j":)";
   append_array(out, cj, put_int);
   out += R"(,"F":)";
-  append_array(out, cF, [](std::string& o, double v) { append_number(o, v); });
+  append_array(out, cF, [](JsonText& o, double v) { append_number(o, v); });
   out += R"(,"p0":)";
   append_vec3s(out, p0);
   out += R"(,"p1":)";
@@ -346,7 +371,7 @@ std::string network_json(const Snapshot& s, const SnapshotAnalysis& a, std::size
     append_array(out, mine, put_int);
   }
   out += "]}}\n";
-  return out;
+  return out.str();
 }
 
 }  // namespace gouge::analysis

@@ -101,9 +101,11 @@ std::vector<ClusterGeometry> spanning_cluster_geometry(const Snapshot& snapshot,
     seen[root] = 1;
     queue.push_back(root);
     for (std::size_t head = 0; head < queue.size(); ++head) {
-      // The walk reads memory in random order: fetch the steps of the node `ahead` places on
-      // in the queue, and the branches and positions those steps will read a few nodes later.
+      // The walk reads memory in random order: fetch where the steps of the node 2 * `ahead`
+      // places on in the queue start, the steps of the node `ahead` places on, and the
+      // branches and marks those steps will read a few nodes later.
       constexpr std::size_t ahead = 8;
+      if (head + 2 * ahead < queue.size()) __builtin_prefetch(&start[queue[head + 2 * ahead]]);
       if (head + ahead < queue.size()) {
         const std::uint32_t w = queue[head + ahead];
         __builtin_prefetch(&steps[start[w]]);
