@@ -1,6 +1,8 @@
 #include "analysis/analysis_json.h"
 
 #include <algorithm>
+#include <charconv>
+#include <cstring>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -201,7 +203,10 @@ class JsonText {
   void format(fmt::format_string<Args...> f, Args&&... args) {
     fmt::format_to(fmt::appender(m_buf), f, std::forward<Args>(args)...);
   }
-  void integer(long long v) { *this += std::string_view(fmt::format_int(v).c_str()); }
+  void integer(long long v) {
+    const fmt::format_int text(v);
+    *this += std::string_view(text.data(), text.size());
+  }
   void reserve(std::size_t n) { m_buf.reserve(n); }
   std::string str() const { return fmt::to_string(m_buf); }
 
@@ -209,10 +214,24 @@ class JsonText {
   fmt::memory_buffer m_buf;
 };
 
+}  // namespace
+
+std::size_t compact_number(char* text, double x) {
+  if (!std::isfinite(x)) {
+    std::memcpy(text, "null", 4);
+    return 4;
+  }
+  // printf's %.7g, which std::to_chars reproduces (C++20 [charconv.to.chars]) at a third less
+  // time than fmt's "{:.7g}" (the same text).
+  return std::size_t(std::to_chars(text, text + 32, x, std::chars_format::general, 7).ptr - text);
+}
+
+namespace {
+
 // Compact numbers for the browser: 7 significant digits.
 void append_number(JsonText& out, double x) {
-  if (!std::isfinite(x)) out += "null";
-  else out.format("{:.7g}", x);
+  char text[32];
+  out += std::string_view(text, compact_number(text, x));
 }
 
 template <typename T, typename F>

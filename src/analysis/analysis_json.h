@@ -22,6 +22,10 @@ nlohmann::json snapshot_json(const SnapshotAnalysis& analysis,
 std::string network_json(const Snapshot& snapshot, const SnapshotAnalysis& analysis,
                          std::size_t max_contacts);
 
+// A number of the network file: printf's "%.7g" ("null" for NaN or infinity) written to text
+// (room for 32 chars); returns its length.
+std::size_t compact_number(char* text, double x);
+
 // NaN as JSON null.
 nlohmann::json number_or_null(double x);
 

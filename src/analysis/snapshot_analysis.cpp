@@ -23,6 +23,10 @@ void SnapshotAnalysis::release_per_contact_data() {
   for (auto& t : thresholds) {
     t.clusters.label_of_contact = {};
     t.clusters.label_of_node = {};
+    // The spanning clusters' info stays (labels 0 .. spanning_clusters-1); the many small
+    // clusters' would pile up over a run's snapshots.
+    t.clusters.clusters.resize(t.clusters.spanning_clusters);
+    t.clusters.clusters.shrink_to_fit();
   }
 }
 

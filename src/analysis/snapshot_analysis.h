@@ -46,8 +46,9 @@ struct SnapshotAnalysis {
   ContactOrientation orientation;
   std::vector<ThresholdResult> thresholds;
 
-  // Frees what grows with the number of contacts (graph, order, labels, the sweep's curve and
-  // events), keeping every per-snapshot number (counts, F_c, K+1, thresholds, geometry).
+  // Frees what grows with the number of contacts (graph, order, labels, the info of the
+  // clusters that do not span, the sweep's curve and events), keeping every per-snapshot
+  // number (counts, F_c, K+1, thresholds, the spanning clusters and their geometry).
   void release_per_contact_data();
 };
 
