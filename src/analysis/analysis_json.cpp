@@ -186,32 +186,44 @@ json snapshot_json(const SnapshotAnalysis& a, const std::optional<FrictionSample
 
 namespace {
 
-// The network file's text, built in fmt's own buffer: fmt formats into it in place (into a
-// std::string's back_inserter it formats into a small buffer and copies, which was most of the
-// time of a network file).
+// The network file's text, written in place into a string that grows by doubling: numbers are
+// formatted straight into it and short pieces copied without a call (a string's back_inserter
+// or a buffer's append per piece was most of the time of a network file).
 class JsonText {
  public:
+  // Room for n more chars.
+  char* room(std::size_t n) {
+    if (m_size + n > m_text.size()) m_text.resize(std::max(2 * m_text.size(), m_size + n));
+    return m_text.data() + m_size;
+  }
   JsonText& operator+=(std::string_view s) {
-    m_buf.append(s.data(), s.data() + s.size());
+    std::memcpy(room(s.size()), s.data(), s.size());
+    m_size += s.size();
     return *this;
   }
   JsonText& operator+=(char c) {
-    m_buf.push_back(c);
+    *room(1) = c;
+    ++m_size;
     return *this;
   }
   template <typename... Args>
   void format(fmt::format_string<Args...> f, Args&&... args) {
-    fmt::format_to(fmt::appender(m_buf), f, std::forward<Args>(args)...);
+    *this += std::string_view(fmt::format(f, std::forward<Args>(args)...));
   }
   void integer(long long v) {
     const fmt::format_int text(v);
     *this += std::string_view(text.data(), text.size());
   }
-  void reserve(std::size_t n) { m_buf.reserve(n); }
-  std::string str() const { return fmt::to_string(m_buf); }
+  void number(double x) { m_size += compact_number(room(32), x); }
+  void reserve(std::size_t n) { room(n); }
+  std::string take() {
+    m_text.resize(m_size);
+    return std::move(m_text);
+  }
 
  private:
-  fmt::memory_buffer m_buf;
+  std::string m_text;
+  std::size_t m_size = 0;
 };
 
 }  // namespace
@@ -229,10 +241,7 @@ std::size_t compact_number(char* text, double x) {
 namespace {
 
 // Compact numbers for the browser: 7 significant digits.
-void append_number(JsonText& out, double x) {
-  char text[32];
-  out += std::string_view(text, compact_number(text, x));
-}
+void append_number(JsonText& out, double x) { out.number(x); }
 
 template <typename T, typename F>
 void append_array(JsonText& out, const std::vector<T>& v, F&& put) {
@@ -390,7 +399,7 @@ std::string network_json(const Snapshot& s, const SnapshotAnalysis& a, std::size
     append_array(out, mine, put_int);
   }
   out += "]}}\n";
-  return out.str();
+  return out.take();
 }
 
 }  // namespace gouge::analysis
