@@ -43,6 +43,47 @@ TEST(ClusterGeometry, ChainAcrossThePeriodicBoundaryUnwrapsToAStraightLine) {
   EXPECT_NEAR(geo.relative_shape_anisotropy, 1.0, 1e-12);
 }
 
+// Two spanning clusters: A-B-C (x = 1, 4, 7 in a periodic box of 10, straight up in z) and a
+// vertical pair D-E. A weak contact A-C closes a triangle whose minimum image runs the other way
+// round (-4 in x): the walk must take it only at thresholds at or below its force, where it
+// reaches C first from A (A's contacts strongest first: A-B, then A-C) and puts C at x = -3.
+TEST(ClusterGeometry, EverySpanningClusterWalksOnlyTheContactsAtOrAboveItsThreshold) {
+  NetworkBuilder b({10, 4, 10});
+  const auto A = b.particle({1, 2, 1}), B = b.particle({4, 2, 2}), C = b.particle({7, 2, 3});
+  const auto D = b.particle({5, 3, 1}), E = b.particle({5, 3, 2.5});
+  b.contact(A, wall_id::bottom, 5.0);
+  b.contact(C, wall_id::top, 5.0);
+  b.contact(D, wall_id::bottom, 5.0);
+  b.contact(E, wall_id::top, 5.0);
+  b.contact(B, C, 4.5);
+  b.contact(A, B, 4.0);  // A-B-C spans: F_c = 4
+  b.contact(D, E, 3.5);  // D-E spans below 3.5
+  b.contact(A, C, 1.0);
+  AnalysisOptions options;
+  options.thresholds = with_F_c_first({parse_threshold("0.8Fc"), parse_threshold("0.9N")});
+  const auto a = analyze_snapshot(b.snapshot, options);
+  ASSERT_NEAR(a.sweep.F_c, 4.0, 1e-12);
+  ASSERT_EQ(a.thresholds.size(), 3u);
+  ASSERT_EQ(a.thresholds[0].spanning_geometry.size(), 1u);  // 1Fc: A-B-C alone
+  for (std::size_t t = 0; t < 3; ++t) {
+    const auto& geometry = a.thresholds[t].spanning_geometry;
+    ASSERT_EQ(geometry.size(), t == 0 ? 1u : 2u) << a.thresholds[t].spec.name;
+    const bool weak_walked = t == 2;
+    // A stays at x = 1; B at 4; C at 7 through B, or at 1 - 4 = -3 through A-C.
+    const double c_x = weak_walked ? -3.0 : 7.0;
+    EXPECT_EQ(geometry[0].size, 3u);
+    EXPECT_NEAR(geometry[0].centroid_m.x, (1.0 + 4.0 + c_x) / 3.0, 1e-12) << a.thresholds[t].spec.name;
+    EXPECT_NEAR(geometry[0].extent_m.x, weak_walked ? 7.0 : 6.0, 1e-12);
+    EXPECT_NEAR(geometry[0].extent_m.z, 2.0, 1e-12);
+    if (t == 0) continue;
+    EXPECT_EQ(geometry[1].size, 2u);  // the smaller cluster has the next label
+    EXPECT_NEAR(geometry[1].centroid_m.x, 5.0, 1e-12);
+    EXPECT_NEAR(geometry[1].centroid_m.z, 1.75, 1e-12);
+    EXPECT_NEAR(geometry[1].extent_m.z, 1.5, 1e-12);
+    EXPECT_NEAR(geometry[1].linearity, 1.0, 1e-12);
+  }
+}
+
 TEST(ClusterGeometry, FlatSquareIsPlanarAndCubeIsIsotropic) {
   std::vector<Vec3> square, cube;
   for (int i = 0; i < 2; ++i)

@@ -122,6 +122,47 @@ TEST(SweepBruteForce, MatchesBreadthFirstSearchOnThousandsOfRandomNetworks) {
   EXPECT_GT(multi_spanning, 10);
 }
 
+// Every distinct force as a threshold, all labelled in one call (shuffled, one repeated):
+// each set must be the clusters a breadth-first search finds, with consistent labels.
+TEST(SweepBruteForce, LabelsAtManyThresholdsInOnePassMatchBreadthFirstSearch) {
+  std::mt19937_64 rng(20261216);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const ContactGraph g = random_graph(rng);
+    const ForceSortedContacts sorted = sort_contacts_by_force(g);
+    const std::set<double> distinct(g.force_n.begin(), g.force_n.end());
+    std::vector<double> levels(distinct.begin(), distinct.end());
+    std::shuffle(levels.begin(), levels.end(), rng);
+    if (!levels.empty()) levels.push_back(levels.front());
+    const std::vector<ClusterSet> sets = clusters_at_thresholds(g, sorted, levels);
+    ASSERT_EQ(sets.size(), levels.size());
+    for (std::size_t t = 0; t < levels.size(); ++t) {
+      const double F_t = levels[t];
+      const ClusterSet& set = sets[t];
+      const BruteState want = brute_force(g, F_t);
+      ASSERT_EQ(set.F_t, F_t);
+      ASSERT_EQ(set.spanning_clusters, want.spanning) << "trial " << trial << " F_t " << F_t;
+      for (std::uint32_t k = 0; k < set.spanning_clusters; ++k)
+        ASSERT_EQ(set.clusters[k].size, want.spanning_sizes[k]) << "trial " << trial;
+      ASSERT_EQ(set.largest_cluster_size(), want.largest_cluster) << "trial " << trial;
+      std::uint32_t network = 0;
+      for (std::size_t c = 0; c < g.size(); ++c) {
+        if (g.force_n[c] < F_t) {
+          ASSERT_EQ(set.label_of_contact[c], -1);
+          continue;
+        }
+        ++network;
+        const std::int32_t label = set.label_of_node[g.node_a[c]];
+        ASSERT_GE(label, 0);
+        ASSERT_EQ(set.label_of_contact[c], label);
+        if (!is_boundary_end(g.node_b[c])) {
+          ASSERT_EQ(set.label_of_node[g.node_b[c]], label);
+        }
+      }
+      ASSERT_EQ(set.network_contacts, network) << "trial " << trial;
+    }
+  }
+}
+
 TEST(ForceOrder, RadixSortMatchesStableSortWithTiesAndZeros) {
   std::mt19937_64 rng(7);
   for (int trial = 0; trial < 50; ++trial) {

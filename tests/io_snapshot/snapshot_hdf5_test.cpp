@@ -94,6 +94,38 @@ TEST(SnapshotHdf5, RoundTripKeepsEveryFieldBitForBit) {
   EXPECT_FALSE(fs::exists(temporary_path_for(file)));
 }
 
+TEST(SnapshotHdf5, AnalysisContentLeavesOutWhatTheAnalysisDoesNotRead) {
+  const fs::path file = scratch_dir() / "analysis_content.h5";
+  const Snapshot in = sample_snapshot();  // its only wall contact is with a side wall
+  write_snapshot_hdf5(file, in);
+  const Snapshot out = read_snapshot_hdf5(file, SnapshotContent::analysis);
+  EXPECT_EQ(out.particles.id, in.particles.id);
+  EXPECT_EQ(out.particles.radius_m, in.particles.radius_m);
+  EXPECT_EQ(out.particles.position_m, in.particles.position_m);
+  EXPECT_EQ(out.particles.role, in.particles.role);
+  EXPECT_EQ(out.contacts.id_i, in.contacts.id_i);
+  EXPECT_EQ(out.contacts.id_j, in.contacts.id_j);
+  EXPECT_EQ(out.contacts.force_normal_n, in.contacts.force_normal_n);
+  EXPECT_EQ(out.contacts.force_tangential_n, in.contacts.force_tangential_n);
+  EXPECT_EQ(out.contacts.branch_m, in.contacts.branch_m);
+  EXPECT_TRUE(out.particles.velocity_m_per_s.empty());
+  EXPECT_TRUE(out.particles.angular_velocity_rad_per_s.empty());
+  EXPECT_TRUE(out.contacts.overlap_m.empty());
+  EXPECT_TRUE(out.contacts.contact_point_m.empty());
+  // A contact with the top or bottom wall (in either slot): the network files draw it to its
+  // contact point, so the points are read.
+  for (const std::int64_t wall : {wall_id::top, wall_id::bottom}) {
+    for (const bool first_slot : {false, true}) {
+      Snapshot walled = sample_snapshot();
+      (first_slot ? walled.contacts.id_i : walled.contacts.id_j)[2] = wall;
+      write_snapshot_hdf5(file, walled);
+      const Snapshot read = read_snapshot_hdf5(file, SnapshotContent::analysis);
+      EXPECT_EQ(read.contacts.contact_point_m, walled.contacts.contact_point_m);
+      EXPECT_TRUE(read.particles.velocity_m_per_s.empty());
+    }
+  }
+}
+
 TEST(SnapshotHdf5, EmptySnapshotRoundTrips) {
   const fs::path file = scratch_dir() / "empty.h5";
   Snapshot in;
