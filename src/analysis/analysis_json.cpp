@@ -233,8 +233,8 @@ std::size_t compact_number(char* text, double x) {
     std::memcpy(text, "null", 4);
     return 4;
   }
-  // printf's %.7g, which std::to_chars reproduces (C++20 [charconv.to.chars]) at a third less
-  // time than fmt's "{:.7g}" (the same text).
+  // printf's %.7g, which std::to_chars reproduces (C++20 [charconv.to.chars]) in less time than
+  // fmt's "{:.7g}" (the same text).
   return std::size_t(std::to_chars(text, text + 32, x, std::chars_format::general, 7).ptr - text);
 }
 

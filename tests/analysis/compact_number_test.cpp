@@ -39,6 +39,13 @@ TEST(CompactNumber, IsPrintfsSevenSignificantDigits) {
                    1e7, 9999999.5, 0.1, 1.0 / 3.0})
     ASSERT_EQ(compact(x), printf_7g(x)) << x;
   std::mt19937_64 rng(7);
+  // Halfway between two 7-digit numbers (8 digits ending in 5), and the doubles beside them.
+  for (int k = 0; k < 100000; ++k) {
+    const double tie = double(std::uniform_int_distribution<long>(1000000, 9999999)(rng) * 10 + 5) *
+                       std::pow(10.0, std::uniform_int_distribution<int>(-20, 20)(rng));
+    for (double x : {tie, std::nextafter(tie, 0.0), std::nextafter(tie, 1e300)})
+      ASSERT_EQ(compact(x), printf_7g(x)) << x;
+  }
   for (int k = 0; k < 200000; ++k) {
     std::uint64_t bits = rng();
     double x;
