@@ -11,6 +11,7 @@
 #include "analysis/axis_angle.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/memory_reuse.h"
 #include "core/snapshot_file_name.h"
 #include "io/snapshot_hdf5.h"
 
@@ -211,6 +212,7 @@ RunAnalysis analyze_snapshots(const std::vector<SnapshotSource>& sources,
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (std::size_t k = 0; k < n; ++k) {
     try {
+      advise_huge_pages_in_heap();
       const Snapshot snapshot = sources[k].load();
       analysed[k] = analyze_run_snapshot(snapshot, sources[k].name, timeseries, options,
                                          writes_network_file(options, k) ? network_dir : std::nullopt);

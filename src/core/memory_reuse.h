@@ -9,4 +9,9 @@ namespace gouge {
 
 void keep_freed_memory_for_reuse();
 
+// Asks for transparent huge pages in the main heap as it stands (since the call above): its
+// pages not yet written are then paid one fault per 2 MiB instead of per 4 KiB. Called before
+// each snapshot; a no-op without keep_freed_memory_for_reuse.
+void advise_huge_pages_in_heap();
+
 }  // namespace gouge
