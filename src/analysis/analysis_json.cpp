@@ -287,9 +287,10 @@ std::string network_json(const Snapshot& s, const SnapshotAnalysis& a, std::size
     cut = count > 0 ? g.force_n[a.order[count - 1]] : cut;
   }
 
-  std::unordered_map<std::int64_t, std::uint32_t> index_of_id;
-  index_of_id.reserve(s.particles.size());
-  for (std::size_t k = 0; k < s.particles.size(); ++k) index_of_id[s.particles.id[k]] = std::uint32_t(k);
+  // The plate particles by id: the far end of a boundary contact that is not a wall is one.
+  std::unordered_map<std::int64_t, std::uint32_t> plate_of_id;
+  for (std::size_t k = 0; k < s.particles.size(); ++k)
+    if (s.particles.role[k] != Role::gouge) plate_of_id[s.particles.id[k]] = std::uint32_t(k);
 
   // Particles in the file, in snapshot order.
   std::vector<std::int32_t> file_index(s.particles.size(), -1);
@@ -307,7 +308,7 @@ std::string network_json(const Snapshot& s, const SnapshotAnalysis& a, std::size
       const std::int64_t i = s.contacts.id_i[sc], j = s.contacts.id_j[sc];
       const std::int64_t plate = s.particles.id[g.particle_of_node[g.node_a[c]]] == i ? j : i;
       if (!is_wall(plate)) {
-        const std::uint32_t k = index_of_id.at(plate);
+        const std::uint32_t k = plate_of_id.at(plate);
         file_index[k] = 0;
         other_particle[q] = std::int32_t(k);
       }
