@@ -93,6 +93,8 @@ std::vector<ClusterGeometry> spanning_cluster_geometry(const Snapshot& snapshot,
   assign_large(seen, g.n_nodes, std::uint8_t(0));
   std::vector<Vec3> points;
   out.reserve(labels);
+  // A small network's walk stays in cache, where fetching ahead costs more than it saves.
+  const bool walk_in_cache = g.n_nodes < (1u << 16);
   for (std::uint32_t l = 0; l < labels; ++l) {
     const std::uint32_t root = nodes[node_start[l]];
     queue.clear();
@@ -105,13 +107,14 @@ std::vector<ClusterGeometry> spanning_cluster_geometry(const Snapshot& snapshot,
       // places on in the queue start, the steps of the node `ahead` places on, and the
       // branches and marks those steps will read a few nodes later.
       constexpr std::size_t ahead = 8;
-      if (head + 2 * ahead < queue.size()) __builtin_prefetch(&start[queue[head + 2 * ahead]]);
-      if (head + ahead < queue.size()) {
+      if (!walk_in_cache && head + 2 * ahead < queue.size())
+        __builtin_prefetch(&start[queue[head + 2 * ahead]]);
+      if (!walk_in_cache && head + ahead < queue.size()) {
         const std::uint32_t w = queue[head + ahead];
         __builtin_prefetch(&steps[start[w]]);
         __builtin_prefetch(&unwrapped[w]);
       }
-      if (head + ahead / 2 < queue.size()) {
+      if (!walk_in_cache && head + ahead / 2 < queue.size()) {
         const std::uint32_t w = queue[head + ahead / 2];
         for (std::uint32_t q = start[w]; q < start[w + 1] && steps[q].rank < m; ++q) {
           __builtin_prefetch(&g.branch_m[steps[q].contact]);
