@@ -215,6 +215,13 @@ class JsonText {
     *this += std::string_view(text.data(), text.size());
   }
   void number(double x) { m_size += compact_number(room(32), x); }
+  std::size_t size() const { return m_size; }
+  // Appends again the `length` chars written from `offset` on.
+  void repeat(std::size_t offset, std::size_t length) {
+    char* to = room(length);
+    std::memcpy(to, m_text.data() + offset, length);
+    m_size += length;
+  }
   void reserve(std::size_t n) { room(n); }
   std::string take() {
     m_text.resize(m_size);
@@ -329,7 +336,7 @@ std::string network_json(const Snapshot& s, const SnapshotAnalysis& a, std::size
 
   std::vector<std::int32_t> ci, cj;
   std::vector<double> cF;
-  std::vector<Vec3> p0, p1;
+  std::vector<Vec3> p1;
   for (std::size_t q = 0; q < contact_list.size(); ++q) {
     const std::uint32_t c = contact_list[q];
     const std::uint32_t pa = g.particle_of_node[g.node_a[c]];
@@ -338,7 +345,6 @@ std::string network_json(const Snapshot& s, const SnapshotAnalysis& a, std::size
     cj.push_back(wall ? (g.node_b[c] == bottom_boundary ? -1 : -2)
                       : file_index[std::size_t(other_particle[q])]);
     cF.push_back(g.force_n[c]);
-    p0.push_back(s.particles.position_m[pa]);
     p1.push_back(wall ? s.contacts.contact_point_m[g.contact_index[c]]
                       : s.particles.position_m[pa] + g.branch_m[c]);
   }
@@ -378,7 +384,20 @@ std::string network_json(const Snapshot& s, const SnapshotAnalysis& a, std::size
   out += R"(,"radius":)";
   append_array(out, radii, [](JsonText& o, double v) { append_number(o, v); });
   out += R"(,"position":)";
-  append_vec3s(out, positions);
+  // Each particle's position as written ("x,y,z"), which p0 of its contacts repeats.
+  std::vector<std::pair<std::size_t, std::size_t>> position_text(positions.size());
+  out += '[';
+  for (std::size_t k = 0; k < positions.size(); ++k) {
+    if (k) out += ',';
+    const std::size_t at = out.size();
+    append_number(out, positions[k].x);
+    out += ',';
+    append_number(out, positions[k].y);
+    out += ',';
+    append_number(out, positions[k].z);
+    position_text[k] = {at, out.size() - at};
+  }
+  out += ']';
   out += R"(},"contacts":{"i":)";
   const auto put_int = [](JsonText& o, std::int32_t v) { o.integer(v); };
   append_array(out, ci, put_int);
@@ -386,8 +405,13 @@ std::string network_json(const Snapshot& s, const SnapshotAnalysis& a, std::size
   append_array(out, cj, put_int);
   out += R"(,"F":)";
   append_array(out, cF, [](JsonText& o, double v) { append_number(o, v); });
-  out += R"(,"p0":)";
-  append_vec3s(out, p0);
+  out += R"(,"p0":[)";  // the position of particle i
+  for (std::size_t q = 0; q < ci.size(); ++q) {
+    if (q) out += ',';
+    const auto [at, length] = position_text[std::size_t(ci[q])];
+    out.repeat(at, length);
+  }
+  out += ']';
   out += R"(,"p1":)";
   append_vec3s(out, p1);
   out += R"(,"labels":[)";
