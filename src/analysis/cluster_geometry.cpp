@@ -88,7 +88,7 @@ std::vector<ClusterGeometry> spanning_cluster_geometry(const Snapshot& snapshot,
   const auto& steps = adjacency.steps;
   std::vector<Vec3> unwrapped;  // by node; written before it is read
   std::vector<std::uint8_t> seen;
-  std::vector<std::uint32_t> queue, points_of;
+  std::vector<std::uint32_t> queue;
   resize_large(unwrapped, g.n_nodes);
   assign_large(seen, g.n_nodes, std::uint8_t(0));
   std::vector<Vec3> points;

@@ -1,5 +1,7 @@
 #include "analysis/force_adjacency.h"
 
+#include <algorithm>
+
 #include "core/large_buffer.h"
 
 namespace gouge::analysis {

@@ -5,6 +5,8 @@
 
 #include <omp.h>
 
+#include "core/memory_reuse.h"
+
 namespace gouge::analysis {
 
 StreamedRunAnalysis::StreamedRunAnalysis(std::optional<FrictionSeries> timeseries, RunOptions options,
@@ -30,6 +32,7 @@ void StreamedRunAnalysis::analyze_batch() {
     try {
       // The index in arrival order picks the network files, as the file index does for a run
       // folder: the same snapshots when they arrive in step order.
+      advise_huge_pages_in_heap();
       const bool network = m_network_dir && writes_network_file(m_options, first + k);
       m_analysed[first + k] = analyze_run_snapshot(m_batch[k].second, m_batch[k].first, m_timeseries,
                                                    m_options, network ? m_network_dir : std::nullopt);
