@@ -5,24 +5,25 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/large_buffer.h"
 
 namespace gouge::analysis {
 
 void SnapshotAnalysis::release_per_contact_data() {
-  graph.particle_of_node = {};
-  graph.node_of_particle = {};
-  graph.contact_index = {};
-  graph.force_n = {};
-  graph.node_a = {};
-  graph.node_b = {};
-  graph.branch_m = {};
-  graph.force_vector_n = {};
-  order = {};
-  sweep.curve = {};
-  sweep.events = {};
+  release_memory(graph.particle_of_node);
+  release_memory(graph.node_of_particle);
+  release_memory(graph.contact_index);
+  release_memory(graph.force_n);
+  release_memory(graph.node_a);
+  release_memory(graph.node_b);
+  release_memory(graph.branch_m);
+  release_memory(graph.force_vector_n);
+  release_memory(order);
+  release_memory(sweep.curve);
+  release_memory(sweep.events);
   for (auto& t : thresholds) {
-    t.clusters.label_of_contact = {};
-    t.clusters.label_of_node = {};
+    release_memory(t.clusters.label_of_contact);
+    release_memory(t.clusters.label_of_node);
     // The spanning clusters' info stays (labels 0 .. spanning_clusters-1); the many small
     // clusters' would pile up over a run's snapshots.
     t.clusters.clusters.resize(t.clusters.spanning_clusters);
@@ -71,7 +72,7 @@ SnapshotAnalysis analyze_snapshot(const Snapshot& s, const AnalysisOptions& opti
   out.n_gouge_particles = out.graph.n_nodes;
   ForceSortedContacts sorted;  // one thread: snapshots are analysed in parallel instead
   out.sweep = sort_and_sweep(out.graph, sorted, 1, SweepOptions{options.max_spanning_events});
-  sorted.key = {};  // the thresholds read the order and the ends, not the keys
+  release_memory(sorted.key);  // the thresholds read the order and the ends, not the keys
   out.forces = force_statistics(out.graph, sorted.order);
   out.orientation = contact_orientation(out.graph, out.forces.F_mean, s.shear_axis, s.normal_axis);
   std::vector<double> levels;  // the resolved thresholds, labelled in one pass

@@ -3,7 +3,8 @@
 // memory is paid for page by page when it is first written (a page fault per 4 KiB, which
 // costs more than the work itself on some virtual machines: bench/RESULTS-analysis.md); asking
 // for transparent huge pages before the first write makes that one fault per 2 MiB. The
-// contents are those of vector::reserve, vector::resize and vector::assign.
+// contents are those of vector::reserve, vector::resize and vector::assign; release_memory
+// frees.
 #include <cstdint>
 #include <vector>
 
@@ -41,6 +42,13 @@ void assign_large(std::vector<T>& v, std::size_t n, const T& value) {
   v.clear();
   reserve_large(v, n);
   v.assign(n, value);
+}
+
+// Gives v's memory back. (`v = {}` only clears: it picks the initializer-list assignment, which
+// keeps the capacity.)
+template <class T>
+void release_memory(std::vector<T>& v) {
+  std::vector<T>().swap(v);
 }
 
 }  // namespace gouge

@@ -10,7 +10,7 @@
 namespace gouge {
 namespace {
 
-TEST(LargeBuffer, ResizeReserveAndAssignKeepVectorSemantics) {
+TEST(LargeBuffer, ResizeReserveAssignAndReleaseKeepVectorSemantics) {
   // 3 M elements: above 2 MiB, where huge pages are asked for.
   constexpr std::size_t n = 3'000'000;
   std::vector<std::uint32_t> v(1000);
@@ -29,6 +29,9 @@ TEST(LargeBuffer, ResizeReserveAndAssignKeepVectorSemantics) {
   for (std::int32_t x : w) ASSERT_EQ(x, -1);
   assign_large(w, 2, 7);  // smaller: no new memory, the same contents as assign
   EXPECT_EQ(w, (std::vector<std::int32_t>{7, 7}));
+  release_memory(w);
+  EXPECT_TRUE(w.empty());
+  EXPECT_EQ(w.capacity(), 0u);
   std::vector<double> empty;
   resize_large(empty, 0);
   EXPECT_TRUE(empty.empty());

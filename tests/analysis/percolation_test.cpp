@@ -53,6 +53,41 @@ TEST(Percolation, SingleChainHasFcAtItsWeakestLink) {
   EXPECT_EQ(a.thresholds[2].clusters.clusters.size(), 2u);
 }
 
+// A run keeps every snapshot's analysis after release_per_contact_data: the per-contact arrays
+// must really be freed (assigning {} to a vector only clears it), the numbers kept.
+TEST(Percolation, ReleasedAnalysisHoldsNoPerContactMemory) {
+  NetworkBuilder b;
+  const auto bottom = b.particle({5, 5, 0}, Role::bottom);
+  const auto g1 = b.particle({5, 5, 1}), g2 = b.particle({5, 5, 2});
+  const auto top = b.particle({5, 5, 3}, Role::top);
+  const auto g3 = b.particle({6, 5, 1}), g4 = b.particle({7, 5, 1});
+  b.contact(g1, bottom, 5.0);
+  b.contact(g1, g2, 3.0);
+  b.contact(g2, top, 4.0);
+  b.contact(g3, g4, 1.0);  // a second, non-spanning cluster
+  auto a = analyze_snapshot(b.snapshot, thresholds({"1Fc", "0.1Fc"}));
+  ASSERT_EQ(a.thresholds[1].clusters.clusters.size(), 2u);
+  a.release_per_contact_data();
+  const auto& g = a.graph;
+  for (std::size_t capacity :
+       {g.particle_of_node.capacity(), g.contact_index.capacity(), g.force_n.capacity(),
+        g.node_a.capacity(), g.node_b.capacity(), g.branch_m.capacity(),
+        g.force_vector_n.capacity(), a.order.capacity(), a.sweep.curve.capacity(),
+        a.sweep.events.capacity()})
+    EXPECT_EQ(capacity, 0u);
+  EXPECT_EQ(g.node_of_particle.capacity(), 0u);
+  for (const auto& t : a.thresholds) {
+    EXPECT_EQ(t.clusters.label_of_contact.capacity(), 0u);
+    EXPECT_EQ(t.clusters.label_of_node.capacity(), 0u);
+    ASSERT_EQ(t.clusters.spanning_clusters, 1u);
+    ASSERT_EQ(t.clusters.clusters.size(), 1u);  // the spanning cluster's info stays
+    EXPECT_EQ(t.clusters.clusters[0].size, 2u);
+    EXPECT_EQ(t.spanning_geometry.size(), 1u);
+  }
+  EXPECT_DOUBLE_EQ(a.sweep.F_c, 3.0);
+  EXPECT_EQ(a.sweep.K_plus_1(), 2u);
+}
+
 // Two chains that share only a top-plate particle stay two clusters.
 TEST(Percolation, ChainsMeetingOnlyAtAPlateStayTwoClusters) {
   NetworkBuilder b;
