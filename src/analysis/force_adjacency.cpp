@@ -1,7 +1,10 @@
 #include "analysis/force_adjacency.h"
 
 #include <algorithm>
+#include <limits>
+#include <string>
 
+#include "core/error.h"
 #include "core/large_buffer.h"
 
 namespace gouge::analysis {
@@ -17,6 +20,11 @@ ForceAdjacency force_adjacency(const ContactGraph& g, const ForceSortedContacts&
     ++out.start[node_a[k] + 1];
     ++out.start[node_b[k] + 1];
   }
+  std::uint64_t steps = 0;
+  for (std::uint32_t v = 0; v < g.n_nodes; ++v) steps += out.start[v + 1];
+  if (steps > std::numeric_limits<std::uint32_t>::max())
+    throw Error("force_adjacency: " + std::to_string(steps / 2) +
+                " network edges, more than this adjacency holds (2^31)");
   for (std::uint32_t v = 0; v < g.n_nodes; ++v) out.start[v + 1] += out.start[v];
   // Filled in rank order, so each node's steps come out in ascending rank.
   std::vector<std::uint32_t> fill;

@@ -23,6 +23,7 @@ struct ForceAdjacency {
 };
 
 // The adjacency of the first `contacts` contacts of the force order (sort_contacts_by_force).
+// Throws gouge::Error beyond 2^31 edges (32-bit offsets).
 ForceAdjacency force_adjacency(const ContactGraph& graph, const ForceSortedContacts& sorted,
                                std::uint32_t contacts);
 

@@ -89,7 +89,8 @@ SnapshotAnalysis analyze_snapshot(const Snapshot& s, const AnalysisOptions& opti
   std::uint32_t walked = 0;
   for (const ClusterSet& set : sets)
     if (set.spanning_clusters > 0) walked = std::max(walked, set.network_contacts);
-  const ForceAdjacency adjacency = force_adjacency(out.graph, sorted, walked);
+  const ForceAdjacency adjacency =
+      walked > 0 ? force_adjacency(out.graph, sorted, walked) : ForceAdjacency{};
   std::size_t next = 0;
   for (ThresholdResult& t : out.thresholds) {
     if (!t.F_t || out.graph.size() == 0) continue;
