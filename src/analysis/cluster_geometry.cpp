@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 
 #include "analysis/axis_angle.h"
 #include "analysis/symmetric_eigen.h"
+#include "core/large_buffer.h"
 
 namespace gouge::analysis {
 
@@ -54,73 +54,94 @@ ClusterGeometry geometry_of_points(const std::vector<Vec3>& points, int shear_ax
   return out;
 }
 
-ClusterGeometry cluster_geometry(const Snapshot& snapshot, const ContactGraph& g,
-                                 const std::vector<std::uint32_t>& order, const ClusterSet& set,
-                                 std::int32_t label) {
-  const ClusterInfo& info = set.clusters.at(std::size_t(label));
-  // Adjacency (CSR) of this cluster's edges.
-  std::vector<std::uint32_t> edges;
-  for (std::uint32_t k = 0; k < set.network_contacts; ++k) {
-    const std::uint32_t c = order[k];
-    if (set.label_of_contact[c] == label && !is_boundary_end(g.node_b[c])) edges.push_back(c);
+std::vector<ClusterGeometry> spanning_cluster_geometry(const Snapshot& snapshot,
+                                                       const ContactGraph& g,
+                                                       const ForceAdjacency& adjacency,
+                                                       const ClusterSet& set) {
+  const std::uint32_t labels = set.spanning_clusters;
+  std::vector<ClusterGeometry> out;
+  if (labels == 0) return out;
+  // Each spanning cluster's nodes in node order: the order of its points.
+  std::vector<std::uint32_t> node_start(labels + 1, 0);
+  for (std::uint32_t v = 0; v < g.n_nodes; ++v) {
+    const std::int32_t l = set.label_of_node[v];
+    if (l >= 0 && std::uint32_t(l) < labels) ++node_start[std::uint32_t(l) + 1];
   }
-  // Local numbering of the cluster's nodes in node order: a table marks them (no sort, no
-  // binary search per edge end: on a million-grain snapshot those were most of the analysis).
-  constexpr std::uint32_t unmarked = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint32_t> local_of_node(g.n_nodes, unmarked);
-  local_of_node[info.first_node] = 0;
-  for (std::uint32_t c : edges) local_of_node[g.node_a[c]] = local_of_node[g.node_b[c]] = 0;
+  for (std::uint32_t l = 0; l < labels; ++l) node_start[l + 1] += node_start[l];
   std::vector<std::uint32_t> nodes;
-  nodes.reserve(info.size);
-  for (std::uint32_t v = 0; v < g.n_nodes; ++v)
-    if (local_of_node[v] != unmarked) {
-      local_of_node[v] = std::uint32_t(nodes.size());
-      nodes.push_back(v);
+  resize_large(nodes, node_start[labels]);
+  {
+    std::vector<std::uint32_t> fill(node_start.begin(), node_start.end() - 1);
+    for (std::uint32_t v = 0; v < g.n_nodes; ++v) {
+      const std::int32_t l = set.label_of_node[v];
+      if (l >= 0 && std::uint32_t(l) < labels) nodes[fill[std::uint32_t(l)]++] = v;
     }
-  auto local = [&](std::uint32_t v) { return local_of_node[v]; };
-  const std::size_t n = nodes.size();
-  std::vector<std::uint32_t> start(n + 1, 0), adjacent(2 * edges.size());
-  std::vector<std::uint32_t> ea(edges.size()), eb(edges.size());
-  for (std::size_t e = 0; e < edges.size(); ++e) {
-    ea[e] = local(g.node_a[edges[e]]);
-    eb[e] = local(g.node_b[edges[e]]);
-    ++start[ea[e] + 1];
-    ++start[eb[e] + 1];
-  }
-  for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-  for (std::size_t e = 0; e < edges.size(); ++e) {
-    adjacent[fill[ea[e]]++] = std::uint32_t(e);
-    adjacent[fill[eb[e]]++] = std::uint32_t(e);
   }
 
+  // Breadth first from each cluster's lowest node, which stays where the snapshot has it,
+  // through its edges of rank < network_contacts (all in this cluster), each node's in force
+  // order.
   const auto& position = snapshot.particles.position_m;
-  auto centre = [&](std::uint32_t local_node) {
-    return position[g.particle_of_node[nodes[local_node]]];
-  };
-  std::vector<Vec3> unwrapped(n);
-  std::vector<std::uint8_t> seen(n, 0);
+  const auto centre = [&](std::uint32_t node) { return position[g.particle_of_node[node]]; };
+  const std::uint32_t m = set.network_contacts;
+  const auto& start = adjacency.start;
+  const auto& steps = adjacency.steps;
+  std::vector<Vec3> unwrapped;  // by node; written before it is read
+  std::vector<std::uint8_t> seen;
   std::vector<std::uint32_t> queue;
-  queue.reserve(n);
-  const std::uint32_t root = local(info.first_node);
-  unwrapped[root] = centre(root);
-  seen[root] = 1;
-  queue.push_back(root);
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const std::uint32_t u = queue[head];
-    for (std::uint32_t q = start[u]; q < start[u + 1]; ++q) {
-      const std::uint32_t e = adjacent[q];
-      const bool forward = ea[e] == u;  // branch runs from a to b
-      const std::uint32_t v = forward ? eb[e] : ea[e];
-      if (seen[v]) continue;
-      Vec3 branch = g.branch_m[edges[e]];
-      if (branch == Vec3{}) branch = minimum_image(snapshot.box, centre(ea[e]), centre(eb[e]));
-      unwrapped[v] = forward ? unwrapped[u] + branch : unwrapped[u] - branch;
-      seen[v] = 1;
-      queue.push_back(v);
+  resize_large(unwrapped, g.n_nodes);
+  assign_large(seen, g.n_nodes, std::uint8_t(0));
+  std::vector<Vec3> points;
+  out.reserve(labels);
+  // A small network's walk stays in cache, where fetching ahead costs more than it saves.
+  const bool walk_in_cache = g.n_nodes < (1u << 16);
+  for (std::uint32_t l = 0; l < labels; ++l) {
+    const std::uint32_t root = nodes[node_start[l]];
+    queue.clear();
+    reserve_large(queue, node_start[l + 1] - node_start[l]);
+    unwrapped[root] = centre(root);
+    seen[root] = 1;
+    queue.push_back(root);
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      // The walk reads memory in random order: fetch where the steps of the node 2 * `ahead`
+      // places on in the queue start, the steps of the node `ahead` places on, and the
+      // branches and marks those steps will read a few nodes later.
+      constexpr std::size_t ahead = 8;
+      if (!walk_in_cache && head + 2 * ahead < queue.size())
+        __builtin_prefetch(&start[queue[head + 2 * ahead]]);
+      if (!walk_in_cache && head + ahead < queue.size()) {
+        const std::uint32_t w = queue[head + ahead];
+        __builtin_prefetch(&steps[start[w]]);
+        __builtin_prefetch(&unwrapped[w]);
+      }
+      if (!walk_in_cache && head + ahead / 2 < queue.size()) {
+        const std::uint32_t w = queue[head + ahead / 2];
+        for (std::uint32_t q = start[w]; q < start[w + 1] && steps[q].rank < m; ++q) {
+          __builtin_prefetch(&g.branch_m[steps[q].contact]);
+          __builtin_prefetch(&seen[steps[q].to]);
+        }
+      }
+      const std::uint32_t u = queue[head];
+      for (std::uint32_t q = start[u]; q < start[u + 1]; ++q) {
+        const ForceAdjacency::Step step = steps[q];
+        if (step.rank >= m) break;  // weaker than the threshold, and so are the rest
+        const std::uint32_t v = step.to;
+        if (seen[v]) continue;
+        Vec3 branch = g.branch_m[step.contact];  // from a to b
+        if (branch == Vec3{})
+          branch = step.forward ? minimum_image(snapshot.box, centre(u), centre(v))
+                                : minimum_image(snapshot.box, centre(v), centre(u));
+        unwrapped[v] = step.forward ? unwrapped[u] + branch : unwrapped[u] - branch;
+        seen[v] = 1;
+        queue.push_back(v);
+      }
     }
+    points.clear();
+    for (std::uint32_t k = node_start[l]; k < node_start[l + 1]; ++k)
+      points.push_back(unwrapped[nodes[k]]);
+    out.push_back(geometry_of_points(points, snapshot.shear_axis, snapshot.normal_axis));
   }
-  return geometry_of_points(unwrapped, snapshot.shear_axis, snapshot.normal_axis);
+  return out;
 }
 
 }  // namespace gouge::analysis

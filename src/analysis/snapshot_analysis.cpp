@@ -1,27 +1,33 @@
 #include "analysis/snapshot_analysis.h"
 
 #include "analysis/force_order.h"
+#include <algorithm>
 #include <limits>
 
 #include "core/error.h"
+#include "core/large_buffer.h"
 
 namespace gouge::analysis {
 
 void SnapshotAnalysis::release_per_contact_data() {
-  graph.particle_of_node = {};
-  graph.node_of_particle = {};
-  graph.contact_index = {};
-  graph.force_n = {};
-  graph.node_a = {};
-  graph.node_b = {};
-  graph.branch_m = {};
-  graph.force_vector_n = {};
-  order = {};
-  sweep.curve = {};
-  sweep.events = {};
+  release_memory(graph.particle_of_node);
+  release_memory(graph.node_of_particle);
+  release_memory(graph.contact_index);
+  release_memory(graph.force_n);
+  release_memory(graph.node_a);
+  release_memory(graph.node_b);
+  release_memory(graph.branch_m);
+  release_memory(graph.force_vector_n);
+  release_memory(order);
+  release_memory(sweep.curve);
+  release_memory(sweep.events);
   for (auto& t : thresholds) {
-    t.clusters.label_of_contact = {};
-    t.clusters.label_of_node = {};
+    release_memory(t.clusters.label_of_contact);
+    release_memory(t.clusters.label_of_node);
+    // The spanning clusters' info stays (labels 0 .. spanning_clusters-1); the many small
+    // clusters' would pile up over a run's snapshots.
+    t.clusters.clusters.resize(t.clusters.spanning_clusters);
+    t.clusters.clusters.shrink_to_fit();
   }
 }
 
@@ -64,27 +70,34 @@ SnapshotAnalysis analyze_snapshot(const Snapshot& s, const AnalysisOptions& opti
   out.force = options.force;
   out.graph = build_contact_graph(s, options.force);
   out.n_gouge_particles = out.graph.n_nodes;
-  {
-    ForceSortedContacts sorted;  // one thread: snapshots are analysed in parallel instead
-    out.sweep = sort_and_sweep(out.graph, sorted, 1, SweepOptions{options.max_spanning_events});
-    out.order = std::move(sorted.order);  // the rest of the sorted arrays is freed here
-  }
-  out.forces = force_statistics(out.graph, out.order);
+  ForceSortedContacts sorted;  // one thread: snapshots are analysed in parallel instead
+  out.sweep = sort_and_sweep(out.graph, sorted, 1, SweepOptions{options.max_spanning_events});
+  release_memory(sorted.key);  // the thresholds read the order and the ends, not the keys
+  out.forces = force_statistics(out.graph, sorted.order);
   out.orientation = contact_orientation(out.graph, out.forces.F_mean, s.shear_axis, s.normal_axis);
+  std::vector<double> levels;  // the resolved thresholds, labelled in one pass
   for (const ThresholdSpec& spec : options.thresholds) {
     ThresholdResult t;
     t.spec = spec;
     t.F_t = spec.resolve(out.sweep.F_c, out.forces.F_max, out.forces.F_mean);
-    if (t.F_t && out.graph.size() > 0) {
-      t.clusters = clusters_at_threshold(out.graph, out.order, *t.F_t);
-      for (std::uint32_t label = 0; label < t.clusters.spanning_clusters; ++label)
-        t.spanning_geometry.push_back(
-            cluster_geometry(s, out.graph, out.order, t.clusters, std::int32_t(label)));
-    } else if (t.F_t) {
-      t.clusters.F_t = *t.F_t;
-    }
+    if (t.F_t) t.clusters.F_t = *t.F_t;
+    if (t.F_t && out.graph.size() > 0) levels.push_back(*t.F_t);
     out.thresholds.push_back(std::move(t));
   }
+  std::vector<ClusterSet> sets = clusters_at_thresholds(out.graph, sorted, levels);
+  // One adjacency, strongest first, for the walks of every threshold with a spanning cluster.
+  std::uint32_t walked = 0;
+  for (const ClusterSet& set : sets)
+    if (set.spanning_clusters > 0) walked = std::max(walked, set.network_contacts);
+  const ForceAdjacency adjacency =
+      walked > 0 ? force_adjacency(out.graph, sorted, walked) : ForceAdjacency{};
+  std::size_t next = 0;
+  for (ThresholdResult& t : out.thresholds) {
+    if (!t.F_t || out.graph.size() == 0) continue;
+    t.clusters = std::move(sets[next++]);
+    t.spanning_geometry = spanning_cluster_geometry(s, out.graph, adjacency, t.clusters);
+  }
+  out.order = std::move(sorted.order);
   return out;
 }
 
