@@ -1,6 +1,8 @@
 #include "analysis/analysis_json.h"
 
 #include <algorithm>
+#include <charconv>
+#include <cstring>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -184,14 +186,72 @@ json snapshot_json(const SnapshotAnalysis& a, const std::optional<FrictionSample
 
 namespace {
 
-// Compact numbers for the browser: 7 significant digits.
-void append_number(std::string& out, double x) {
-  if (!std::isfinite(x)) out += "null";
-  else fmt::format_to(std::back_inserter(out), "{:.7g}", x);
+// The network file's text, written in place into a string that grows by doubling: numbers are
+// formatted straight into it and short pieces copied without a call (a string's back_inserter
+// or a buffer's append per piece was most of the time of a network file).
+class JsonText {
+ public:
+  // Room for n more chars.
+  char* room(std::size_t n) {
+    if (m_size + n > m_text.size()) m_text.resize(std::max(2 * m_text.size(), m_size + n));
+    return m_text.data() + m_size;
+  }
+  JsonText& operator+=(std::string_view s) {
+    std::memcpy(room(s.size()), s.data(), s.size());
+    m_size += s.size();
+    return *this;
+  }
+  JsonText& operator+=(char c) {
+    *room(1) = c;
+    ++m_size;
+    return *this;
+  }
+  template <typename... Args>
+  void format(fmt::format_string<Args...> f, Args&&... args) {
+    *this += std::string_view(fmt::format(f, std::forward<Args>(args)...));
+  }
+  void integer(long long v) {
+    const fmt::format_int text(v);
+    *this += std::string_view(text.data(), text.size());
+  }
+  void number(double x) { m_size += compact_number(room(32), x); }
+  std::size_t size() const { return m_size; }
+  // Appends again the `length` chars written from `offset` on.
+  void repeat(std::size_t offset, std::size_t length) {
+    char* to = room(length);
+    std::memcpy(to, m_text.data() + offset, length);
+    m_size += length;
+  }
+  void reserve(std::size_t n) { room(n); }
+  std::string take() {
+    m_text.resize(m_size);
+    return std::move(m_text);
+  }
+
+ private:
+  std::string m_text;
+  std::size_t m_size = 0;
+};
+
+}  // namespace
+
+std::size_t compact_number(char* text, double x) {
+  if (!std::isfinite(x)) {
+    std::memcpy(text, "null", 4);
+    return 4;
+  }
+  // printf's %.7g, which std::to_chars reproduces (C++20 [charconv.to.chars]) in less time than
+  // fmt's "{:.7g}" (the same text).
+  return std::size_t(std::to_chars(text, text + 32, x, std::chars_format::general, 7).ptr - text);
 }
 
+namespace {
+
+// Compact numbers for the browser: 7 significant digits.
+void append_number(JsonText& out, double x) { out.number(x); }
+
 template <typename T, typename F>
-void append_array(std::string& out, const std::vector<T>& v, F&& put) {
+void append_array(JsonText& out, const std::vector<T>& v, F&& put) {
   out += '[';
   for (std::size_t k = 0; k < v.size(); ++k) {
     if (k) out += ',';
@@ -200,7 +260,7 @@ void append_array(std::string& out, const std::vector<T>& v, F&& put) {
   out += ']';
 }
 
-void append_vec3s(std::string& out, const std::vector<Vec3>& v) {
+void append_vec3s(JsonText& out, const std::vector<Vec3>& v) {
   out += '[';
   for (std::size_t k = 0; k < v.size(); ++k) {
     if (k) out += ',';
@@ -234,9 +294,10 @@ std::string network_json(const Snapshot& s, const SnapshotAnalysis& a, std::size
     cut = count > 0 ? g.force_n[a.order[count - 1]] : cut;
   }
 
-  std::unordered_map<std::int64_t, std::uint32_t> index_of_id;
-  index_of_id.reserve(s.particles.size());
-  for (std::size_t k = 0; k < s.particles.size(); ++k) index_of_id[s.particles.id[k]] = std::uint32_t(k);
+  // The plate particles by id: the far end of a boundary contact that is not a wall is one.
+  std::unordered_map<std::int64_t, std::uint32_t> plate_of_id;
+  for (std::size_t k = 0; k < s.particles.size(); ++k)
+    if (s.particles.role[k] != Role::gouge) plate_of_id[s.particles.id[k]] = std::uint32_t(k);
 
   // Particles in the file, in snapshot order.
   std::vector<std::int32_t> file_index(s.particles.size(), -1);
@@ -254,7 +315,7 @@ std::string network_json(const Snapshot& s, const SnapshotAnalysis& a, std::size
       const std::int64_t i = s.contacts.id_i[sc], j = s.contacts.id_j[sc];
       const std::int64_t plate = s.particles.id[g.particle_of_node[g.node_a[c]]] == i ? j : i;
       if (!is_wall(plate)) {
-        const std::uint32_t k = index_of_id.at(plate);
+        const std::uint32_t k = plate_of_id.at(plate);
         file_index[k] = 0;
         other_particle[q] = std::int32_t(k);
       }
@@ -275,7 +336,7 @@ std::string network_json(const Snapshot& s, const SnapshotAnalysis& a, std::size
 
   std::vector<std::int32_t> ci, cj;
   std::vector<double> cF;
-  std::vector<Vec3> p0, p1;
+  std::vector<Vec3> p1;
   for (std::size_t q = 0; q < contact_list.size(); ++q) {
     const std::uint32_t c = contact_list[q];
     const std::uint32_t pa = g.particle_of_node[g.node_a[c]];
@@ -284,20 +345,19 @@ std::string network_json(const Snapshot& s, const SnapshotAnalysis& a, std::size
     cj.push_back(wall ? (g.node_b[c] == bottom_boundary ? -1 : -2)
                       : file_index[std::size_t(other_particle[q])]);
     cF.push_back(g.force_n[c]);
-    p0.push_back(s.particles.position_m[pa]);
     p1.push_back(wall ? s.contacts.contact_point_m[g.contact_index[c]]
                       : s.particles.position_m[pa] + g.branch_m[c]);
   }
 
-  std::string out;
+  JsonText out;
   out.reserve(256 + contact_list.size() * 120 + ids.size() * 60);
-  out += fmt::format(R"({{"format":"gouge-network","format_version":1,"step":{},"shear_strain":)", a.step);
+  out.format(R"({{"format":"gouge-network","format_version":1,"step":{},"shear_strain":)", a.step);
   append_number(out, a.shear_strain);
-  out += fmt::format(R"(,"shear_axis":{},"normal_axis":{},"box":{{"lo":)", a.shear_axis, a.normal_axis);
+  out.format(R"(,"shear_axis":{},"normal_axis":{},"box":{{"lo":)", a.shear_axis, a.normal_axis);
   append_vec3s(out, {s.box.lo});
   out += R"(,"hi":)";
   append_vec3s(out, {s.box.hi});
-  out += fmt::format(R"(,"periodic":[{},{},{}]}})", s.box.periodic[0], s.box.periodic[1], s.box.periodic[2]);
+  out.format(R"(,"periodic":[{},{},{}]}})", s.box.periodic[0], s.box.periodic[1], s.box.periodic[2]);
   out += R"(,"F_mean":)";
   append_number(out, a.forces.F_mean);
   out += R"(,"F_max":)";
@@ -306,34 +366,52 @@ std::string network_json(const Snapshot& s, const SnapshotAnalysis& a, std::size
   append_number(out, a.sweep.F_c);
   out += R"(,"F_cut":)";
   append_number(out, cut);
-  out += fmt::format(R"(,"truncated":{},"thresholds":[)", truncated);
+  out.format(R"(,"truncated":{},"thresholds":[)", truncated);
   for (std::size_t t = 0; t < a.thresholds.size(); ++t) {
     const auto& th = a.thresholds[t];
     if (t) out += ',';
     out += R"({"name":)" + json(th.spec.name).dump() + R"(,"F_t":)";
     append_number(out, th.F_t ? *th.F_t : NAN);
-    out += fmt::format(R"(,"spanning_clusters":{},"spanning_sizes":[)", th.clusters.spanning_clusters);
+    out.format(R"(,"spanning_clusters":{},"spanning_sizes":[)", th.clusters.spanning_clusters);
     for (std::uint32_t l = 0; l < th.clusters.spanning_clusters; ++l)
-      out += fmt::format("{}{}", l ? "," : "", th.clusters.clusters[l].size);
+      out.format("{}{}", l ? "," : "", th.clusters.clusters[l].size);
     out += "]}";
   }
   out += R"(],"particles":{"id":)";
-  append_array(out, ids, [](std::string& o, std::int64_t v) { fmt::format_to(std::back_inserter(o), "{}", v); });
+  append_array(out, ids, [](JsonText& o, std::int64_t v) { o.integer(v); });
   out += R"(,"role":)";
-  append_array(out, roles, [](std::string& o, int v) { fmt::format_to(std::back_inserter(o), "{}", v); });
+  append_array(out, roles, [](JsonText& o, int v) { o.integer(v); });
   out += R"(,"radius":)";
-  append_array(out, radii, [](std::string& o, double v) { append_number(o, v); });
+  append_array(out, radii, [](JsonText& o, double v) { append_number(o, v); });
   out += R"(,"position":)";
-  append_vec3s(out, positions);
+  // Each particle's position as written ("x,y,z"), which p0 of its contacts repeats.
+  std::vector<std::pair<std::size_t, std::size_t>> position_text(positions.size());
+  out += '[';
+  for (std::size_t k = 0; k < positions.size(); ++k) {
+    if (k) out += ',';
+    const std::size_t at = out.size();
+    append_number(out, positions[k].x);
+    out += ',';
+    append_number(out, positions[k].y);
+    out += ',';
+    append_number(out, positions[k].z);
+    position_text[k] = {at, out.size() - at};
+  }
+  out += ']';
   out += R"(},"contacts":{"i":)";
-  const auto put_int = [](std::string& o, std::int32_t v) { fmt::format_to(std::back_inserter(o), "{}", v); };
+  const auto put_int = [](JsonText& o, std::int32_t v) { o.integer(v); };
   append_array(out, ci, put_int);
   out += R"(,"j":)";
   append_array(out, cj, put_int);
   out += R"(,"F":)";
-  append_array(out, cF, [](std::string& o, double v) { append_number(o, v); });
-  out += R"(,"p0":)";
-  append_vec3s(out, p0);
+  append_array(out, cF, [](JsonText& o, double v) { append_number(o, v); });
+  out += R"(,"p0":[)";  // the position of particle i
+  for (std::size_t q = 0; q < ci.size(); ++q) {
+    if (q) out += ',';
+    const auto [at, length] = position_text[std::size_t(ci[q])];
+    out.repeat(at, length);
+  }
+  out += ']';
   out += R"(,"p1":)";
   append_vec3s(out, p1);
   out += R"(,"labels":[)";
@@ -346,7 +424,7 @@ std::string network_json(const Snapshot& s, const SnapshotAnalysis& a, std::size
     append_array(out, mine, put_int);
   }
   out += "]}}\n";
-  return out;
+  return out.take();
 }
 
 }  // namespace gouge::analysis
