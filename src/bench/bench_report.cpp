@@ -55,18 +55,60 @@ std::string short_version(const std::string& banner) {
 
 namespace {
 
-std::string workers_label(const ThroughputSeries& s) {
-  const bool threads = s.code == "gouge";
-  return fmt::format("{} {}{}", s.workers, threads ? "thread" : "rank", s.workers == 1 ? "" : "s");
+std::string count_label(int n, WorkerKind kind) {
+  return fmt::format("{} {}{}", n, kind == WorkerKind::threads ? "thread" : "rank", n == 1 ? "" : "s");
 }
 
 std::string mib(std::int64_t bytes) { return fmt::format("{:.0f} MiB", bytes / 1048576.0); }
 
-const ThroughputSeries* find_series(const BenchResults& r, const std::string& code, int workers) {
+const ThroughputSeries* find_series(const BenchResults& r, const std::string& code, WorkerKind kind,
+                                    int workers) {
   for (const auto& s : r.series)
-    if (s.code == code && s.workers == workers && !s.samples.empty()) return &s;
+    if (s.code == code && s.kind == kind && s.workers == workers && !s.samples.empty()) return &s;
   return nullptr;
 }
+
+// gouge on N threads or ranks against a peer on N ranks, at every count both have.
+struct PeerRatio {
+  std::string peer;
+  WorkerKind gouge_kind;
+  int workers;
+  double gouge_over_peer;
+};
+
+std::vector<PeerRatio> peer_ratios(const BenchResults& r) {
+  std::vector<PeerRatio> out;
+  for (const char* peer : {"LIGGGHTS", "LAMMPS"})
+    for (const WorkerKind kind : {WorkerKind::threads, WorkerKind::ranks})
+      for (int w : kind == WorkerKind::threads ? r.settings.gouge_threads : r.settings.gouge_ranks) {
+        const auto* g = find_series(r, "gouge", kind, w);
+        const auto* p = find_series(r, peer, WorkerKind::ranks, w);
+        if (g && p)
+          out.push_back({peer, kind, w, g->median_particle_steps_per_second() / p->median_particle_steps_per_second()});
+      }
+  return out;
+}
+
+// gouge on N > 1 threads (ranks) over gouge on 1 thread (rank).
+struct SpeedUp {
+  WorkerKind kind;
+  int workers;
+  double over_one;
+};
+
+std::vector<SpeedUp> speed_ups(const BenchResults& r) {
+  std::vector<SpeedUp> out;
+  for (const WorkerKind kind : {WorkerKind::threads, WorkerKind::ranks}) {
+    const auto* one = find_series(r, "gouge", kind, 1);
+    if (!one) continue;
+    for (int w : kind == WorkerKind::threads ? r.settings.gouge_threads : r.settings.gouge_ranks)
+      if (const auto* g = find_series(r, "gouge", kind, w); g && w > 1)
+        out.push_back({kind, w, g->median_particle_steps_per_second() / one->median_particle_steps_per_second()});
+  }
+  return out;
+}
+
+const char* kind_name(WorkerKind kind) { return kind == WorkerKind::threads ? "threads" : "ranks"; }
 
 }  // namespace
 
@@ -90,24 +132,22 @@ std::string results_table(const BenchResults& r) {
     const std::string label = s.version.rfind(s.code, 0) == 0 ? s.version
                               : s.version.empty()            ? s.code
                                                              : s.code + " " + s.version;
-    out += fmt::format("{:<30} {:<10} {:>14}  {:<38} {:>9} {:>12} {:>9}\n", label, workers_label(s),
+    out += fmt::format("{:<30} {:<10} {:>14}  {:<38} {:>9} {:>12} {:>9}\n", label, count_label(s.workers, s.kind),
                        s.samples.empty() ? "-" : fmt::format("{:.3e}", s.median_particle_steps_per_second()),
                        repeats, s.samples.empty() ? "-" : fmt::format("{:.2f}", s.median_cpu_share()),
                        s.median_contacts_per_second() > 0 ? fmt::format("{:.3e}", s.median_contacts_per_second()) : "-",
                        s.samples.empty() ? "-" : mib(s.max_peak_rss_bytes()));
   }
   std::string ratios;
-  for (const char* peer : {"LIGGGHTS", "LAMMPS"}) {
-    for (int w : r.settings.workers) {
-      const auto* g = find_series(r, "gouge", w);
-      const auto* p = find_series(r, peer, w);
-      if (!g || !p) continue;
-      ratios += fmt::format("  gouge {} thread{} / {} {} rank{}: {:.2f}\n", w, w == 1 ? "" : "s", peer, w,
-                            w == 1 ? "" : "s",
-                            g->median_particle_steps_per_second() / p->median_particle_steps_per_second());
-    }
-  }
+  for (const auto& q : peer_ratios(r))
+    ratios += fmt::format("  gouge {} / {} {}: {:.2f}\n", count_label(q.workers, q.gouge_kind), q.peer,
+                          count_label(q.workers, WorkerKind::ranks), q.gouge_over_peer);
   if (!ratios.empty()) out += "\nratio of the medians (particle-steps/s):\n" + ratios;
+  std::string speedups;
+  for (const auto& u : speed_ups(r))
+    speedups += fmt::format("  gouge {} / gouge {}: {:.2f}\n", count_label(u.workers, u.kind),
+                            count_label(1, u.kind), u.over_one);
+  if (!speedups.empty()) out += "\nspeed-up of gouge (ratio of the medians):\n" + speedups;
   for (const auto& n : r.notes) out += "\nnote: " + n;
   if (!r.notes.empty()) out += "\n";
   out += fmt::format("\n(cpu share = CPU seconds / (wall seconds x workers); well under 1 means "
@@ -120,17 +160,17 @@ nlohmann::json results_json(const BenchResults& r) {
   nlohmann::json series = nlohmann::json::array();
   for (const auto& s : r.series) series.push_back(to_json(s));
   nlohmann::json ratios = nlohmann::json::array();
-  for (const char* peer : {"LIGGGHTS", "LAMMPS"})
-    for (int w : r.settings.workers)
-      if (const auto* g = find_series(r, "gouge", w))
-        if (const auto* p = find_series(r, peer, w))
-          ratios.push_back({{"peer", peer},
-                            {"workers", w},
-                            {"gouge_over_peer", g->median_particle_steps_per_second() /
-                                                    p->median_particle_steps_per_second()}});
+  for (const auto& q : peer_ratios(r))
+    ratios.push_back({{"peer", q.peer},
+                      {"workers", q.workers},
+                      {"gouge_workers_are", kind_name(q.gouge_kind)},
+                      {"gouge_over_peer", q.gouge_over_peer}});
+  nlohmann::json speedups = nlohmann::json::array();
+  for (const auto& u : speed_ups(r))
+    speedups.push_back({{"workers", u.workers}, {"workers_are", kind_name(u.kind)}, {"over_one", u.over_one}});
   const auto& st = r.settings;
   return {{"format", "gouge-bench"},
-          {"format_version", 1},
+          {"format_version", 2},
           {"date_utc", r.date_utc},
           {"command", r.command},
           {"wall_seconds", r.wall_seconds},
@@ -142,7 +182,9 @@ nlohmann::json results_json(const BenchResults& r) {
             {"load_average_end", r.machine.load_average_end},
             {"openmp_environment", r.machine.openmp_environment}}},
           {"settings",
-           {{"workers", st.workers},
+           {{"threads", st.gouge_threads},
+            {"ranks", st.gouge_ranks},
+            {"peer_ranks", st.peer_ranks},
             {"repeats", st.repeats},
             {"warmup_steps", st.warmup_steps},
             {"steps", st.steps},
@@ -153,6 +195,7 @@ nlohmann::json results_json(const BenchResults& r) {
           {"throughput_unit", "particle-steps per second: all particles (plates included) x steps / wall seconds"},
           {"series", series},
           {"ratios_of_medians", ratios},
+          {"gouge_speed_ups", speedups},
           {"notes", r.notes}};
 }
 

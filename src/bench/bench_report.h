@@ -11,7 +11,9 @@
 namespace gouge::bench {
 
 struct BenchSettings {
-  std::vector<int> workers;  // gouge threads and peer ranks, one series each
+  std::vector<int> gouge_threads;  // gouge series on N OpenMP threads
+  std::vector<int> gouge_ranks;    // gouge series on N MPI ranks of one thread each
+  std::vector<int> peer_ranks;     // peer series on N MPI ranks
   int repeats = 3;
   std::int64_t warmup_steps = 2000;
   std::int64_t steps = 20000;
@@ -45,7 +47,9 @@ struct BenchResults {
 
 std::string now_utc_iso8601();
 
-// The printed table: one row per series, then the gouge / peer ratios per thread count.
+// The printed table: one row per series, then the gouge / peer ratios at each count (gouge on
+// N threads and on N ranks against the peer on N ranks), then gouge's speed-ups over its own
+// 1-thread and 1-rank series.
 std::string results_table(const BenchResults& results);
 nlohmann::json results_json(const BenchResults& results);
 

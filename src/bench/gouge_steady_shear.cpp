@@ -15,6 +15,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "engine/communicator.h"
 #include "engine/resolved_config.h"
 #include "engine/shear_cell_run.h"
 #include "io/config_toml.h"
@@ -147,12 +148,17 @@ void prepare_sheared_state(const fs::path& run_dir, double target_strain) {
                                        {"step", s.steps}}.dump(2) + "\n");
 }
 
-ThroughputSample measure_steady_shear(const fs::path& prepared_dir, const fs::path& copy_dir,
-                                      int threads, std::int64_t warmup_steps, std::int64_t steps) {
+void copy_prepared_state(const fs::path& prepared_dir, const fs::path& copy_dir) {
   if (!fs::exists(prepared_dir / kMarkerName))
     throw Error(prepared_dir.string() + " holds no prepared benchmark state");
   fs::remove_all(copy_dir);
+  fs::create_directories(copy_dir.parent_path());
   fs::copy(prepared_dir, copy_dir, fs::copy_options::recursive);
+}
+
+ThroughputSample measure_steady_shear(const fs::path& copy_dir, int threads,
+                                      std::int64_t warmup_steps, std::int64_t steps) {
+  Communicator& comm = world_communicator();
   omp_set_num_threads(threads);
   // The configuration stored in the run folder, as gouge run --resume uses it.
   const SimulationConfig config = parse_config_toml(copy_dir / "config.toml");
@@ -165,7 +171,13 @@ ThroughputSample measure_steady_shear(const fs::path& prepared_dir, const fs::pa
   const auto t0 = std::chrono::steady_clock::now();
   const RunSummary timed = resume_run(config, copy_dir, control);
   const double call_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double cpu_seconds = process_cpu_seconds() - cpu0;
+  // CPU time of every rank (integer nanoseconds: the communicator sums integers exactly)
+  std::int64_t cpu_ns = std::llround(1e9 * (process_cpu_seconds() - cpu0));
+  comm.sum_in_place({&cpu_ns, 1});
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  double peak_rss_bytes = static_cast<double>(usage.ru_maxrss) * 1024;  // Linux: KiB
+  comm.max_in_place({&peak_rss_bytes, 1});
   if (timed.state != "stopped" || timed.steps != warm.steps + steps)
     throw Error(fmt::format("the timed segment in {} ended early ({} at step {}, expected {})",
                             copy_dir.string(), timed.state, timed.steps, warm.steps + steps));
@@ -174,12 +186,13 @@ ThroughputSample measure_steady_shear(const fs::path& prepared_dir, const fs::pa
   sample.steps = steps;
   sample.wall_seconds = timed.wall_seconds;
   sample.particle_steps_per_second = timed.particle_steps_per_second;
-  sample.mean_contacts = mean_contacts(copy_dir / "timeseries.csv", warm.steps, timed.steps);
-  sample.contacts_per_second = sample.mean_contacts * static_cast<double>(steps) / timed.wall_seconds;
-  sample.cpu_share = cpu_seconds / (call_seconds * omp_get_max_threads());
-  rusage usage{};
-  ::getrusage(RUSAGE_SELF, &usage);
-  sample.peak_rss_bytes = static_cast<std::int64_t>(usage.ru_maxrss) * 1024;  // Linux: KiB
+  sample.cpu_share = 1e-9 * static_cast<double>(cpu_ns) / (call_seconds * omp_get_max_threads() * comm.size());
+  sample.peak_rss_bytes = static_cast<std::int64_t>(peak_rss_bytes);
+  sample.ranks = comm.size();
+  if (comm.is_root()) {  // rank 0 writes the time series
+    sample.mean_contacts = mean_contacts(copy_dir / "timeseries.csv", warm.steps, timed.steps);
+    sample.contacts_per_second = sample.mean_contacts * static_cast<double>(steps) / timed.wall_seconds;
+  }
   return sample;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // gouge's half of the benchmark, run inside a worker process (one per measurement, so that
-// each has its own thread pool and peak memory): a sheared state of the default cell made
-// once and cached, then timed resumes of copies of it.
+// each has its own thread pool and peak memory; under mpirun, one job of N ranks): a sheared
+// state of the default cell made once and cached, then timed resumes of copies of it.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -24,10 +24,13 @@ bool prepared_state_is_usable(const std::filesystem::path& run_dir, double targe
 // (within one step) in `run_dir`, continuing an interrupted preparation there.
 void prepare_sheared_state(const std::filesystem::path& run_dir, double target_strain);
 
-// Copies the prepared run to `copy_dir`, resumes it for `warmup_steps` untimed, then for
-// `steps` timed, on `threads` OpenMP threads. The copy is left for the caller to remove.
-ThroughputSample measure_steady_shear(const std::filesystem::path& prepared_dir,
-                                      const std::filesystem::path& copy_dir, int threads,
+// Copies the prepared run to `copy_dir` (replacing what is there), for one measurement.
+void copy_prepared_state(const std::filesystem::path& prepared_dir, const std::filesystem::path& copy_dir);
+
+// Resumes the copy in `copy_dir` for `warmup_steps` untimed, then for `steps` timed, on
+// `threads` OpenMP threads per rank. Under mpirun every rank calls it (the run is on all
+// ranks); the sample (CPU time of all ranks, the largest rank's memory) is complete on rank 0.
+ThroughputSample measure_steady_shear(const std::filesystem::path& copy_dir, int threads,
                                       std::int64_t warmup_steps, std::int64_t steps);
 
 }  // namespace gouge::bench

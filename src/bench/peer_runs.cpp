@@ -84,6 +84,7 @@ PeerRun run_peer_bench(const PeerBench& bench, const std::optional<fs::path>& mp
   command.working_dir = run_dir;
   command.output_file = run_dir / "screen.txt";
   command.timeout_s = timeout_s;
+  command.die_with_parent = true;  // a killed bench leaves no run behind (mpirun passes it on)
   const ChildResult result = run_child(command);
   const auto loop = last_loop_time(log);
   if (!result.succeeded() || !loop || loop->steps != steps || loop->procs != ranks || loop->seconds <= 0)
@@ -126,6 +127,7 @@ LiggghtsStatePreparation::LiggghtsStatePreparation(const fs::path& liggghts,
   command.working_dir = dir;
   command.output_file = dir / "screen.txt";
   command.timeout_s = timeout_s;
+  command.die_with_parent = true;
   m_process.emplace(ChildProcess::start(command));
 }
 

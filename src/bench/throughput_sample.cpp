@@ -13,6 +13,7 @@ nlohmann::json to_json(const ThroughputSample& s) {
           {"contacts_per_second", s.contacts_per_second},
           {"cpu_share", s.cpu_share},
           {"peak_rss_bytes", s.peak_rss_bytes},
+          {"ranks", s.ranks},
           {"log", s.log}};
 }
 
@@ -26,6 +27,7 @@ ThroughputSample sample_from_json(const nlohmann::json& j) {
   s.contacts_per_second = j.value("contacts_per_second", 0.0);
   s.cpu_share = j.value("cpu_share", 0.0);
   s.peak_rss_bytes = j.value("peak_rss_bytes", std::int64_t{0});
+  s.ranks = j.value("ranks", 1);
   s.log = j.value("log", std::string());
   return s;
 }
@@ -72,7 +74,7 @@ nlohmann::json to_json(const ThroughputSeries& series) {
   nlohmann::json j{{"code", series.code},
                    {"version", series.version},
                    {"workers", series.workers},
-                   {"workers_are", series.code == "gouge" ? "OpenMP threads" : "MPI ranks"},
+                   {"workers_are", series.kind == WorkerKind::threads ? "OpenMP threads" : "MPI ranks"},
                    {"median_particle_steps_per_second", series.median_particle_steps_per_second()},
                    {"median_contacts_per_second", series.median_contacts_per_second()},
                    {"median_cpu_share", series.median_cpu_share()},

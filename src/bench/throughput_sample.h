@@ -19,6 +19,7 @@ struct ThroughputSample {
   // CPU seconds / (wall seconds x threads): well under 1 means the host took the cores away
   double cpu_share = 0.0;
   std::int64_t peak_rss_bytes = 0;       // largest process (one rank for MPI runs)
+  int ranks = 1;                         // gouge: MPI ranks the run had (1 without mpirun)
   std::string log;                       // where the run's own output is, if kept
 };
 
@@ -28,13 +29,18 @@ ThroughputSample sample_from_json(const nlohmann::json& json);
 // The median (mean of the middle two for an even count); 0 for none.
 double median(std::vector<double> values);
 
+// What a series' worker count counts: OpenMP threads of one process (gouge) or MPI ranks of
+// one thread each (gouge under mpirun, the peers).
+enum class WorkerKind { threads, ranks };
+
 // A code at one thread or rank count, with all its repeats.
 struct ThroughputSeries {
   std::string code;      // "gouge", "LIGGGHTS", "LAMMPS"
   std::string version;   // as the code reports it
-  int workers = 1;       // threads (gouge) or MPI ranks (peers)
+  int workers = 1;       // threads or MPI ranks (`kind`)
   std::vector<ThroughputSample> samples;
   std::string failure;   // why there are fewer samples than repeats, if so
+  WorkerKind kind = WorkerKind::threads;
 
   double median_particle_steps_per_second() const;
   double median_contacts_per_second() const;

@@ -15,10 +15,13 @@
 #include "bench/bench_report.h"
 #include "bench/gouge_steady_shear.h"
 #include "bench/peer_runs.h"
+#include "bench/worker_counts.h"
 #include "cli/commands.h"
 #include "core/atomic_file.h"
 #include "core/child_process.h"
 #include "core/error.h"
+#include "engine/communicator.h"
+#include "engine/mpi_session.h"
 
 namespace gouge::cli {
 
@@ -29,6 +32,8 @@ namespace {
 
 struct BenchArgs {
   std::vector<int> threads{1, 2};
+  bool threads_given = false;  // --ranks alone measures ranks only
+  std::vector<int> ranks;
   int repeats = 3;
   std::int64_t steps = 20000;
   std::int64_t warmup_steps = 2000;
@@ -43,8 +48,9 @@ struct BenchArgs {
   double process_timeout_s = 1800.0;
   // The worker: a child `gouge bench` that does one gouge preparation or measurement, so
   // that each has its own process (thread pool, peak memory) and the parent starts no threads.
+  // A measurement on ranks is `mpirun -np N gouge bench --worker measure --threads 1`.
   std::string worker;
-  std::string worker_dir, worker_copy, worker_result;
+  std::string worker_dir, worker_result;
 };
 
 fs::path self_executable() { return fs::read_symlink("/proc/self/exe"); }
@@ -55,9 +61,8 @@ void run_worker(const BenchArgs& a) {
   if (a.worker == "prepare") {
     prepare_sheared_state(a.worker_dir, a.prepare_strain);
   } else if (a.worker == "measure") {
-    const ThroughputSample s = measure_steady_shear(a.worker_dir, a.worker_copy, threads,
-                                                    a.warmup_steps, a.steps);
-    write_text_atomically(a.worker_result, to_json(s).dump(2) + "\n");
+    const ThroughputSample s = measure_steady_shear(a.worker_dir, threads, a.warmup_steps, a.steps);
+    if (world_communicator().is_root()) write_text_atomically(a.worker_result, to_json(s).dump(2) + "\n");
   } else {
     throw Error("unknown --worker " + a.worker);
   }
@@ -70,6 +75,14 @@ std::vector<std::string> worker_argv(const std::string& mode, const fs::path& di
           "--warmup-steps", std::to_string(a.warmup_steps), "--steps", std::to_string(a.steps)};
 }
 
+// How a gouge measurement on ranks is started: Open MPI's mpirun, as the peers are run.
+struct RankLauncher {
+  std::optional<fs::path> mpirun;
+  std::vector<std::string> argv(int ranks) const {
+    return {mpirun->string(), "--allow-run-as-root", "--oversubscribe", "-np", std::to_string(ranks)};
+  }
+};
+
 void prepare_gouge_state(const fs::path& dir, int threads, const BenchArgs& a) {
   if (prepared_state_is_usable(dir, a.prepare_strain)) {
     std::cerr << "gouge: reusing the sheared state in " << dir.string() << "\n";
@@ -81,29 +94,36 @@ void prepare_gouge_state(const fs::path& dir, int threads, const BenchArgs& a) {
   ChildCommand c;
   c.argv = worker_argv("prepare", dir, threads, a);
   c.timeout_s = 4 * a.process_timeout_s;
+  c.die_with_parent = true;  // a killed bench leaves no worker behind
   const ChildResult r = run_child(c);
   if (!r.succeeded()) throw Error("preparing the gouge sheared state in " + dir.string() + " failed (" + r.describe() + ")");
   std::cerr << fmt::format("gouge: sheared state ready ({:.0f} s)\n", r.wall_seconds);
 }
 
-ThroughputSample measure_gouge(const fs::path& gouge_dir, int threads, int repeat, const BenchArgs& a) {
-  const std::string name = fmt::format("t{}_r{}", threads, repeat);
+// One gouge measurement: `threads` threads in one process, or (kind ranks) `workers` ranks of
+// one thread under mpirun.
+ThroughputSample measure_gouge(const fs::path& gouge_dir, WorkerKind kind, int workers, int repeat,
+                               const RankLauncher& launcher, const BenchArgs& a) {
+  const bool on_ranks = kind == WorkerKind::ranks;
+  const std::string name = fmt::format("{}{}_r{}", on_ranks ? "np" : "t", workers, repeat);
   const fs::path copy = gouge_dir / "measure" / name;
   const fs::path logs = gouge_dir / "logs";
   fs::create_directories(logs);
-  fs::create_directories(copy.parent_path());
+  copy_prepared_state(gouge_dir / "sheared", copy);
   ChildCommand c;
-  c.argv = worker_argv("measure", gouge_dir / "sheared", threads, a);
+  if (on_ranks) c.argv = launcher.argv(workers);
+  for (const std::string& s : worker_argv("measure", copy, on_ranks ? 1 : workers, a)) c.argv.push_back(s);
   const fs::path result_file = logs / (name + ".json");
   fs::remove(result_file);
-  for (const std::string& s : {std::string("--worker-copy"), copy.string(), std::string("--worker-result"), result_file.string()})
-    c.argv.push_back(s);
+  for (const std::string& s : {std::string("--worker-result"), result_file.string()}) c.argv.push_back(s);
   c.output_file = logs / (name + ".log");
   c.timeout_s = a.process_timeout_s;
+  c.die_with_parent = true;  // mpirun passes the SIGTERM on to its ranks
   const ChildResult r = run_child(c);
   fs::remove_all(copy);
   if (!r.succeeded() || !fs::exists(result_file))
-    throw Error(fmt::format("gouge on {} thread(s) failed ({}); its output {}:\n{}", threads, r.describe(),
+    throw Error(fmt::format("gouge on {} failed ({}); its output {}:\n{}",
+                            fmt::format("{} {}(s)", workers, on_ranks ? "rank" : "thread"), r.describe(),
                             c.output_file.string(), tail_of_file(c.output_file)));
   std::ifstream in(result_file);
   ThroughputSample s = sample_from_json(nlohmann::json::parse(in));
@@ -112,8 +132,11 @@ ThroughputSample measure_gouge(const fs::path& gouge_dir, int threads, int repea
 }
 
 std::string command_line(const BenchArgs& a) {
-  std::string s = fmt::format("gouge bench --threads {} --repeats {} --steps {} --warmup-steps {} --prepare-strain {}",
-                              fmt::join(a.threads, ","), a.repeats, a.steps, a.warmup_steps, a.prepare_strain);
+  std::string s = "gouge bench";
+  if (a.threads_given || a.ranks.empty()) s += fmt::format(" --threads {}", fmt::join(a.threads, ","));
+  if (!a.ranks.empty()) s += fmt::format(" --ranks {}", fmt::join(a.ranks, ","));
+  s += fmt::format(" --repeats {} --steps {} --warmup-steps {} --prepare-strain {}", a.repeats, a.steps,
+                   a.warmup_steps, a.prepare_strain);
   if (!a.work.empty()) s += " --work " + a.work;
   if (a.no_peers) s += " --no-peers";
   if (a.with_lammps) s += " --with-lammps";
@@ -129,9 +152,6 @@ struct PeerPlan {
 };
 
 void validate(const BenchArgs& a) {
-  if (a.threads.empty()) throw Error("--threads needs at least one count, e.g. --threads 1,2");
-  for (int t : a.threads)
-    if (t < 1) throw Error(fmt::format("--threads: {} is not a thread count (give counts >= 1, e.g. 1,2)", t));
   if (a.repeats < 1) throw Error("--repeats must be at least 1");
   if (a.steps < 1) throw Error("--steps must be at least 1");
   if (a.warmup_steps < 0) throw Error("--warmup-steps must be >= 0");
@@ -141,9 +161,19 @@ void validate(const BenchArgs& a) {
 void execute(const BenchArgs& a) {
   if (!a.worker.empty()) { run_worker(a); return; }
   validate(a);
+  const WorkerCounts counts = worker_counts(a.threads, a.threads_given, a.ranks);
+  const RankLauncher launcher{find_executable("mpirun")};
+  if (!counts.gouge_ranks.empty()) {
+    if (!built_with_mpi())
+      throw Error("--ranks: this gouge was built without MPI (gouge --version says so): install "
+                  "libopenmpi-dev (scripts/install-deps.sh) and build again");
+    if (!launcher.mpirun) throw Error("--ranks needs mpirun, which is not in PATH (Debian: apt-get install openmpi-bin)");
+  }
   const auto t0 = std::chrono::steady_clock::now();
   BenchResults results;
-  results.settings.workers = a.threads;
+  results.settings.gouge_threads = counts.gouge_threads;
+  results.settings.gouge_ranks = counts.gouge_ranks;
+  results.settings.peer_ranks = counts.peer_ranks;
   results.settings.repeats = a.repeats;
   results.settings.warmup_steps = a.warmup_steps;
   results.settings.steps = a.steps;
@@ -168,7 +198,6 @@ void execute(const BenchArgs& a) {
 
   // The peers: what can run, started first so that LIGGGHTS' shear.in overlaps gouge's preparation.
   PeerPlan liggghts, lammps;
-  const auto mpirun = find_executable("mpirun");
   const fs::path peers(a.peers_dir);
   std::optional<LiggghtsStatePreparation> liggghts_state;
   if (a.no_peers) {
@@ -197,7 +226,9 @@ void execute(const BenchArgs& a) {
   }
 
   const fs::path gouge_dir = work / "gouge";
-  const int most_threads = *std::max_element(a.threads.begin(), a.threads.end());
+  // (the preparation is one process: as many threads as any measurement uses)
+  const int most_threads =
+      counts.gouge_threads.empty() ? 1 : *std::max_element(counts.gouge_threads.begin(), counts.gouge_threads.end());
   prepare_gouge_state(gouge_dir / "sheared",
                       liggghts_state && liggghts_state->started() ? 1 : most_threads, a);
   if (liggghts_state) {
@@ -235,10 +266,14 @@ void execute(const BenchArgs& a) {
   // host hits every series alike.
   struct Entry { ThroughputSeries series; const PeerPlan* peer; };
   std::vector<Entry> entries;
-  for (int w : a.threads) {
-    entries.push_back({ThroughputSeries{"gouge", "0.1.0", w, {}, ""}, nullptr});
+  auto has = [](const std::vector<int>& v, int n) { return std::find(v.begin(), v.end(), n) != v.end(); };
+  for (int w : counts.peer_ranks) {
+    if (has(counts.gouge_threads, w))
+      entries.push_back({ThroughputSeries{"gouge", "0.1.0", w, {}, "", WorkerKind::threads}, nullptr});
+    if (has(counts.gouge_ranks, w))
+      entries.push_back({ThroughputSeries{"gouge", "0.1.0", w, {}, "", WorkerKind::ranks}, nullptr});
     for (const auto* plan : {&liggghts, &lammps})
-      if (plan->bench) entries.push_back({ThroughputSeries{plan->bench->code, "", w, {}, ""}, plan});
+      if (plan->bench) entries.push_back({ThroughputSeries{plan->bench->code, "", w, {}, "", WorkerKind::ranks}, plan});
   }
   for (int r = 1; r <= a.repeats; ++r) {
     for (auto& e : entries) {
@@ -246,12 +281,12 @@ void execute(const BenchArgs& a) {
       if (!s.failure.empty()) continue;
       ThroughputSample sample;
       if (!e.peer) {
-        sample = measure_gouge(gouge_dir, s.workers, r, a);
+        sample = measure_gouge(gouge_dir, s.kind, s.workers, r, launcher, a);
       } else {
         try {
           const fs::path run_dir = e.peer->bench->deck.parent_path() / "runs" / fmt::format("np{}_r{}", s.workers, r);
-          PeerRun run = run_peer_bench(*e.peer->bench, mpirun, s.workers, a.warmup_steps, a.steps, run_dir,
-                                       a.process_timeout_s);
+          PeerRun run = run_peer_bench(*e.peer->bench, launcher.mpirun, s.workers, a.warmup_steps, a.steps,
+                                       run_dir, a.process_timeout_s);
           s.version = short_version(run.version);
           sample = run.sample;
         } catch (const Error& err) {
@@ -263,8 +298,9 @@ void execute(const BenchArgs& a) {
       }
       s.samples.push_back(sample);
       std::cerr << fmt::format("  {:<9} {} {}{} repeat {}/{}: {:.3e} particle-steps/s ({:.1f} s, cpu share {:.2f})\n",
-                               s.code, s.workers, e.peer ? "rank" : "thread", s.workers == 1 ? "" : "s", r,
-                               a.repeats, sample.particle_steps_per_second, sample.wall_seconds, sample.cpu_share);
+                               s.code, s.workers, s.kind == WorkerKind::ranks ? "rank" : "thread",
+                               s.workers == 1 ? "" : "s", r, a.repeats, sample.particle_steps_per_second,
+                               sample.wall_seconds, sample.cpu_share);
     }
   }
   for (auto& e : entries) results.series.push_back(std::move(e.series));
@@ -285,10 +321,17 @@ void add_bench_command(CLI::App& app) {
       "bench",
       "Steady-shear throughput of gouge on the default cell (5280 particles incl. plates, 15 MPa, "
       "I = 1e-3), next to LIGGGHTS on its deck of the same cell, in the same run: particle-steps/s "
-      "at each thread (rank) count, medians of repeats, and the ratio. See docs/benchmarks.md.");
-  cmd->add_option("--threads", a->threads, "gouge OpenMP threads and peer MPI ranks to measure, comma-separated")
-      ->delimiter(',')
-      ->capture_default_str();
+      "at each thread count (--threads) or MPI rank count (--ranks), medians of repeats, the ratios "
+      "and gouge's speed-up. See docs/benchmarks.md.");
+  cmd->add_option_function<std::vector<int>>(
+         "--threads", [a](const std::vector<int>& v) { a->threads = v; a->threads_given = true; },
+         "gouge OpenMP threads (one process) and peer MPI ranks to measure, comma-separated (default 1,2; "
+         "with --ranks alone, none)")
+      ->delimiter(',');
+  cmd->add_option("--ranks", a->ranks,
+                  "gouge MPI ranks of one thread each (mpirun -np N) and peer MPI ranks to measure, "
+                  "comma-separated, e.g. 1,2")
+      ->delimiter(',');
   cmd->add_option("--repeats", a->repeats, "timed runs per code and thread count (the median is reported)")->capture_default_str();
   cmd->add_option("--steps", a->steps, "time steps of each timed segment")->capture_default_str();
   cmd->add_option("--warmup-steps", a->warmup_steps, "untimed steps before each timed segment")->capture_default_str();
@@ -305,7 +348,6 @@ void add_bench_command(CLI::App& app) {
   // internal: the worker processes the bench starts (hidden from --help)
   cmd->add_option("--worker", a->worker)->group("");
   cmd->add_option("--worker-dir", a->worker_dir)->group("");
-  cmd->add_option("--worker-copy", a->worker_copy)->group("");
   cmd->add_option("--worker-result", a->worker_result)->group("");
   cmd->callback([a] { execute(*a); });
 }

@@ -8,6 +8,7 @@
 #include "bench/bench_report.h"
 #include "bench/peer_runs.h"
 #include "bench/throughput_sample.h"
+#include "bench/worker_counts.h"
 #include "core/child_process.h"
 #include "core/error.h"
 
@@ -81,20 +82,23 @@ TEST(ThroughputSample, RoundTripsThroughJson) {
   EXPECT_EQ(back.log, s.log);
 }
 
+ThroughputSample sample_at(double rate) {
+  ThroughputSample s;
+  s.particles = 5280;
+  s.steps = 20000;
+  s.particle_steps_per_second = rate;
+  s.cpu_share = 1.0;
+  return s;
+}
+
 TEST(ResultsTable, ShowsMediansAndTheRatio) {
   BenchResults r;
-  r.settings.workers = {1};
+  r.settings.gouge_threads = r.settings.peer_ranks = {1};
   r.settings.repeats = 3;
-  auto sample = [](double rate) {
-    ThroughputSample s;
-    s.particles = 5280;
-    s.steps = 20000;
-    s.particle_steps_per_second = rate;
-    s.cpu_share = 1.0;
-    return s;
-  };
-  r.series.push_back({"gouge", "0.1.0", 1, {sample(9e6), sample(8e6), sample(10e6)}, ""});
-  r.series.push_back({"LIGGGHTS", "LIGGGHTS-PUBLIC 3.8.0", 1, {sample(6e6), sample(2e6), sample(6.4e6)}, ""});
+  auto sample = sample_at;
+  r.series.push_back({"gouge", "0.1.0", 1, {sample(9e6), sample(8e6), sample(10e6)}, "", WorkerKind::threads});
+  r.series.push_back({"LIGGGHTS", "LIGGGHTS-PUBLIC 3.8.0", 1, {sample(6e6), sample(2e6), sample(6.4e6)}, "",
+                      WorkerKind::ranks});
   const std::string table = results_table(r);
   EXPECT_NE(table.find("9.000e+06"), std::string::npos) << table;
   EXPECT_NE(table.find("6.000e+06"), std::string::npos) << table;
@@ -102,6 +106,70 @@ TEST(ResultsTable, ShowsMediansAndTheRatio) {
   const auto json = results_json(r);
   EXPECT_DOUBLE_EQ(json["ratios_of_medians"][0]["gouge_over_peer"].get<double>(), 1.5);
   EXPECT_EQ(json["series"][1]["samples"].size(), 3u);
+}
+
+TEST(ResultsTable, RanksAgainstPeerRanksAndTheSpeedUpOverOneRank) {
+  // Hand-picked medians: gouge 1 rank 8e6, 2 ranks 15e6 (1.875x); LAMMPS 1 rank 4e6, 2 ranks 6e6.
+  BenchResults r;
+  r.settings.gouge_ranks = r.settings.peer_ranks = {1, 2};
+  r.series.push_back({"gouge", "0.1.0", 1, {sample_at(8e6), sample_at(7e6), sample_at(9e6)}, "", WorkerKind::ranks});
+  r.series.push_back({"LAMMPS", "29 Sep 2021 - Update 2", 1, {sample_at(4e6)}, "", WorkerKind::ranks});
+  r.series.push_back({"gouge", "0.1.0", 2, {sample_at(15e6), sample_at(1e6), sample_at(16e6)}, "", WorkerKind::ranks});
+  r.series.push_back({"LAMMPS", "29 Sep 2021 - Update 2", 2, {sample_at(6e6)}, "", WorkerKind::ranks});
+  const std::string table = results_table(r);
+  EXPECT_NE(table.find("gouge 1 rank / LAMMPS 1 rank: 2.00"), std::string::npos) << table;
+  EXPECT_NE(table.find("gouge 2 ranks / LAMMPS 2 ranks: 2.50"), std::string::npos) << table;
+  EXPECT_NE(table.find("gouge 2 ranks / gouge 1 rank: 1.88"), std::string::npos) << table;
+  EXPECT_EQ(table.find("thread"), std::string::npos) << "no thread series here:\n" << table;
+  const auto json = results_json(r);
+  ASSERT_EQ(json["gouge_speed_ups"].size(), 1u);
+  EXPECT_DOUBLE_EQ(json["gouge_speed_ups"][0]["over_one"].get<double>(), 15e6 / 8e6);
+  EXPECT_EQ(json["gouge_speed_ups"][0]["workers_are"], "ranks");
+  EXPECT_EQ(json["ratios_of_medians"][1]["gouge_workers_are"], "ranks");
+  EXPECT_EQ(json["series"][0]["workers_are"], "MPI ranks");
+}
+
+TEST(ResultsTable, ThreadsAndRanksAreSeparateSeriesAtTheSameCount) {
+  // gouge 2 threads (10e6) and gouge 2 ranks (12e6) both against LIGGGHTS 2 ranks (5e6); no
+  // speed-up without a 1-worker series of the same kind.
+  BenchResults r;
+  r.settings.gouge_threads = r.settings.gouge_ranks = r.settings.peer_ranks = {2};
+  r.series.push_back({"gouge", "0.1.0", 2, {sample_at(10e6)}, "", WorkerKind::threads});
+  r.series.push_back({"gouge", "0.1.0", 2, {sample_at(12e6)}, "", WorkerKind::ranks});
+  r.series.push_back({"LIGGGHTS", "LIGGGHTS-PUBLIC 3.8.0", 2, {sample_at(5e6)}, "", WorkerKind::ranks});
+  const std::string table = results_table(r);
+  EXPECT_NE(table.find("gouge 2 threads / LIGGGHTS 2 ranks: 2.00"), std::string::npos) << table;
+  EXPECT_NE(table.find("gouge 2 ranks / LIGGGHTS 2 ranks: 2.40"), std::string::npos) << table;
+  EXPECT_EQ(table.find("speed-up"), std::string::npos) << table;
+}
+
+TEST(WorkerCounts, RanksAloneMeasureRanksOnly) {
+  const WorkerCounts c = worker_counts({1, 2}, false, {2, 1});
+  EXPECT_TRUE(c.gouge_threads.empty());
+  EXPECT_EQ(c.gouge_ranks, (std::vector<int>{2, 1}));
+  EXPECT_EQ(c.peer_ranks, (std::vector<int>{1, 2}));
+}
+
+TEST(WorkerCounts, DefaultThreadsWithoutRanksAndBothWhenBothGiven) {
+  EXPECT_EQ(worker_counts({1, 2}, false, {}).gouge_threads, (std::vector<int>{1, 2}));
+  EXPECT_TRUE(worker_counts({1, 2}, false, {}).gouge_ranks.empty());
+  const WorkerCounts both = worker_counts({4}, true, {2, 1});
+  EXPECT_EQ(both.gouge_threads, (std::vector<int>{4}));
+  EXPECT_EQ(both.peer_ranks, (std::vector<int>{1, 2, 4}));  // each count once, ascending
+}
+
+TEST(WorkerCounts, BadCountsNameTheOption) {
+  auto message = [](const std::vector<int>& t, bool given, const std::vector<int>& r) {
+    try {
+      worker_counts(t, given, r);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message({1}, false, {0, 2}).find("--ranks: 0 is not a rank count"), std::string::npos);
+  EXPECT_NE(message({-1}, true, {}).find("--threads: -1 is not a thread count"), std::string::npos);
+  EXPECT_NE(message({}, true, {}).find("at least one count"), std::string::npos);
 }
 
 TEST(ChildProcess, ReportsExitCodeAndOutput) {
