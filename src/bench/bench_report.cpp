@@ -150,7 +150,7 @@ std::string results_table(const BenchResults& r) {
   if (!speedups.empty()) out += "\nspeed-up of gouge (ratio of the medians):\n" + speedups;
   for (const auto& n : r.notes) out += "\nnote: " + n;
   if (!r.notes.empty()) out += "\n";
-  out += fmt::format("\n(cpu share = CPU seconds / (wall seconds x workers); well under 1 means "
+  out += fmt::format("\n(cpu share = CPU seconds / (wall seconds x threads or ranks); well under 1 means "
                      "the host took the cores away and the numbers are low. {:.0f} s in all.)\n",
                      r.wall_seconds);
   return out;

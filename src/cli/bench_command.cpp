@@ -53,7 +53,13 @@ struct BenchArgs {
   std::string worker_dir, worker_result;
 };
 
-fs::path self_executable() { return fs::read_symlink("/proc/self/exe"); }
+fs::path self_executable() {
+  const std::string exe = fs::read_symlink("/proc/self/exe").string();
+  // (mpirun starts the workers by path, which a rebuild of gouge replaces)
+  if (exe.ends_with(" (deleted)"))
+    throw Error(exe + ": gouge was rebuilt while the bench ran: start the bench again");
+  return exe;
+}
 
 void run_worker(const BenchArgs& a) {
   const int threads = a.threads.empty() ? 1 : a.threads.front();
