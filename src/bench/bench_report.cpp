@@ -8,7 +8,10 @@
 #include <ctime>
 #include <fstream>
 #include <regex>
+#include <string_view>
 #include <thread>
+
+extern char** environ;
 
 namespace gouge::bench {
 
@@ -27,6 +30,9 @@ MachineInfo describe_machine() {
   m.logical_cpus = static_cast<int>(std::thread::hardware_concurrency());
   for (const char* name : {"OMP_NUM_THREADS", "OMP_WAIT_POLICY", "GOMP_SPINCOUNT", "OMP_PROC_BIND", "OMP_PLACES"})
     if (const char* value = std::getenv(name)) m.openmp_environment.push_back(fmt::format("{}={}", name, value));
+  // Open MPI's settings (OMPI_MCA_mpi_yield_when_idle=1: ranks that wait yield their core)
+  for (char** e = environ; *e; ++e)
+    if (std::string_view(*e).starts_with("OMPI_MCA_")) m.openmp_environment.emplace_back(*e);
   return m;
 }
 

@@ -28,7 +28,8 @@ struct MachineInfo {
   std::string cpu_model;  // /proc/cpuinfo "model name"
   int logical_cpus = 0;
   double load_average_start = 0.0, load_average_end = 0.0;  // 1-minute
-  // OpenMP settings from the environment that change gouge's threading (name=value, if set)
+  // OpenMP and Open MPI (OMPI_MCA_*) settings from the environment that change how the
+  // workers run (name=value, if set)
   std::vector<std::string> openmp_environment;
 };
 

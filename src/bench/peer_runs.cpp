@@ -101,6 +101,7 @@ PeerRun run_peer_bench(const PeerBench& bench, const std::optional<fs::path>& mp
   // of the whole process (start-up and warm-up included): a rough sign of host contention
   s.cpu_share = result.cpu_seconds / (result.wall_seconds * ranks);
   s.peak_rss_bytes = result.peak_rss_bytes;
+  s.ranks = ranks;
   s.log = log.string();
   return run;
 }

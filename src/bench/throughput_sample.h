@@ -19,7 +19,7 @@ struct ThroughputSample {
   // CPU seconds / (wall seconds x threads): well under 1 means the host took the cores away
   double cpu_share = 0.0;
   std::int64_t peak_rss_bytes = 0;       // largest process (one rank for MPI runs)
-  int ranks = 1;                         // gouge: MPI ranks the run had (1 without mpirun)
+  int ranks = 1;                         // MPI ranks the run had (1 without mpirun)
   std::string log;                       // where the run's own output is, if kept
 };
 
