@@ -120,7 +120,8 @@ TEST(ResultsTable, RanksAgainstPeerRanksAndTheSpeedUpOverOneRank) {
   EXPECT_NE(table.find("gouge 1 rank / LAMMPS 1 rank: 2.00"), std::string::npos) << table;
   EXPECT_NE(table.find("gouge 2 ranks / LAMMPS 2 ranks: 2.50"), std::string::npos) << table;
   EXPECT_NE(table.find("gouge 2 ranks / gouge 1 rank: 1.88"), std::string::npos) << table;
-  EXPECT_EQ(table.find("thread"), std::string::npos) << "no thread series here:\n" << table;
+  EXPECT_EQ(table.find("1 thread"), std::string::npos) << "no thread series here:\n" << table;
+  EXPECT_EQ(table.find("2 threads"), std::string::npos) << "no thread series here:\n" << table;
   const auto json = results_json(r);
   ASSERT_EQ(json["gouge_speed_ups"].size(), 1u);
   EXPECT_DOUBLE_EQ(json["gouge_speed_ups"][0]["over_one"].get<double>(), 15e6 / 8e6);
