@@ -11,7 +11,9 @@
 namespace gouge::bench {
 
 struct BenchSettings {
-  std::vector<int> workers;  // gouge threads and peer ranks, one series each
+  std::vector<int> gouge_threads;  // gouge series on N OpenMP threads
+  std::vector<int> gouge_ranks;    // gouge series on N MPI ranks of one thread each
+  std::vector<int> peer_ranks;     // peer series on N MPI ranks
   int repeats = 3;
   std::int64_t warmup_steps = 2000;
   std::int64_t steps = 20000;
@@ -26,7 +28,8 @@ struct MachineInfo {
   std::string cpu_model;  // /proc/cpuinfo "model name"
   int logical_cpus = 0;
   double load_average_start = 0.0, load_average_end = 0.0;  // 1-minute
-  // OpenMP settings from the environment that change gouge's threading (name=value, if set)
+  // OpenMP and Open MPI (OMPI_MCA_*) settings from the environment that change how the
+  // workers run (name=value, if set)
   std::vector<std::string> openmp_environment;
 };
 
@@ -45,7 +48,9 @@ struct BenchResults {
 
 std::string now_utc_iso8601();
 
-// The printed table: one row per series, then the gouge / peer ratios per thread count.
+// The printed table: one row per series, then the gouge / peer ratios at each count (gouge on
+// N threads and on N ranks against the peer on N ranks), then gouge's speed-ups over its own
+// 1-thread and 1-rank series.
 std::string results_table(const BenchResults& results);
 nlohmann::json results_json(const BenchResults& results);
 

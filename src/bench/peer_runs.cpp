@@ -84,6 +84,7 @@ PeerRun run_peer_bench(const PeerBench& bench, const std::optional<fs::path>& mp
   command.working_dir = run_dir;
   command.output_file = run_dir / "screen.txt";
   command.timeout_s = timeout_s;
+  command.die_with_parent = true;  // a killed bench leaves no run behind (mpirun passes it on)
   const ChildResult result = run_child(command);
   const auto loop = last_loop_time(log);
   if (!result.succeeded() || !loop || loop->steps != steps || loop->procs != ranks || loop->seconds <= 0)
@@ -100,6 +101,7 @@ PeerRun run_peer_bench(const PeerBench& bench, const std::optional<fs::path>& mp
   // of the whole process (start-up and warm-up included): a rough sign of host contention
   s.cpu_share = result.cpu_seconds / (result.wall_seconds * ranks);
   s.peak_rss_bytes = result.peak_rss_bytes;
+  s.ranks = ranks;
   s.log = log.string();
   return run;
 }
@@ -126,6 +128,7 @@ LiggghtsStatePreparation::LiggghtsStatePreparation(const fs::path& liggghts,
   command.working_dir = dir;
   command.output_file = dir / "screen.txt";
   command.timeout_s = timeout_s;
+  command.die_with_parent = true;
   m_process.emplace(ChildProcess::start(command));
 }
 
