@@ -14,6 +14,11 @@ class SerialCommunicator final : public Communicator {
   void sum_in_place(std::span<std::int64_t>) override {}
   Bytes send_receive(const Bytes& message, int, int) override { return message; }
   Bytes send_receive(const Bytes& message, int, int, std::size_t) override { return message; }
+  std::vector<Bytes> send_receive_all(const std::vector<Exchange>& exchanges) override {
+    std::vector<Bytes> out;
+    for (const auto& e : exchanges) out.push_back(e.message);
+    return out;
+  }
   std::vector<Bytes> gather_to_root(const Bytes& message) override { return {message}; }
   Bytes broadcast_from_root(const Bytes& message) override { return message; }
   [[noreturn]] void abort(int exit_code) override { std::exit(exit_code); }

@@ -24,6 +24,14 @@ class Communicator {
   // (-1: nobody). With `expected_bytes` known on both sides, one message instead of two.
   virtual Bytes send_receive(const Bytes& message, int to, int from) = 0;
   virtual Bytes send_receive(const Bytes& message, int to, int from, std::size_t expected_bytes) = 0;
+  // Several such exchanges at once (one wait for all of them), each with its size known to
+  // both sides; exchange k of one rank pairs with exchange k of its peers.
+  struct Exchange {
+    Bytes message;
+    int to = -1, from = -1;
+    std::size_t expected_bytes = 0;
+  };
+  virtual std::vector<Bytes> send_receive_all(const std::vector<Exchange>& exchanges) = 0;
   // Every rank's message, in rank order, on rank 0; an empty list on the others.
   virtual std::vector<Bytes> gather_to_root(const Bytes& message) = 0;
   // Rank 0's message on every rank.

@@ -16,4 +16,12 @@ namespace gouge {
 std::vector<double> exact_sums(Communicator& comm, std::span<const std::vector<double>> terms,
                                std::span<double> maxima = {});
 
+// The same sums in one message when the scale of each is known beforehand: sum s is cut at
+// 2^(exponents[s] - 80), for terms below 2^(exponents[s] + 20). `counts` are integers summed on
+// the way. Should a term anywhere be larger, every rank falls back to exact_sums (the same
+// bits as exact_sums would give are not promised: the quantum differs, but it is the same on
+// every rank and for any split of the terms).
+std::vector<double> exact_sums_at(Communicator& comm, std::span<const std::vector<double>> terms,
+                                  std::span<const int> exponents, std::span<std::int64_t> counts = {});
+
 }  // namespace gouge

@@ -164,24 +164,36 @@ void Halo::build_ghosts(ShearCell& cell, double reach_m) {
 }
 
 void Halo::forward(ParticleStore& ps) {
-  for (const Route& route : m_routes) {
-    std::vector<ForwardState> out;
-    out.reserve(route.send_slots.size());
-    for (std::int32_t p : route.send_slots)
-      out.push_back({ps.position_m[p], ps.velocity_m_per_s[p], ps.angular_velocity_rad_per_s[p]});
-    Bytes message;
-    append_pod(message, out.data(), out.size());
-    const std::size_t expected = (route.receive_end - route.receive_begin) * sizeof(ForwardState);
-    const auto got = pods_of<ForwardState>(m_comm->send_receive(message, route.to, route.from, expected));
-    if (got.size() != route.receive_end - route.receive_begin)
-      throw Error("internal: a ghost exchange received " + std::to_string(got.size()) +
-                  " particles where it expected " +
-                  std::to_string(route.receive_end - route.receive_begin));
-    for (std::size_t k = 0; k < got.size(); ++k) {
-      const std::size_t g = route.receive_begin + k;
-      ps.position_m[g] = got[k].position_m;
-      ps.velocity_m_per_s[g] = got[k].velocity_m_per_s;
-      ps.angular_velocity_rad_per_s[g] = got[k].angular_velocity_rad_per_s;
+  // The routes of one direction (up and down) at once; y after x, since y passes x ghosts on.
+  for (std::size_t first = 0; first < m_routes.size(); first += 2) {
+    std::vector<Communicator::Exchange> exchanges;
+    for (std::size_t r = first; r < std::min(first + 2, m_routes.size()); ++r) {
+      const Route& route = m_routes[r];
+      std::vector<ForwardState> out;
+      out.reserve(route.send_slots.size());
+      for (std::int32_t p : route.send_slots)
+        out.push_back({ps.position_m[p], ps.velocity_m_per_s[p], ps.angular_velocity_rad_per_s[p]});
+      Communicator::Exchange e;
+      append_pod(e.message, out.data(), out.size());
+      e.to = route.to;
+      e.from = route.from;
+      e.expected_bytes = (route.receive_end - route.receive_begin) * sizeof(ForwardState);
+      exchanges.push_back(std::move(e));
+    }
+    const std::vector<Bytes> received = m_comm->send_receive_all(exchanges);
+    for (std::size_t r = first; r < std::min(first + 2, m_routes.size()); ++r) {
+      const Route& route = m_routes[r];
+      const auto got = pods_of<ForwardState>(received[r - first]);
+      if (got.size() != route.receive_end - route.receive_begin)
+        throw Error("internal: a ghost exchange received " + std::to_string(got.size()) +
+                    " particles where it expected " +
+                    std::to_string(route.receive_end - route.receive_begin));
+      for (std::size_t k = 0; k < got.size(); ++k) {
+        const std::size_t g = route.receive_begin + k;
+        ps.position_m[g] = got[k].position_m;
+        ps.velocity_m_per_s[g] = got[k].velocity_m_per_s;
+        ps.angular_velocity_rad_per_s[g] = got[k].angular_velocity_rad_per_s;
+      }
     }
   }
 }

@@ -62,6 +62,28 @@ class MpiCommunicator final : public Communicator {
                  checked(in.size()), MPI_BYTE, source, 2, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     return in;
   }
+  std::vector<Bytes> send_receive_all(const std::vector<Exchange>& exchanges) override {
+    std::vector<Bytes> in(exchanges.size());
+    std::vector<MPI_Request> requests;
+    requests.reserve(2 * exchanges.size());
+    for (std::size_t k = 0; k < exchanges.size(); ++k) {
+      const auto& e = exchanges[k];
+      if (e.from < 0) continue;
+      in[k].resize(e.expected_bytes);
+      requests.emplace_back();
+      MPI_Irecv(in[k].data(), checked(in[k].size()), MPI_BYTE, e.from, 10 + static_cast<int>(k),
+                MPI_COMM_WORLD, &requests.back());
+    }
+    for (std::size_t k = 0; k < exchanges.size(); ++k) {
+      const auto& e = exchanges[k];
+      if (e.to < 0) continue;
+      requests.emplace_back();
+      MPI_Isend(e.message.data(), checked(e.message.size()), MPI_BYTE, e.to, 10 + static_cast<int>(k),
+                MPI_COMM_WORLD, &requests.back());
+    }
+    MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+    return in;
+  }
   std::vector<Bytes> gather_to_root(const Bytes& message) override {
     std::uint64_t size = message.size();
     std::vector<std::uint64_t> sizes(m_rank == 0 ? m_size : 0);

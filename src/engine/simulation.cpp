@@ -1,6 +1,7 @@
 #include "engine/parallel.h"
 #include "engine/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -137,7 +138,8 @@ void Simulation::refresh_forces() {
 
 void Simulation::reduce_plates(double* max_overlap_fraction) {
   const auto& ps = cell.particles;
-  std::vector<double> terms[8];
+  std::vector<double>* terms = m_plate_terms;
+  for (int s = 0; s < 8; ++s) terms[s].clear();
   for (std::size_t p = cell.top_begin; p < cell.top_end; ++p) {
     terms[0].push_back(ps.force_n[p].x);
     terms[1].push_back(ps.force_n[p].y);
@@ -150,8 +152,16 @@ void Simulation::reduce_plates(double* max_overlap_fraction) {
     terms[5].push_back(ps.force_n[p].z);
     terms[7].push_back(ps.position_m[p].z);
   }
-  const std::vector<double> sum =
-      exact_sums(*m_comm, terms, max_overlap_fraction ? std::span(max_overlap_fraction, 1) : std::span<double>{});
+  // Scales known beforehand (the target force, the box height) make it one message a step;
+  // whether a rank's overlap passed the limit goes with it.
+  const int force_exponent = std::ilogb(std::max(servo.target_force_n, 1e-300));
+  const int height_exponent =
+      std::ilogb(std::max({std::abs(cell.box.lo.z), std::abs(cell.box.hi.z), 1e-300})) + 1;
+  const int exponents[8] = {force_exponent, force_exponent, force_exponent, force_exponent,
+                            force_exponent, force_exponent, height_exponent, height_exponent};
+  std::int64_t over_limit = max_overlap_fraction && *max_overlap_fraction > max_overlap_fraction_limit;
+  const std::vector<double> sum = exact_sums_at(*m_comm, std::span(m_plate_terms), exponents, {&over_limit, 1});
+  if (over_limit > 0) m_comm->max_in_place({max_overlap_fraction, 1});  // for the message
   plate_forces.top_n = {sum[0], sum[1], sum[2]};
   plate_forces.bottom_n = {sum[3], sum[4], sum[5]};
   const double top = sum[6] / static_cast<double>(std::max<std::int64_t>(1, m_top_count));
@@ -266,7 +276,7 @@ void Simulation::step() {
   update_neighbours();
   last_max_overlap_fraction = compute_forces().max_overlap_fraction;
   integrate_second_half();
-  reduce_plates(&last_max_overlap_fraction);  // (the largest overlap of all ranks on the way)
+  reduce_plates(&last_max_overlap_fraction);  // (all ranks learn whether one passed the limit)
   ++step_count;
   time_s += dt_s;
   check_overlap(last_max_overlap_fraction);

@@ -6,6 +6,7 @@
 // order; what a method returns is the whole cell's, the same on every rank.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "engine/brick_grid.h"
 #include "engine/communicator.h"
@@ -68,7 +69,7 @@ class Simulation {
   static constexpr std::int64_t kSortEveryBuilds = 20;
   // A uniform body acceleration on the gouge particles (gravity); zero in the shear cell.
   Vec3 body_acceleration_m_per_s2{};
-  double last_max_overlap_fraction = 0.0;  // of all ranks after a step; this rank's after a refresh
+  double last_max_overlap_fraction = 0.0;  // this rank's (all ranks' when one passed the limit)
 
   double area_m2() const { return cell.box.length().x * cell.box.length().y; }
   // Mean top-plate height minus mean bottom-plate height minus a plate diameter, as of the
@@ -92,7 +93,8 @@ class Simulation {
   void update_neighbours();     // rebuild (migrate, sort, ghosts, list) or forward the ghosts
   ForcePassResult compute_forces();
   void integrate_second_half();
-  // plate forces and thickness over all ranks (and the largest overlap, when given)
+  // plate forces and thickness over all ranks; the largest overlap, when given, becomes the
+  // largest of all ranks if one of them passed the limit
   void reduce_plates(double* max_overlap_fraction = nullptr);
   void check_overlap(double max_overlap_fraction) const;
   SearchLayout search_layout() const;
@@ -103,6 +105,7 @@ class Simulation {
   double m_thickness_m = 0.0;
   std::int64_t m_top_count = 0, m_bottom_count = 0;  // plate particles on all ranks
   std::size_t m_particle_count = 0, m_gouge_count = 0;
+  std::vector<double> m_plate_terms[8];  // (reused: reduce_plates runs every step)
 };
 
 }  // namespace gouge

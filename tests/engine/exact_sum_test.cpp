@@ -73,3 +73,31 @@ TEST(ExactSums, pass_maxima_through) {
 
 }  // namespace
 }  // namespace gouge
+
+namespace gouge {
+namespace {
+
+TEST(ExactSumsAt, agree_with_the_two_message_sums_and_fall_back_for_a_term_too_large) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> t(3000);
+  for (double& v : t) v = 0.01 * u(rng);
+  const int exponent = std::ilogb(20.0);  // the scale of, say, the target force
+  std::int64_t count = 3;
+  const std::vector<std::vector<double>> terms{t};
+  const double at_scale = exact_sums_at(serial_communicator(), terms, std::vector<int>{exponent}, {&count, 1})[0];
+  EXPECT_EQ(count, 3);
+  EXPECT_NEAR(at_scale, exact_sums(serial_communicator(), terms)[0], 1e-15);
+  std::vector<double> shuffled = t;
+  std::shuffle(shuffled.begin(), shuffled.end(), rng);
+  EXPECT_EQ(exact_sums_at(serial_communicator(), std::vector<std::vector<double>>{shuffled},
+                          std::vector<int>{exponent})[0], at_scale);
+  // a term beyond 2^(exponent + 20): the sum is still right (by the two-message path)
+  std::vector<double> big = t;
+  big.push_back(1e9);
+  EXPECT_EQ(exact_sums_at(serial_communicator(), std::vector<std::vector<double>>{big}, std::vector<int>{exponent})[0],
+            exact_sums(serial_communicator(), std::vector<std::vector<double>>{big})[0]);
+}
+
+}  // namespace
+}  // namespace gouge
