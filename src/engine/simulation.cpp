@@ -10,6 +10,7 @@
 #include "physics/material.h"
 #include "engine/contact_history.h"
 #include "engine/exact_sum.h"
+#include "engine/slots_by_id.h"
 #include "engine/spatial_sort.h"
 #include "engine/timestep.h"
 #include "physics/restitution.h"
@@ -325,19 +326,13 @@ Measurement Simulation::measure() const {
 void Simulation::restore(WholeState whole, std::int64_t neighbour_builds) {
   // The whole cell, then this rank's brick of it with ghosts reaching far enough for every
   // pair of the stored list (its ends may have moved up to half the skin each since it was built).
-  const auto& all = whole.cell.particles;
-  std::vector<std::pair<std::int64_t, std::size_t>> whole_slot_of_id(all.size());
-  for (std::size_t p = 0; p < all.size(); ++p) whole_slot_of_id[p] = {all.id[p], p};
-  std::sort(whole_slot_of_id.begin(), whole_slot_of_id.end());
-  auto whole_slot = [&](std::int64_t id) {
-    return std::lower_bound(whole_slot_of_id.begin(), whole_slot_of_id.end(), std::make_pair(id, std::size_t{0}))->second;
-  };
-  const std::vector<std::int64_t> ids_before = all.id;
-  cell = whole.cell;
-  walls.spring_lo_m = whole.wall_spring_lo_m;
-  walls.spring_hi_m = whole.wall_spring_hi_m;
-  walls.force_lo_n = whole.wall_force_lo_n;
-  walls.force_hi_n = whole.wall_force_hi_n;
+  const std::vector<std::int64_t> whole_ids = whole.cell.particles.id;  // slots of the file
+  const SlotsById whole_slots(whole_ids);
+  cell = std::move(whole.cell);
+  walls.spring_lo_m = std::move(whole.wall_spring_lo_m);
+  walls.spring_hi_m = std::move(whole.wall_spring_hi_m);
+  walls.force_lo_n = std::move(whole.wall_force_lo_n);
+  walls.force_hi_n = std::move(whole.wall_force_hi_n);
   m_top_count = static_cast<std::int64_t>(cell.top_end - cell.top_begin);
   m_bottom_count = static_cast<std::int64_t>(cell.bottom_end - cell.bottom_begin);
   if (m_halo.decomposed()) {
@@ -346,22 +341,15 @@ void Simulation::restore(WholeState whole, std::int64_t neighbour_builds) {
   }
   auto& ps = cell.particles;
   const std::size_t n = local_count();
-  // slots of the local particles and ghosts by id (a ghost seen twice: either copy)
-  std::vector<std::pair<std::int64_t, std::int32_t>> slot_of_id(ps.size());
-  for (std::size_t p = 0; p < ps.size(); ++p) slot_of_id[p] = {ps.id[p], static_cast<std::int32_t>(p)};
-  std::sort(slot_of_id.begin(), slot_of_id.end());
-  auto slot = [&](std::int64_t id) -> std::int32_t {
-    auto it = std::lower_bound(slot_of_id.begin(), slot_of_id.end(), std::make_pair(id, std::int32_t{-1}));
-    return it != slot_of_id.end() && it->first == id ? it->second : -1;
-  };
+  const SlotsById slots(ps.id);  // the local particles and the ghosts
   PairList restored;
   for (std::size_t k = 0; k < whole.pairs.size(); ++k) {
-    const std::int32_t a = slot(ids_before[whole.pairs.i[k]]), b = slot(ids_before[whole.pairs.j[k]]);
+    const std::int32_t a = slots.find(whole_ids[whole.pairs.i[k]]), b = slots.find(whole_ids[whole.pairs.j[k]]);
     const bool has_local = (a >= 0 && static_cast<std::size_t>(a) < n) || (b >= 0 && static_cast<std::size_t>(b) < n);
     if (!has_local) continue;
     if (a < 0 || b < 0)
       throw Error("internal: a stored pair reaches beyond this rank's ghosts (particle " +
-                  std::to_string(ids_before[a < 0 ? whole.pairs.i[k] : whole.pairs.j[k]]) + ")");
+                  std::to_string(whole_ids[a < 0 ? whole.pairs.i[k] : whole.pairs.j[k]]) + ")");
     restored.i.push_back(a);
     restored.j.push_back(b);
     restored.spring_m.push_back(whole.pairs.spring_m[k]);
@@ -374,7 +362,7 @@ void Simulation::restore(WholeState whole, std::int64_t neighbour_builds) {
   std::vector<Vec3> reference;
   if (!whole.neighbour_reference_m.empty()) {
     reference.resize(n);
-    for (std::size_t p = 0; p < n; ++p) reference[p] = whole.neighbour_reference_m[whole_slot(ps.id[p])];
+    for (std::size_t p = 0; p < n; ++p) reference[p] = whole.neighbour_reference_m[whole_slots.find(ps.id[p])];
   }
   neighbours.restore(std::move(reference), neighbour_builds);
   reduce_plates();

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "engine/particle_transfer.h"
 #include "engine/simulation.h"
+#include "engine/slots_by_id.h"
 
 namespace gouge {
 
@@ -107,15 +108,11 @@ WholeState gather_whole_state(const Simulation& sim) {
   c.bottom_end = c.top_begin = groups[0] + groups[1];
   c.top_end = all.size();
 
-  // ids -> slots of the whole cell
-  std::vector<std::pair<std::int64_t, std::int32_t>> slot_of_id(all.size());
-  for (std::size_t p = 0; p < all.size(); ++p) slot_of_id[p] = {all[p].id, static_cast<std::int32_t>(p)};
-  std::sort(slot_of_id.begin(), slot_of_id.end());
+  const SlotsById slots(c.particles.id);
   auto slot = [&](std::int64_t id) {
-    auto it = std::lower_bound(slot_of_id.begin(), slot_of_id.end(), std::make_pair(id, std::int32_t{-1}));
-    if (it == slot_of_id.end() || it->first != id)
-      throw Error("internal: a pair names particle " + std::to_string(id) + ", which no rank holds");
-    return it->second;
+    const std::int32_t found = slots.find(id);
+    if (found < 0) throw Error("internal: a pair names particle " + std::to_string(id) + ", which no rank holds");
+    return found;
   };
   std::vector<std::pair<std::int32_t, std::int32_t>> ends(all_pairs.size());
   for (std::size_t k = 0; k < all_pairs.size(); ++k) ends[k] = {slot(all_pairs[k].id_i), slot(all_pairs[k].id_j)};
