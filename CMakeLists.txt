@@ -53,6 +53,24 @@ gouge_library(gouge_analysis analysis gouge_core gouge_io Eigen3::Eigen)
 gouge_library(gouge_physics physics gouge_core)
 gouge_library(gouge_model model gouge_core gouge_io gouge_physics)
 gouge_library(gouge_engine engine gouge_model gouge_physics gouge_io)
+# FP exceptions are never trapped: lets GCC turn the engine's branches on doubles into selects
+# and vectorise those loops (the same values; no reassociation).
+target_compile_options(gouge_engine PRIVATE -fno-trapping-math)
+# The pair kernel: one source per instruction set, the best the CPU runs chosen at run time
+# (engine/pair_kernel.h). No fused multiply-add in any of them: every one gives the same bits
+# (no errno from sqrt: the constants of the law are hoisted out of the loop).
+set(pair_kernel ${CMAKE_CURRENT_SOURCE_DIR}/src/engine/pair_kernel)
+set_source_files_properties(${pair_kernel}_scalar.cpp ${pair_kernel}_portable.cpp
+                            PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set_source_files_properties(${pair_kernel}_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off;-fno-math-errno")
+  # (-Wno-*uninitialized: GCC 12's _mm512_sqrt_pd trips its own warning, GCC bug 105593)
+  set_source_files_properties(${pair_kernel}_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                              "-mavx512f;-mavx512dq;-mavx512vl;-mavx512bw;-mavx2;-mfma;-ffp-contract=off;-fno-math-errno;-Wno-uninitialized;-Wno-maybe-uninitialized")
+  target_compile_definitions(gouge_engine PRIVATE GOUGE_PAIR_KERNEL_X86=1)
+else()
+  set_source_files_properties(${pair_kernel}_avx2.cpp ${pair_kernel}_avx512.cpp PROPERTIES HEADER_FILE_ONLY ON)
+endif()
 if(GOUGE_WITH_MPI)
   if(NOT MPI_C_FOUND)
     message(FATAL_ERROR "GOUGE_WITH_MPI is ON but no MPI was found: apt-get install libopenmpi-dev")

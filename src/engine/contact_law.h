@@ -9,14 +9,16 @@ namespace gouge {
 
 struct HertzMindlinLaw {
   physics::HertzMindlinParams params;
-  physics::ContactForce operator()(const physics::ContactState& s, Vec3& spring) const {
+  template <class Real, class Vec>
+  GOUGE_LANE_INLINE physics::BasicContactForce<Vec> operator()(const physics::BasicContactState<Real, Vec>& s, Vec& spring) const {
     return physics::hertz_mindlin_force(params, s, spring);
   }
 };
 
 struct LinearSpringDashpotLaw {
   physics::LinearSpringDashpotParams params;
-  physics::ContactForce operator()(const physics::ContactState& s, Vec3& spring) const {
+  template <class Real, class Vec>
+  GOUGE_LANE_INLINE physics::BasicContactForce<Vec> operator()(const physics::BasicContactState<Real, Vec>& s, Vec& spring) const {
     return physics::linear_spring_dashpot_force(params, s, spring);
   }
 };

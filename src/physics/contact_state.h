@@ -1,69 +1,80 @@
 #pragma once
-// What a contact law needs to know about one contact now, and what it returns.
-#include <algorithm>
-#include <cmath>
-
+// What a contact law needs to know about one contact now, and what it returns. Templated on the
+// number type so that one law serves a single contact (double, Vec3) and the SIMD lanes of the
+// pair kernel (several contacts at once): see physics/lane_math.h.
 #include "core/vec3.h"
+#include "physics/lane_math.h"
 
 namespace gouge::physics {
 
-struct ContactState {
-  Vec3 normal;                 // unit vector from body j to body i
-  double overlap_m;            // > 0 when touching
-  double effective_radius_m;   // R* (R_i for a flat wall)
-  double effective_mass_kg;    // m* (m_i against a wall or a kinematic plate particle)
-  Vec3 relative_velocity;      // velocity of i minus velocity of j at the contact point
-  double dt_s;
-  double radius_sum_m = 0.0;   // r_i + r_j (2 R_i for a flat wall): radius-scaled linear springs
+template <class Real, class Vec>
+struct BasicContactState {
+  Vec normal;                  // unit vector from body j to body i
+  Real overlap_m;              // > 0 when touching
+  Real effective_radius_m;     // R* (R_i for a flat wall)
+  Real effective_mass_kg;      // m* (m_i against a wall or a kinematic plate particle)
+  Vec relative_velocity;       // velocity of i minus velocity of j at the contact point
+  Real dt_s;
+  Real radius_sum_m = 0.0;     // r_i + r_j (2 R_i for a flat wall): radius-scaled linear springs
 };
 
-struct ContactForce {
-  Vec3 normal_n;      // force on i along the normal
-  Vec3 tangential_n;  // force on i in the tangent plane
+template <class Vec>
+struct BasicContactForce {
+  Vec normal_n;      // force on i along the normal
+  Vec tangential_n;  // force on i in the tangent plane
 };
+
+using ContactState = BasicContactState<double, Vec3>;
+using ContactForce = BasicContactForce<Vec3>;
 
 // The tangential spring of a contact: kept while the contact lasts, rotated into the current
-// tangent plane every step and cut back so that the Coulomb limit holds.
-inline void rotate_into_tangent_plane(Vec3& spring, const Vec3& normal) {
-  const double before2 = norm2(spring);
-  if (before2 == 0.0) return;
+// tangent plane every step with its length kept (a zero spring stays zero).
+template <class Vec>
+GOUGE_LANE_INLINE void rotate_into_tangent_plane(Vec& spring, const Vec& normal) {
+  using Real = decltype(spring.x);
+  using M = LaneMath<Real>;
+  const Real before2 = norm2(spring);
   spring -= normal * dot(spring, normal);
-  const double after2 = norm2(spring);
-  if (after2 > 0.0) spring *= std::sqrt(before2 / after2);
+  const Real after2 = norm2(spring);
+  spring *= M::select(after2 > 0.0, M::sqrt(before2 / after2), Real(1.0));
 }
 
 // Coulomb: if |F_t| > mu |F_n| cap it there and set the spring to what gives the capped force,
 // so that sliding does not store elastic energy beyond the limit.
-inline Vec3 coulomb_limited(Vec3 trial_force, double limit_n, Vec3& spring,
-                            double tangential_stiffness, const Vec3& damping_force) {
-  const double f2 = norm2(trial_force);
-  if (f2 > limit_n * limit_n) {
-    if (f2 > 0.0) trial_force *= limit_n / std::sqrt(f2);
-    // trial = -k xi - damping  =>  xi = -(F + damping) / k
-    spring = (trial_force + damping_force) * (-1.0 / tangential_stiffness);
-  }
+template <class Real, class Vec>
+GOUGE_LANE_INLINE Vec coulomb_limited(Vec trial_force, const Real& limit_n, Vec& spring,
+                    const Real& tangential_stiffness, const Vec& damping_force) {
+  using M = LaneMath<Real>;
+  const Real f2 = norm2(trial_force);
+  const auto sliding = f2 > limit_n * limit_n;  // (so f2 > 0: the limit is >= 0)
+  if (!M::any(sliding)) return trial_force;     // (most contacts stick: skip the divisions)
+  trial_force *= M::select(sliding, limit_n / M::sqrt(f2), Real(1.0));
+  // trial = -k xi - damping  =>  xi = -(F + damping) / k
+  spring = select_vec(sliding, (trial_force + damping_force) * (-1.0 / tangential_stiffness), spring);
   return trial_force;
 }
 
 // The normal force friction may use: none under tension. The dashpot pulls at the end of a
 // fast unloading; a Coulomb limit of mu |F_n| would then let the contact resist sliding.
-inline double compressive_part(double normal_force_n) { return std::max(normal_force_n, 0.0); }
+template <class Real>
+GOUGE_LANE_INLINE Real compressive_part(const Real& normal_force_n) { return lane_max(normal_force_n, Real(0.0)); }
 
 // The tangential part shared by the laws: rotate the spring into the tangent plane, add this
 // step's slip, damp, and cap at mu times the (compressive) normal force. Frictionless contacts
 // keep no spring.
-inline Vec3 tangential_spring_force(Vec3& spring, const Vec3& normal, const Vec3& vt, double dt,
-                                    double stiffness, double damping_coefficient, double friction,
-                                    double normal_force_n) {
+template <class Real, class Vec>
+GOUGE_LANE_INLINE Vec tangential_spring_force(Vec& spring, const Vec& normal, const Vec& vt, const Real& dt,
+                            const Real& stiffness, const Real& damping_coefficient, double friction,
+                            const Real& normal_force_n) {
+  if (friction <= 0.0) {
+    spring = Vec{};
+    return Vec{};
+  }
   rotate_into_tangent_plane(spring, normal);
   spring += vt * dt;
-  if (friction <= 0.0) {
-    spring = Vec3{};
-    return {};
-  }
-  const Vec3 damping = vt * damping_coefficient;
-  const Vec3 trial = spring * (-stiffness) - damping;
-  return coulomb_limited(trial, friction * normal_force_n, spring, stiffness, damping);
+  const Vec damping = vt * damping_coefficient;
+  const Vec trial = spring * (-stiffness) - damping;
+  return coulomb_limited(trial, Real(friction * normal_force_n), spring, stiffness, damping);
 }
 
 }  // namespace gouge::physics

@@ -19,20 +19,24 @@ struct LinearSpringDashpotParams {
   double tangential_to_normal = 0.0;
 };
 
-inline ContactForce linear_spring_dashpot_force(const LinearSpringDashpotParams& p,
-                                                const ContactState& s, Vec3& spring) {
-  const bool scaled = p.stiffness_modulus_pa > 0.0;
-  const double kn = scaled ? 0.25 * p.stiffness_modulus_pa * s.radius_sum_m : p.normal_stiffness_n_per_m;
-  const double kt = scaled ? p.tangential_to_normal * kn : p.tangential_stiffness_n_per_m;
-  const double gamma_n = 2.0 * p.damping_ratio * std::sqrt(kn * s.effective_mass_kg);
-  const double gamma_t = 2.0 * p.damping_ratio * std::sqrt(kt * s.effective_mass_kg);
-  const double vn = dot(s.relative_velocity, s.normal);
-  const Vec3 vt = s.relative_velocity - s.normal * vn;
-  const double fn = kn * s.overlap_m - gamma_n * vn;  // > 0: repulsive
-  ContactForce f;
+// Real, Vec: double and Vec3 for one contact, or SIMD lanes (physics/lane_math.h).
+template <class Real, class Vec>
+GOUGE_LANE_INLINE BasicContactForce<Vec> linear_spring_dashpot_force(const LinearSpringDashpotParams& p,
+                                                   const BasicContactState<Real, Vec>& s, Vec& spring) {
+  using M = LaneMath<Real>;
+  Real kn = p.normal_stiffness_n_per_m, kt = p.tangential_stiffness_n_per_m;
+  if (p.stiffness_modulus_pa > 0.0) {
+    kn = 0.25 * p.stiffness_modulus_pa * s.radius_sum_m;
+    kt = p.tangential_to_normal * kn;
+  }
+  const Real gamma_n = 2.0 * p.damping_ratio * M::sqrt(kn * s.effective_mass_kg);
+  const Real gamma_t = 2.0 * p.damping_ratio * M::sqrt(kt * s.effective_mass_kg);
+  const Real vn = dot(s.relative_velocity, s.normal);
+  const Vec vt = s.relative_velocity - s.normal * vn;
+  const Real fn = kn * s.overlap_m - gamma_n * vn;  // > 0: repulsive
+  BasicContactForce<Vec> f;
   f.normal_n = s.normal * fn;
-  f.tangential_n = tangential_spring_force(spring, s.normal, vt, s.dt_s,
-                                           kt, gamma_t, p.friction,
+  f.tangential_n = tangential_spring_force(spring, s.normal, vt, s.dt_s, kt, gamma_t, p.friction,
                                            compressive_part(fn));
   return f;
 }

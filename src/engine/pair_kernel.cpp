@@ -1,0 +1,119 @@
+#include "engine/pair_kernel.h"
+
+#include <cstdlib>
+#include <variant>
+
+#include "core/error.h"
+
+namespace gouge {
+
+namespace {
+
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "the kernels read Vec3 arrays as doubles");
+
+double* doubles(std::vector<Vec3>& v) { return reinterpret_cast<double*>(v.data()); }
+
+PairKernelIsa kernel_from_environment() {
+  const char* asked = std::getenv("GOUGE_PAIR_KERNEL");
+  if (!asked || !*asked) {
+    for (PairKernelIsa isa : {PairKernelIsa::avx512, PairKernelIsa::avx2})
+      if (cpu_runs(isa)) return isa;
+    return PairKernelIsa::portable;
+  }
+  for (PairKernelIsa isa : {PairKernelIsa::scalar, PairKernelIsa::portable, PairKernelIsa::avx2,
+                            PairKernelIsa::avx512}) {
+    if (name_of(isa) != asked) continue;
+    if (!cpu_runs(isa)) throw Error("GOUGE_PAIR_KERNEL=" + name_of(isa) + ": this CPU (or this build) has no " + name_of(isa));
+    return isa;
+  }
+  throw Error(std::string("GOUGE_PAIR_KERNEL=") + asked + ": expected scalar, portable, avx2 or avx512");
+}
+
+// x y z r, vx vy vz 1/r, wx wy wz 0 per particle (reused from step to step)
+const double* pack_particles(const ParticleStore& particles) {
+  constexpr std::size_t width = 12;
+  thread_local std::vector<double> packed;
+  const std::size_t n = particles.size();
+  packed.resize(width * n);
+  double* out = packed.data();
+  const Vec3 *x = particles.position_m.data(), *v = particles.velocity_m_per_s.data(),
+             *w = particles.angular_velocity_rad_per_s.data();
+  const double* r = particles.radius_m.data();
+  for (std::size_t p = 0; p < n; ++p) {
+    double* o = out + width * p;
+    o[0] = x[p].x; o[1] = x[p].y; o[2] = x[p].z; o[3] = r[p];
+    o[4] = v[p].x; o[5] = v[p].y; o[6] = v[p].z; o[7] = 1.0 / r[p];
+    o[8] = w[p].x; o[9] = w[p].y; o[10] = w[p].z; o[11] = 0.0;
+  }
+  return out;
+}
+
+template <class Params>
+double run_kernel(PairKernelIsa isa, const PairKernelData& d, const Params& law) {
+  switch (isa) {
+    case PairKernelIsa::scalar: return pair_kernel_scalar::evaluate(d, law);
+    case PairKernelIsa::portable: return pair_kernel_portable::evaluate(d, law);
+#if GOUGE_PAIR_KERNEL_X86
+    case PairKernelIsa::avx2: return pair_kernel_avx2::evaluate(d, law);
+    case PairKernelIsa::avx512: return pair_kernel_avx512::evaluate(d, law);
+#else
+    default: break;
+#endif
+  }
+  throw Error("internal: pair kernel " + name_of(isa) + " is not in this build");
+}
+
+}  // namespace
+
+bool cpu_runs(PairKernelIsa isa) {
+  switch (isa) {
+    case PairKernelIsa::scalar:
+    case PairKernelIsa::portable: return true;
+#if GOUGE_PAIR_KERNEL_X86
+    case PairKernelIsa::avx2: return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    case PairKernelIsa::avx512:
+      return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+             __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
+#else
+    default: return false;
+#endif
+  }
+  return false;
+}
+
+std::string name_of(PairKernelIsa isa) {
+  switch (isa) {
+    case PairKernelIsa::scalar: return "scalar";
+    case PairKernelIsa::portable: return "portable";
+    case PairKernelIsa::avx2: return "avx2";
+    case PairKernelIsa::avx512: return "avx512";
+  }
+  return "?";
+}
+
+PairKernelIsa best_pair_kernel() {
+  static const PairKernelIsa chosen = kernel_from_environment();
+  return chosen;
+}
+
+double evaluate_pair_forces(const ContactLaw& law, double dt_s, const Box& box,
+                            const ParticleStore& particles, PairList& pairs, PairKernelIsa isa) {
+  PairKernelData d;
+  d.count = pairs.size();
+  d.i = pairs.i.data();
+  d.j = pairs.j.data();
+  d.packed_particles = pack_particles(particles);
+  d.effective_radius = pairs.effective_radius_m.data();
+  d.effective_mass = pairs.effective_mass_kg.data();
+  d.spring = doubles(pairs.spring_m);
+  d.force_on_i = doubles(pairs.force_on_i_n);
+  d.torque_on_i = doubles(pairs.torque_on_i_n_m);
+  d.torque_on_j = doubles(pairs.torque_on_j_n_m);
+  d.dt_s = dt_s;
+  d.length_x_m = box.length().x;
+  d.length_y_m = box.length().y;
+  d.periodic_y = box.periodic[1];
+  return std::visit([&](const auto& l) { return run_kernel(isa, d, l.params); }, law);
+}
+
+}  // namespace gouge

@@ -1,0 +1,59 @@
+#pragma once
+// The pair pass: the contact law on every pair of the Verlet list, several pairs at a time in
+// SIMD lanes. One kernel source is compiled for each instruction set (pair_kernel_avx512.cpp,
+// pair_kernel_avx2.cpp, pair_kernel_portable.cpp) and the best the CPU has is chosen once. Every
+// lane computes the bits the scalar law computes for its pair (no fused multiply-add, the
+// branches as selects), so the results are the same for every instruction set, lane position,
+// thread count and rank count.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/snapshot.h"
+#include "engine/contact_law.h"
+#include "engine/pair_list.h"
+#include "model/particle_store.h"
+
+namespace gouge {
+
+enum class PairKernelIsa { scalar, portable, avx2, avx512 };
+
+// Raw views of what the pass reads and writes (Vec3 arrays as 3 doubles each).
+struct PairKernelData {
+  std::size_t count = 0;
+  const std::int32_t *i = nullptr, *j = nullptr;
+  // per particle: x y z r, vx vy vz 1/r, wx wy wz - (what a pair reads of its two particles, in
+  // one place)
+  const double* packed_particles = nullptr;
+  const double *effective_radius = nullptr, *effective_mass = nullptr;
+  double* spring = nullptr;  // in: the history; out: this step's
+  double *force_on_i = nullptr, *torque_on_i = nullptr, *torque_on_j = nullptr;
+  double dt_s = 0.0, length_x_m = 0.0, length_y_m = 0.0;
+  bool periodic_y = false;
+};
+
+// The fastest kernel this CPU runs (GOUGE_PAIR_KERNEL=scalar|portable|avx2|avx512 overrides it,
+// for tests and benchmarks; an instruction set the CPU lacks is an error).
+PairKernelIsa best_pair_kernel();
+bool cpu_runs(PairKernelIsa isa);
+std::string name_of(PairKernelIsa isa);
+
+// Forces, torques and springs of every pair; returns the largest overlap / smaller radius.
+double evaluate_pair_forces(const ContactLaw& law, double dt_s, const Box& box,
+                            const ParticleStore& particles, PairList& pairs,
+                            PairKernelIsa isa = best_pair_kernel());
+
+// One instruction set's kernel (defined in its own translation unit).
+#define GOUGE_DECLARE_PAIR_KERNEL(ns)                                                         \
+  namespace ns {                                                                              \
+  double evaluate(const PairKernelData& d, const physics::HertzMindlinParams& law);           \
+  double evaluate(const PairKernelData& d, const physics::LinearSpringDashpotParams& law);    \
+  }
+GOUGE_DECLARE_PAIR_KERNEL(pair_kernel_scalar)
+GOUGE_DECLARE_PAIR_KERNEL(pair_kernel_portable)
+GOUGE_DECLARE_PAIR_KERNEL(pair_kernel_avx2)
+GOUGE_DECLARE_PAIR_KERNEL(pair_kernel_avx512)
+#undef GOUGE_DECLARE_PAIR_KERNEL
+
+}  // namespace gouge

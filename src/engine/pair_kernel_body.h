@@ -1,0 +1,99 @@
+// The pair kernel's body, included once per instruction set by pair_kernel_*.cpp with
+// GOUGE_PAIR_KERNEL_NS naming its namespace and GOUGE_PAIR_LANES its lane type (a SIMD type of
+// doubles, or double itself for the scalar reference). Nothing here may be an inline function
+// of external linkage shared with other translation units: they are compiled for other CPUs.
+#include <cstddef>
+
+#include "engine/pair_kernel.h"
+#include "engine/pair_lanes.h"
+#include "engine/parallel.h"
+
+namespace gouge::GOUGE_PAIR_KERNEL_NS {
+
+namespace {
+
+using Real = GOUGE_PAIR_LANES;
+using L = Lanes<Real>;
+using Vec = L::Vec;
+using M = physics::LaneMath<Real>;
+constexpr std::size_t kLanes = L::count;
+
+template <class Law>
+double evaluate_pairs(const PairKernelData& d, const Law& law) {
+  const std::size_t count = d.count;
+  const std::size_t blocks = (count + kLanes - 1) / kLanes;
+  const double hx = 0.5 * d.length_x_m, hy = 0.5 * d.length_y_m;
+  double worst = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : worst) if (count > kParallelMinimum)
+  for (std::size_t block = 0; block < blocks; ++block) {
+    const std::size_t first = block * kLanes;
+    const std::size_t lanes = count - first < kLanes ? count - first : kLanes;
+    // the last block repeats its last pair in the unused lanes (computed, never stored)
+    L::Index a{}, b{}, k{};
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      k[l] = static_cast<std::int32_t>(first + (l < lanes ? l : lanes - 1));
+      a[l] = d.i[k[l]];
+      b[l] = d.j[k[l]];
+    }
+    const ParticleLanes<Vec, Real> pa = L::load_particles(d.packed_particles, a);
+    const ParticleLanes<Vec, Real> pb = L::load_particles(d.packed_particles, b);
+    Vec dx = pa.position - pb.position;
+    // positions are kept inside the box, so one shift is the minimum image
+    dx.x = M::select(dx.x > hx, dx.x - d.length_x_m, M::select(dx.x < -hx, dx.x + d.length_x_m, dx.x));
+    if (d.periodic_y)
+      dx.y = M::select(dx.y > hy, dx.y - d.length_y_m, M::select(dx.y < -hy, dx.y + d.length_y_m, dx.y));
+    const Real r2 = norm2(dx);
+    const Real ra = pa.radius, rb = pb.radius;
+    const Real rsum = ra + rb;
+    const auto touching = r2 < rsum * rsum;
+    if (L::none(touching)) {
+      for (std::size_t l = 0; l < lanes; ++l) {
+        for (int c = 0; c < 3; ++c) {
+          const std::size_t o = 3 * (first + l) + c;
+          d.spring[o] = d.force_on_i[o] = d.torque_on_i[o] = d.torque_on_j[o] = 0.0;
+        }
+      }
+      continue;
+    }
+    const Real dist = M::sqrt(r2);
+    physics::BasicContactState<Real, Vec> s;
+    s.normal = dx * (1.0 / dist);
+    s.overlap_m = rsum - dist;
+    s.effective_radius_m = L::load_run(d.effective_radius, first, k);
+    s.radius_sum_m = rsum;
+    s.effective_mass_kg = L::load_run(d.effective_mass, first, k);
+    s.dt_s = d.dt_s;
+    const Real arm_a = ra - 0.5 * s.overlap_m, arm_b = rb - 0.5 * s.overlap_m;
+    // contact-point velocities: v + w x arm, arm_a = -arm_a n, arm_b = +arm_b n
+    s.relative_velocity = pa.velocity - pb.velocity -
+                          cross(pa.angular_velocity * arm_a + pb.angular_velocity * arm_b, s.normal);
+    Vec spring = L::load3_run(d.spring, first, k);
+    const physics::BasicContactForce<Vec> f = law(s, spring);
+    const Vec total = f.normal_n + f.tangential_n;
+    const Vec nxf = cross(s.normal, f.tangential_n);
+    const Vec zero{};
+    // (the stability check only: no division)
+    const Real overlap_fraction =
+        M::select(touching, s.overlap_m * physics::lane_max(pa.inverse_radius, pb.inverse_radius), Real(0.0));
+    L::store3(d.spring, first, lanes, physics::select_vec(touching, spring, zero));
+    L::store3(d.force_on_i, first, lanes, physics::select_vec(touching, total, zero));
+    L::store3(d.torque_on_i, first, lanes, physics::select_vec(touching, nxf * (-arm_a), zero));
+    L::store3(d.torque_on_j, first, lanes, physics::select_vec(touching, nxf * (-arm_b), zero));
+    for (std::size_t l = 0; l < lanes; ++l) {
+      const double fraction = L::lane(overlap_fraction, l);
+      if (fraction > worst) worst = fraction;
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+double evaluate(const PairKernelData& d, const physics::HertzMindlinParams& law) {
+  return evaluate_pairs(d, HertzMindlinLaw{law});
+}
+double evaluate(const PairKernelData& d, const physics::LinearSpringDashpotParams& law) {
+  return evaluate_pairs(d, LinearSpringDashpotLaw{law});
+}
+
+}  // namespace gouge::GOUGE_PAIR_KERNEL_NS

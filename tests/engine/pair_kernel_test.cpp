@@ -1,0 +1,175 @@
+// The SIMD pair kernels against the scalar law, pair by pair: every instruction set this CPU
+// runs must give the same bits as the scalar reference, and the scalar reference must be the
+// contact law of physics/ applied to each pair on its own (an independent loop written here).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "engine/pair_kernel.h"
+#include "physics/material.h"
+#include "physics/restitution.h"
+
+namespace gouge {
+namespace {
+
+struct PairCase {
+  Box box;
+  ParticleStore particles;
+  PairList pairs;
+};
+
+// `count` pairs among 3 count particles scattered in a periodic-x box, most of them touching
+// (some across the periodic boundary), some sliding, some with an old spring out of the plane.
+PairCase random_pairs(std::size_t count, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  PairCase c;
+  c.box.lo = {0, 0, 0};
+  c.box.hi = {0.01, 0.005, 0.01};
+  c.box.periodic = {true, false, false};
+  const std::size_t n = 3 * count + 2;
+  auto& ps = c.particles;
+  for (std::size_t p = 0; p < n; ++p) {
+    ps.position_m.push_back({u(rng) * 0.01, u(rng) * 0.005, u(rng) * 0.01});
+    ps.velocity_m_per_s.push_back({u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5});
+    ps.angular_velocity_rad_per_s.push_back({1e3 * (u(rng) - 0.5), 1e3 * (u(rng) - 0.5), 1e3 * (u(rng) - 0.5)});
+    ps.radius_m.push_back(2.5e-4 * (0.9 + 0.2 * u(rng)));
+    ps.id.push_back(static_cast<std::int64_t>(p));
+  }
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::int32_t a = static_cast<std::int32_t>(rng() % n);
+    std::int32_t b = static_cast<std::int32_t>(rng() % n);
+    if (b == a) b = (a + 1) % static_cast<std::int32_t>(n);
+    // place b near a: overlapping by up to 1 % of the radii, or apart (a Verlet pair not touching)
+    const double rsum = ps.radius_m[a] + ps.radius_m[b];
+    const double gap = u(rng) < 0.7 ? -0.01 * rsum * u(rng) : 0.05 * rsum * u(rng);
+    Vec3 dir{u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5};
+    dir = dir * (1.0 / norm(dir));
+    Vec3 xb = ps.position_m[a] + dir * (rsum + gap);
+    xb.x = std::fmod(xb.x + 0.01, 0.01);  // across the periodic boundary when it wraps
+    ps.position_m[b] = xb;
+    c.pairs.i.push_back(a);
+    c.pairs.j.push_back(b);
+    const double ra = ps.radius_m[a], rb = ps.radius_m[b];
+    c.pairs.effective_radius_m.push_back(ra * rb / (ra + rb));
+    c.pairs.effective_mass_kg.push_back(1e-7 * (0.5 + u(rng)));
+    const double scale = u(rng) < 0.3 ? 0.0 : 1e-6 * u(rng) * (u(rng) < 0.2 ? 50.0 : 1.0);  // some slide
+    c.pairs.spring_m.push_back({scale * (u(rng) - 0.5), scale * (u(rng) - 0.5), scale * (u(rng) - 0.5)});
+  }
+  c.pairs.force_on_i_n.assign(count, Vec3{9, 9, 9});  // overwritten
+  c.pairs.torque_on_i_n_m.assign(count, Vec3{9, 9, 9});
+  c.pairs.torque_on_j_n_m.assign(count, Vec3{9, 9, 9});
+  return c;
+}
+
+std::vector<ContactLaw> laws() {
+  const double g = 22e9, nu = 0.25, y = physics::youngs_modulus_pa(g, nu);
+  HertzMindlinLaw hertz;
+  hertz.params = {physics::effective_youngs_modulus_pa(y, nu), physics::effective_shear_modulus_pa(y, nu), 0.5,
+                  physics::exact_hertz_damping_factor(0.5)};
+  LinearSpringDashpotLaw linear;
+  linear.params = {1e6, 3e5, 0.6, 0.2, 0.0, 0.0};
+  LinearSpringDashpotLaw scaled = linear;
+  scaled.params.stiffness_modulus_pa = 1e10;
+  scaled.params.tangential_to_normal = 0.3;
+  HertzMindlinLaw frictionless = hertz;
+  frictionless.params.friction = 0.0;
+  return {hertz, linear, scaled, frictionless};
+}
+
+bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+}
+
+TEST(PairKernel, EveryInstructionSetGivesTheScalarBits) {
+  int compared = 0;
+  for (std::size_t count : {1u, 7u, 8u, 9u, 17u, 1001u}) {
+    for (const ContactLaw& law : laws()) {
+      PairCase reference = random_pairs(count, 7 + count);
+      const double dt = 5e-8;
+      const double worst_ref = evaluate_pair_forces(law, dt, reference.box, reference.particles, reference.pairs,
+                                                    PairKernelIsa::scalar);
+      for (PairKernelIsa isa : {PairKernelIsa::portable, PairKernelIsa::avx2, PairKernelIsa::avx512}) {
+        if (!cpu_runs(isa)) continue;
+        PairCase c = random_pairs(count, 7 + count);
+        const double worst = evaluate_pair_forces(law, dt, c.box, c.particles, c.pairs, isa);
+        SCOPED_TRACE(name_of(isa) + ", " + std::to_string(count) + " pairs, law " + std::to_string(law.index()));
+        EXPECT_EQ(worst, worst_ref);
+        EXPECT_TRUE(same_bits(c.pairs.spring_m, reference.pairs.spring_m));
+        EXPECT_TRUE(same_bits(c.pairs.force_on_i_n, reference.pairs.force_on_i_n));
+        EXPECT_TRUE(same_bits(c.pairs.torque_on_i_n_m, reference.pairs.torque_on_i_n_m));
+        EXPECT_TRUE(same_bits(c.pairs.torque_on_j_n_m, reference.pairs.torque_on_j_n_m));
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 0);  // the portable kernel runs everywhere
+}
+
+// The scalar kernel is the law of physics/ on each pair: written out here once more, from the
+// definitions (minimum image in x, normal from j to i, lever arms r - overlap / 2).
+TEST(PairKernel, ScalarKernelIsTheContactLawPairByPair) {
+  const std::size_t count = 2000;
+  for (const ContactLaw& law : laws()) {
+    PairCase c = random_pairs(count, 99);
+    const PairCase before = c;
+    const double dt = 5e-8;
+    const double worst = evaluate_pair_forces(law, dt, c.box, c.particles, c.pairs, PairKernelIsa::scalar);
+    double expected_worst = 0.0;
+    int touching = 0, sliding = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+      const auto& ps = before.particles;
+      const std::int32_t a = before.pairs.i[k], b = before.pairs.j[k];
+      Vec3 d = ps.position_m[a] - ps.position_m[b];
+      d.x -= 0.01 * std::nearbyint(d.x / 0.01);
+      const double dist = norm(d), rsum = ps.radius_m[a] + ps.radius_m[b];
+      if (dist >= rsum) {
+        EXPECT_EQ(c.pairs.force_on_i_n[k], Vec3{});
+        EXPECT_EQ(c.pairs.spring_m[k], Vec3{});
+        continue;
+      }
+      ++touching;
+      physics::ContactState s;
+      s.normal = d * (1.0 / dist);
+      s.overlap_m = rsum - dist;
+      s.effective_radius_m = before.pairs.effective_radius_m[k];
+      s.effective_mass_kg = before.pairs.effective_mass_kg[k];
+      s.radius_sum_m = rsum;
+      s.dt_s = dt;
+      const double arm_a = ps.radius_m[a] - 0.5 * s.overlap_m, arm_b = ps.radius_m[b] - 0.5 * s.overlap_m;
+      s.relative_velocity = ps.velocity_m_per_s[a] - ps.velocity_m_per_s[b] -
+                            cross(ps.angular_velocity_rad_per_s[a] * arm_a + ps.angular_velocity_rad_per_s[b] * arm_b, s.normal);
+      Vec3 spring = before.pairs.spring_m[k];
+      const physics::ContactForce f = std::visit([&](const auto& l) { return l(s, spring); }, law);
+      const Vec3 total = f.normal_n + f.tangential_n;
+      const Vec3 nxf = cross(s.normal, f.tangential_n);
+      const double limit = std::visit([](const auto& l) { return l.params.friction; }, law) *
+                           std::max(dot(f.normal_n, s.normal), 0.0);
+      if (norm(f.tangential_n) >= limit * (1 - 1e-12) && limit > 0) ++sliding;
+      // (the tolerance: the nearbyint image above is computed differently from the kernel's)
+      const auto near = [](const Vec3& x, const Vec3& y) { return norm(x - y) <= 1e-12 * (norm(y) + 1e-30); };
+      EXPECT_TRUE(near(c.pairs.force_on_i_n[k], total)) << k;
+      EXPECT_TRUE(near(c.pairs.spring_m[k], spring)) << k;
+      EXPECT_TRUE(near(c.pairs.torque_on_i_n_m[k], nxf * (-arm_a))) << k;
+      EXPECT_TRUE(near(c.pairs.torque_on_j_n_m[k], nxf * (-arm_b))) << k;
+      expected_worst = std::max(expected_worst, s.overlap_m / std::min(ps.radius_m[a], ps.radius_m[b]));
+    }
+    EXPECT_NEAR(worst, expected_worst, 1e-12);
+    EXPECT_GT(touching, 1000);  // the case has what it is meant to have
+    if (std::visit([](const auto& l) { return l.params.friction; }, law) > 0) {
+      EXPECT_GT(sliding, 20);
+    }
+  }
+}
+
+TEST(PairKernel, TheChosenKernelRunsOnThisCpu) {
+  EXPECT_TRUE(cpu_runs(PairKernelIsa::scalar));
+  EXPECT_TRUE(cpu_runs(PairKernelIsa::portable));
+  EXPECT_TRUE(cpu_runs(best_pair_kernel()));
+}
+
+}  // namespace
+}  // namespace gouge
