@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 #include <sys/utsname.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
@@ -74,6 +75,14 @@ const ThroughputSeries* find_series(const BenchResults& r, const std::string& co
   return nullptr;
 }
 
+// The peers' codes, in the order of their first series.
+std::vector<std::string> peer_codes(const BenchResults& r) {
+  std::vector<std::string> codes;
+  for (const auto& s : r.series)
+    if (s.code != "gouge" && std::find(codes.begin(), codes.end(), s.code) == codes.end()) codes.push_back(s.code);
+  return codes;
+}
+
 // gouge on N threads or ranks against a peer on N ranks, at every count both have.
 struct PeerRatio {
   std::string peer;
@@ -84,7 +93,7 @@ struct PeerRatio {
 
 std::vector<PeerRatio> peer_ratios(const BenchResults& r) {
   std::vector<PeerRatio> out;
-  for (const char* peer : {"LIGGGHTS", "LAMMPS"})
+  for (const std::string& peer : peer_codes(r))
     for (const WorkerKind kind : {WorkerKind::threads, WorkerKind::ranks})
       for (int w : kind == WorkerKind::threads ? r.settings.gouge_threads : r.settings.gouge_ranks) {
         const auto* g = find_series(r, "gouge", kind, w);
@@ -92,6 +101,24 @@ std::vector<PeerRatio> peer_ratios(const BenchResults& r) {
         if (g && p)
           out.push_back({peer, kind, w, g->median_particle_steps_per_second() / p->median_particle_steps_per_second()});
       }
+  return out;
+}
+
+// gouge on N threads or ranks against the fastest peer (largest median) on N ranks.
+std::vector<PeerRatio> fastest_peer_ratios(const BenchResults& r) {
+  std::vector<PeerRatio> out;
+  for (const WorkerKind kind : {WorkerKind::threads, WorkerKind::ranks})
+    for (int w : kind == WorkerKind::threads ? r.settings.gouge_threads : r.settings.gouge_ranks) {
+      const auto* g = find_series(r, "gouge", kind, w);
+      const ThroughputSeries* fastest = nullptr;
+      for (const std::string& peer : peer_codes(r))
+        if (const auto* p = find_series(r, peer, WorkerKind::ranks, w);
+            p && (!fastest || p->median_particle_steps_per_second() > fastest->median_particle_steps_per_second()))
+          fastest = p;
+      if (g && fastest)
+        out.push_back({fastest->code, kind, w,
+                       g->median_particle_steps_per_second() / fastest->median_particle_steps_per_second()});
+    }
   return out;
 }
 
@@ -128,17 +155,20 @@ std::string results_table(const BenchResults& r) {
       r.machine.load_average_end);
   if (!r.machine.openmp_environment.empty())
     out = out.substr(0, out.size() - 1) + fmt::format("environment: {}\n\n", fmt::join(r.machine.openmp_environment, " "));
-  out += fmt::format("{:<30} {:<10} {:>14}  {:<38} {:>9} {:>12} {:>9}\n", "code", "workers",
+  if (!r.sizes.empty()) out += size_table(r.sizes);
+  if (!r.series.empty())
+    out += fmt::format("{:<42} {:<10} {:>14}  {:<38} {:>9} {:>12} {:>9}\n", "code", "workers",
                      "median p-st/s", "all repeats (particle-steps/s)", "cpu share", "contacts/s",
                      "peak RSS");
   for (const auto& s : r.series) {
     std::string repeats;
     for (const auto& x : s.samples) repeats += fmt::format("{}{:.3e}", repeats.empty() ? "" : " ", x.particle_steps_per_second);
-    if (!s.failure.empty()) repeats += repeats.empty() ? "failed" : " (then failed)";
+    // a peer that could not run says why in its row (the first line; the note has the rest)
+    if (!s.failure.empty()) repeats += repeats.empty() ? s.status() : " (then failed)";
     const std::string label = s.version.rfind(s.code, 0) == 0 ? s.version
                               : s.version.empty()            ? s.code
                                                              : s.code + " " + s.version;
-    out += fmt::format("{:<30} {:<10} {:>14}  {:<38} {:>9} {:>12} {:>9}\n", label, count_label(s.workers, s.kind),
+    out += fmt::format("{:<42} {:<10} {:>14}  {:<38} {:>9} {:>12} {:>9}\n", label, count_label(s.workers, s.kind),
                        s.samples.empty() ? "-" : fmt::format("{:.3e}", s.median_particle_steps_per_second()),
                        repeats, s.samples.empty() ? "-" : fmt::format("{:.2f}", s.median_cpu_share()),
                        s.median_contacts_per_second() > 0 ? fmt::format("{:.3e}", s.median_contacts_per_second()) : "-",
@@ -148,6 +178,9 @@ std::string results_table(const BenchResults& r) {
   for (const auto& q : peer_ratios(r))
     ratios += fmt::format("  gouge {} / {} {}: {:.2f}\n", count_label(q.workers, q.gouge_kind), q.peer,
                           count_label(q.workers, WorkerKind::ranks), q.gouge_over_peer);
+  for (const auto& q : fastest_peer_ratios(r))
+    ratios += fmt::format("  gouge {} / fastest peer at {} ({}): {:.2f}\n", count_label(q.workers, q.gouge_kind),
+                          count_label(q.workers, WorkerKind::ranks), q.peer, q.gouge_over_peer);
   if (!ratios.empty()) out += "\nratio of the medians (particle-steps/s):\n" + ratios;
   std::string speedups;
   for (const auto& u : speed_ups(r))
@@ -171,12 +204,18 @@ nlohmann::json results_json(const BenchResults& r) {
                       {"workers", q.workers},
                       {"gouge_workers_are", kind_name(q.gouge_kind)},
                       {"gouge_over_peer", q.gouge_over_peer}});
+  nlohmann::json fastest = nlohmann::json::array();
+  for (const auto& q : fastest_peer_ratios(r))
+    fastest.push_back({{"fastest_peer", q.peer},
+                       {"workers", q.workers},
+                       {"gouge_workers_are", kind_name(q.gouge_kind)},
+                       {"gouge_over_fastest_peer", q.gouge_over_peer}});
   nlohmann::json speedups = nlohmann::json::array();
   for (const auto& u : speed_ups(r))
     speedups.push_back({{"workers", u.workers}, {"workers_are", kind_name(u.kind)}, {"over_one", u.over_one}});
   const auto& st = r.settings;
   return {{"format", "gouge-bench"},
-          {"format_version", 2},
+          {"format_version", 3},
           {"date_utc", r.date_utc},
           {"command", r.command},
           {"wall_seconds", r.wall_seconds},
@@ -197,11 +236,13 @@ nlohmann::json results_json(const BenchResults& r) {
             {"prepare_shear_strain", st.prepare_strain},
             {"work_dir", st.work_dir.string()},
             {"peers", st.peers},
-            {"lammps", st.lammps}}},
+            {"sizes", st.sizes}}},
           {"throughput_unit", "particle-steps per second: all particles (plates included) x steps / wall seconds"},
           {"series", series},
           {"ratios_of_medians", ratios},
+          {"ratios_to_the_fastest_peer", fastest},
           {"gouge_speed_ups", speedups},
+          {"size_scaling", to_json(r.sizes)},
           {"notes", r.notes}};
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/size_scaling.h"
 #include "bench/throughput_sample.h"
 
 namespace gouge::bench {
@@ -19,8 +20,8 @@ struct BenchSettings {
   std::int64_t steps = 20000;
   double prepare_strain = 0.2;
   std::filesystem::path work_dir;
-  bool peers = true;
-  bool lammps = false;
+  std::vector<std::string> peers;  // as --peers names them (none: empty)
+  std::vector<std::int64_t> sizes; // --sizes: grains asked for (empty: the peer comparison)
 };
 
 struct MachineInfo {
@@ -43,14 +44,16 @@ struct BenchResults {
   std::string command;     // the equivalent command line
   double wall_seconds = 0.0;
   std::vector<ThroughputSeries> series;
+  std::vector<SizeSeries> sizes;   // --sizes: gouge on the tiled cells, smallest first
   std::vector<std::string> notes;  // peers skipped or failed, and why
 };
 
 std::string now_utc_iso8601();
 
-// The printed table: one row per series, then the gouge / peer ratios at each count (gouge on
-// N threads and on N ranks against the peer on N ranks), then gouge's speed-ups over its own
-// 1-thread and 1-rank series.
+// The printed table: one row per series (a peer that could not run says why in its row), then
+// the gouge / peer ratios at each count (gouge on N threads and on N ranks against each peer
+// on N ranks, and against the fastest peer there), then gouge's speed-ups over its own
+// 1-thread and 1-rank series; with --sizes, the size-scaling table instead.
 std::string results_table(const BenchResults& results);
 nlohmann::json results_json(const BenchResults& results);
 

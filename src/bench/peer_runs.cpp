@@ -68,7 +68,7 @@ PeerRun run_peer_bench(const PeerBench& bench, const std::optional<fs::path>& mp
   fs::create_directories(run_dir);
   ChildCommand command;
   if (ranks > 1) {
-    if (!mpirun) throw Error(fmt::format("{} on {} ranks needs mpirun, which is not in PATH", bench.code, ranks));
+    if (!mpirun) throw Error(fmt::format("{} ranks need mpirun, which is not in PATH", ranks));
     command.argv = {mpirun->string(), "--allow-run-as-root", "--oversubscribe", "-np", std::to_string(ranks)};
   }
   const fs::path log = run_dir / "log.bench";
@@ -88,9 +88,8 @@ PeerRun run_peer_bench(const PeerBench& bench, const std::optional<fs::path>& mp
   const ChildResult result = run_child(command);
   const auto loop = last_loop_time(log);
   if (!result.succeeded() || !loop || loop->steps != steps || loop->procs != ranks || loop->seconds <= 0)
-    throw Error(fmt::format("{} on {} rank(s) failed ({}{}); its log {}:\n{}", bench.code, ranks,
-                            result.describe(), loop ? "" : ", no Loop time line", log.string(),
-                            tail_of_file(fs::exists(log) ? log : command.output_file)));
+    throw Error(fmt::format("{}{} (log {})\n{}", result.describe(), loop ? "" : ", no Loop time line",
+                            log.string(), tail_of_file(fs::exists(log) ? log : command.output_file)));
   PeerRun run;
   run.version = version_banner(log);
   ThroughputSample& s = run.sample;

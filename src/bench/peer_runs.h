@@ -1,5 +1,5 @@
 #pragma once
-// The peers' half of the benchmark: LIGGGHTS (and optionally LAMMPS) on their own decks of
+// The peers' half of the benchmark: LIGGGHTS and LAMMPS (bench/peer_set) on their own decks of
 // the same shear cell (bench/peers/README.md), run as they were run for its reference
 // numbers, and timed by their own "Loop time" line.
 #include <cstdint>
@@ -34,7 +34,7 @@ std::string version_banner(const std::filesystem::path& log);
 
 // One peer code on its benchmark deck.
 struct PeerBench {
-  std::string code;                     // "LIGGGHTS", "LAMMPS"
+  std::string code;                     // "LIGGGHTS", "LAMMPS (granular)", ...
   std::filesystem::path executable;
   std::filesystem::path deck;           // bench.in
   std::filesystem::path data_file;      // the sheared state it restarts from
@@ -47,7 +47,8 @@ struct PeerRun {
 };
 
 // Runs the deck once on `ranks` MPI ranks (mpirun for more than one) in `run_dir`, which it
-// creates; log.bench and screen.txt stay there. Throws Error, with the log's tail, on failure.
+// creates; log.bench and screen.txt stay there. Throws Error on failure: a first line that says
+// what went wrong and where the log is ("exit code 1 (log DIR/log.bench)"), then the log's tail.
 PeerRun run_peer_bench(const PeerBench& bench, const std::optional<std::filesystem::path>& mpirun,
                        int ranks, std::int64_t warmup_steps, std::int64_t steps,
                        const std::filesystem::path& run_dir, double timeout_s);

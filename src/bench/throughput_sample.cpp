@@ -50,6 +50,10 @@ double median_of(const std::vector<ThroughputSample>& samples, Get get) {
 
 }  // namespace
 
+std::string ThroughputSeries::status() const {
+  return failure.empty() ? std::string("measured") : failure.substr(0, failure.find('\n'));
+}
+
 double ThroughputSeries::median_particle_steps_per_second() const {
   return median_of(samples, [](const ThroughputSample& s) { return s.particle_steps_per_second; });
 }
@@ -80,6 +84,8 @@ nlohmann::json to_json(const ThroughputSeries& series) {
                    {"median_cpu_share", series.median_cpu_share()},
                    {"max_peak_rss_bytes", series.max_peak_rss_bytes()},
                    {"samples", samples}};
+  // "measured", or why not: "not installed: lmp not in PATH", "failed: ..." (the table's words)
+  j["status"] = series.status();
   if (!series.failure.empty()) j["failure"] = series.failure;
   return j;
 }

@@ -39,9 +39,13 @@ struct ThroughputSeries {
   std::string version;   // as the code reports it
   int workers = 1;       // threads or MPI ranks (`kind`)
   std::vector<ThroughputSample> samples;
-  std::string failure;   // why there are fewer samples than repeats, if so
+  // why there are fewer samples than repeats, if so: its first line is what the table shows
+  // ("not installed: lmp not in PATH", "failed: ..."), the rest the detail (a log's tail)
+  std::string failure;
   WorkerKind kind = WorkerKind::threads;
 
+  // "measured", or the first line of the failure
+  std::string status() const;
   double median_particle_steps_per_second() const;
   double median_contacts_per_second() const;
   double median_cpu_share() const;

@@ -1,0 +1,177 @@
+#include "bench/tiled_state.h"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "engine/checkpoint.h"
+#include "engine/simulation.h"
+#include "io/config_toml.h"
+
+namespace gouge::bench {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* const kMarkerName = "bench_prepared.json";
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+template <class T>
+std::vector<T> tiled(const std::vector<T>& v, const std::vector<std::size_t>& source_of) {
+  if (v.empty()) return {};
+  std::vector<T> out(source_of.size());
+  for (std::size_t p = 0; p < source_of.size(); ++p) out[p] = v[source_of[p]];
+  return out;
+}
+
+}  // namespace
+
+WholeState tile_along_x(const WholeState& whole, int copies) {
+  if (copies < 1) throw Error("tiling: copies must be at least 1, not " + std::to_string(copies));
+  const ShearCell& c = whole.cell;
+  if (!c.box.periodic[0]) throw Error("tiling: the cell is not periodic in x");
+  const double lx = c.box.length().x;
+  const std::size_t n = c.particles.size();
+  const std::size_t k = static_cast<std::size_t>(copies);
+  // Slots: each group (gouge, bottom, top) holds copy 0's members, then copy 1's, ...
+  const std::size_t begin[3] = {0, c.bottom_begin, c.top_begin};
+  const std::size_t end[3] = {c.gouge_count, c.bottom_end, c.top_end};
+  if (c.bottom_begin != c.gouge_count || c.top_begin != c.bottom_end || c.top_end != n)
+    throw Error("tiling: the groups of the state are not gouge, bottom, top in a row");
+  std::vector<std::size_t> source_of(n * k), copy_of(n * k);
+  std::vector<std::size_t> slot_of(n * k);  // [copy * n + original slot] -> tiled slot
+  for (int g = 0; g < 3; ++g)
+    for (std::size_t copy = 0; copy < k; ++copy)
+      for (std::size_t p = begin[g]; p < end[g]; ++p) {
+        const std::size_t slot = k * begin[g] + copy * (end[g] - begin[g]) + (p - begin[g]);
+        source_of[slot] = p;
+        copy_of[slot] = copy;
+        slot_of[copy * n + p] = slot;
+      }
+
+  WholeState out;
+  ShearCell& t = out.cell;
+  t.box = c.box;
+  t.box.hi.x = c.box.lo.x + static_cast<double>(k) * lx;
+  t.gouge_count = k * c.gouge_count;
+  t.bottom_begin = k * c.bottom_begin;
+  t.bottom_end = t.top_begin = k * c.bottom_end;
+  t.top_end = k * c.top_end;
+  t.mean_diameter_m = c.mean_diameter_m;
+  t.plate_diameter_m = c.plate_diameter_m;
+  const ParticleStore& ps = c.particles;
+  ParticleStore& ts = t.particles;
+  ts.role = tiled(ps.role, source_of);
+  ts.radius_m = tiled(ps.radius_m, source_of);
+  ts.mass_kg = tiled(ps.mass_kg, source_of);
+  ts.inverse_mass = tiled(ps.inverse_mass, source_of);
+  ts.inverse_inertia = tiled(ps.inverse_inertia, source_of);
+  ts.velocity_m_per_s = tiled(ps.velocity_m_per_s, source_of);
+  ts.angular_velocity_rad_per_s = tiled(ps.angular_velocity_rad_per_s, source_of);
+  ts.force_n = tiled(ps.force_n, source_of);
+  ts.torque_n_m = tiled(ps.torque_n_m, source_of);
+  ts.id.resize(n * k);
+  ts.position_m.resize(n * k);
+  for (std::size_t s = 0; s < n * k; ++s) {
+    const std::size_t p = source_of[s];
+    ts.id[s] = ps.id[p] * copies + static_cast<std::int64_t>(copy_of[s]);
+    ts.position_m[s] = ps.position_m[p] + Vec3{static_cast<double>(copy_of[s]) * lx, 0.0, 0.0};
+  }
+  out.wall_spring_lo_m = tiled(whole.wall_spring_lo_m, source_of);
+  out.wall_spring_hi_m = tiled(whole.wall_spring_hi_m, source_of);
+  out.wall_force_lo_n = tiled(whole.wall_force_lo_n, source_of);
+  out.wall_force_hi_n = tiled(whole.wall_force_hi_n, source_of);
+  if (!whole.neighbour_reference_m.empty()) {
+    // Beside the particle's new position, as it was beside the old one (a particle that
+    // crossed the boundary since the last build has its reference on the other side).
+    out.neighbour_reference_m.resize(n * k);
+    for (std::size_t s = 0; s < n * k; ++s) {
+      const std::size_t p = source_of[s];
+      out.neighbour_reference_m[s] =
+          ts.position_m[s] + minimum_image(c.box, ps.position_m[p], whole.neighbour_reference_m[p]);
+    }
+  }
+
+  const PairList& pairs = whole.pairs;
+  PairList& tp = out.pairs;
+  for (std::size_t copy = 0; copy < k; ++copy)
+    for (std::size_t q = 0; q < pairs.size(); ++q) {
+      const auto a = static_cast<std::size_t>(pairs.i[q]), b = static_cast<std::size_t>(pairs.j[q]);
+      // j's image next to i is `shift` boxes away from j's stored position: in copy - shift.
+      const auto shift = static_cast<std::int64_t>(std::nearbyint((ps.position_m[b].x - ps.position_m[a].x) / lx));
+      const auto copy_b = static_cast<std::size_t>(
+          ((static_cast<std::int64_t>(copy) - shift) % copies + copies) % copies);
+      tp.i.push_back(static_cast<std::int32_t>(slot_of[copy * n + a]));
+      tp.j.push_back(static_cast<std::int32_t>(slot_of[copy_b * n + b]));
+      tp.spring_m.push_back(pairs.spring_m[q]);
+      tp.force_on_i_n.push_back(pairs.force_on_i_n[q]);
+      tp.torque_on_i_n_m.push_back(pairs.torque_on_i_n_m[q]);
+      tp.torque_on_j_n_m.push_back(pairs.torque_on_j_n_m[q]);
+    }
+  return out;
+}
+
+namespace {
+
+nlohmann::json tiled_marker(const fs::path& prepared_dir, int copies) {
+  return {{"copies", copies}, {"prepared", nlohmann::json::parse(read_text(prepared_dir / kMarkerName))}};
+}
+
+}  // namespace
+
+bool tiled_state_is_usable(const fs::path& prepared_dir, const fs::path& tiled_dir, int copies) {
+  if (!fs::exists(tiled_dir / kMarkerName) || !fs::exists(tiled_dir / "checkpoint.h5")) return false;
+  try {
+    return nlohmann::json::parse(read_text(tiled_dir / kMarkerName)).value("tiled", nlohmann::json()) ==
+           tiled_marker(prepared_dir, copies);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+void make_tiled_state(const fs::path& prepared_dir, const fs::path& tiled_dir, int copies) {
+  if (!fs::exists(prepared_dir / kMarkerName))
+    throw Error(prepared_dir.string() + " holds no prepared benchmark state to tile");
+  const SimulationConfig config = parse_config_toml(prepared_dir / "config.toml");
+  const fs::path checkpoint = prepared_dir / "checkpoint.h5";
+  Simulation original(config, read_checkpoint_cell(checkpoint));
+  RunProgress progress;
+  read_checkpoint(checkpoint, original, progress);
+
+  SimulationConfig bigger = config;
+  bigger.cell.particles *= copies;
+  bigger.cell.length_x_diameters *= copies;
+  WholeState whole = tile_along_x(gather_whole_state(original), copies);
+  Simulation sim(bigger, whole.cell);
+  sim.restore(std::move(whole), original.neighbours.builds());  // (the plate forces: sums of the copies')
+  sim.step_count = original.step_count;
+  sim.time_s = original.time_s;
+  sim.top_plate_displacement_x_m = original.top_plate_displacement_x_m;
+  sim.top_plate_velocity_m_per_s = original.top_plate_velocity_m_per_s;
+  sim.motion = original.motion;
+  if (sim.dt_s != original.dt_s) throw Error("internal: the tiled cell has another time step");
+
+  // Built beside the final folder and renamed: a half-made folder is never taken for a state.
+  const fs::path building = tiled_dir.string() + ".building";
+  fs::remove_all(building);
+  fs::create_directories(building);
+  write_text_atomically(building / "config.toml", config_to_toml(bigger));
+  fs::copy_file(prepared_dir / "timeseries.csv", building / "timeseries.csv");
+  write_checkpoint(building / "checkpoint.h5", sim, progress);
+  write_text_atomically(building / kMarkerName,
+                        nlohmann::json{{"tiled", tiled_marker(prepared_dir, copies)}}.dump(2) + "\n");
+  fs::remove_all(tiled_dir);
+  fs::rename(building, tiled_dir);
+}
+
+}  // namespace gouge::bench
