@@ -157,22 +157,19 @@ std::string results_table(const BenchResults& r) {
     out = out.substr(0, out.size() - 1) + fmt::format("environment: {}\n\n", fmt::join(r.machine.openmp_environment, " "));
   if (!r.sizes.empty()) out += size_table(r.sizes);
   if (!r.series.empty())
-    out += fmt::format("{:<42} {:<10} {:>14}  {:<38} {:>9} {:>12} {:>9}\n", "code", "workers",
-                     "median p-st/s", "all repeats (particle-steps/s)", "cpu share", "contacts/s",
-                     "peak RSS");
+    out += fmt::format("{:<27} {:<10} {:>14}  {:<38} {:>9} {:>12} {:>9}  {}\n", "code", "workers",
+                       "median p-st/s", "all repeats (particle-steps/s)", "cpu share", "contacts/s",
+                       "peak RSS", "version");
   for (const auto& s : r.series) {
     std::string repeats;
     for (const auto& x : s.samples) repeats += fmt::format("{}{:.3e}", repeats.empty() ? "" : " ", x.particle_steps_per_second);
     // a peer that could not run says why in its row (the first line; the note has the rest)
     if (!s.failure.empty()) repeats += repeats.empty() ? s.status() : " (then failed)";
-    const std::string label = s.version.rfind(s.code, 0) == 0 ? s.version
-                              : s.version.empty()            ? s.code
-                                                             : s.code + " " + s.version;
-    out += fmt::format("{:<42} {:<10} {:>14}  {:<38} {:>9} {:>12} {:>9}\n", label, count_label(s.workers, s.kind),
+    out += fmt::format("{:<27} {:<10} {:>14}  {:<38} {:>9} {:>12} {:>9}  {}\n", s.code, count_label(s.workers, s.kind),
                        s.samples.empty() ? "-" : fmt::format("{:.3e}", s.median_particle_steps_per_second()),
                        repeats, s.samples.empty() ? "-" : fmt::format("{:.2f}", s.median_cpu_share()),
                        s.median_contacts_per_second() > 0 ? fmt::format("{:.3e}", s.median_contacts_per_second()) : "-",
-                       s.samples.empty() ? "-" : mib(s.max_peak_rss_bytes()));
+                       s.samples.empty() ? "-" : mib(s.max_peak_rss_bytes()), s.version);
   }
   std::string ratios;
   for (const auto& q : peer_ratios(r))
