@@ -52,3 +52,9 @@ add_test(NAME mpi_runs_agree_bit_for_bit
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_run_test.sh)
 set_tests_properties(mpi_runs_agree_bit_for_bit PROPERTIES LABELS "scripts;engine;mpi" SKIP_RETURN_CODE 77
   TIMEOUT 400 RUN_SERIAL TRUE ENVIRONMENT "GOUGE_BINARY=$<TARGET_FILE:gouge>")
+# gouge bench killed with SIGKILL: its gouge worker, and mpirun with a stand-in lmp on 2 ranks,
+# end too (~10 s).
+add_test(NAME bench_killed_leaves_no_workers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_kill_test.sh)
+set_tests_properties(bench_killed_leaves_no_workers PROPERTIES LABELS "scripts;bench" SKIP_RETURN_CODE 77
+  TIMEOUT 120 ENVIRONMENT "GOUGE_BINARY=$<TARGET_FILE:gouge>;OMPI_MCA_btl_vader_backing_directory=/tmp")
