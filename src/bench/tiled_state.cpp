@@ -123,8 +123,14 @@ WholeState tile_along_x(const WholeState& whole, int copies) {
 
 namespace {
 
+// What the tiled folder was made from: a prepared state made again (another gouge) has another
+// checkpoint, even when it ends at the same step and strain.
 nlohmann::json tiled_marker(const fs::path& prepared_dir, int copies) {
-  return {{"copies", copies}, {"prepared", nlohmann::json::parse(read_text(prepared_dir / kMarkerName))}};
+  const fs::path checkpoint = prepared_dir / "checkpoint.h5";
+  return {{"copies", copies},
+          {"prepared", nlohmann::json::parse(read_text(prepared_dir / kMarkerName))},
+          {"checkpoint_bytes", fs::file_size(checkpoint)},
+          {"checkpoint_written", fs::last_write_time(checkpoint).time_since_epoch().count()}};
 }
 
 }  // namespace
