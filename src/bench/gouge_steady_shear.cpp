@@ -26,15 +26,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* const kMarkerName = "bench_prepared.json";
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 double process_cpu_seconds() {
   timespec t{};
   ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
@@ -87,6 +78,17 @@ double mean_contacts(const fs::path& timeseries, std::int64_t first_step, std::i
 
 }  // namespace
 
+nlohmann::json read_prepared_marker(const fs::path& run_dir) {
+  const fs::path file = run_dir / kPreparedMarkerName;
+  std::ifstream in(file);
+  if (!in) throw Error(file.string() + ": missing");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(file.string() + ": not JSON (" + e.what() + ")");
+  }
+}
+
 SimulationConfig benchmark_config() {
   return parse_config_text("", "<gouge bench>",
                            {"run.shear_strain=100.0", "output.snapshot_every_steps=0",
@@ -95,10 +97,9 @@ SimulationConfig benchmark_config() {
 }
 
 bool prepared_state_is_usable(const fs::path& run_dir, double target_strain) {
-  if (!fs::exists(run_dir / kMarkerName) || !holds_benchmark_run(run_dir)) return false;
+  if (!fs::exists(run_dir / kPreparedMarkerName) || !holds_benchmark_run(run_dir)) return false;
   try {
-    const auto marker = nlohmann::json::parse(read_text(run_dir / kMarkerName));
-    return marker.at("target_shear_strain").get<double>() == target_strain;
+    return read_prepared_marker(run_dir).at("target_shear_strain").get<double>() == target_strain;
   } catch (const std::exception&) {
     return false;
   }
@@ -142,14 +143,14 @@ void prepare_sheared_state(const fs::path& run_dir, double target_strain) {
     previous = s;
     s = resume_run(config, run_dir, control);
   }
-  write_text_atomically(run_dir / kMarkerName,
+  write_text_atomically(run_dir / kPreparedMarkerName,
                         nlohmann::json{{"target_shear_strain", target_strain},
                                        {"shear_strain", s.shear_strain},
                                        {"step", s.steps}}.dump(2) + "\n");
 }
 
 void copy_prepared_state(const fs::path& prepared_dir, const fs::path& copy_dir) {
-  if (!fs::exists(prepared_dir / kMarkerName))
+  if (!fs::exists(prepared_dir / kPreparedMarkerName))
     throw Error(prepared_dir.string() + " holds no prepared benchmark state");
   fs::remove_all(copy_dir);
   fs::create_directories(copy_dir.parent_path());

@@ -4,12 +4,18 @@
 // state of the default cell made once and cached, then timed resumes of copies of it.
 #include <cstdint>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "bench/throughput_sample.h"
 #include "core/simulation_config.h"
 
 namespace gouge::bench {
+
+// The file that marks a run folder as a complete starting state (a prepared or a tiled one),
+// and what it says (Error for a missing or malformed file).
+inline constexpr const char* kPreparedMarkerName = "bench_prepared.json";
+nlohmann::json read_prepared_marker(const std::filesystem::path& run_dir);
 
 // The built-in default cell (the peers' cell), with outputs that a timing should not see:
 // no snapshots, a checkpoint only when a call ends, and a target strain it never reaches.

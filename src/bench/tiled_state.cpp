@@ -1,10 +1,9 @@
 #include "bench/tiled_state.h"
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "bench/gouge_steady_shear.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "engine/checkpoint.h"
@@ -16,15 +15,6 @@ namespace gouge::bench {
 namespace fs = std::filesystem;
 
 namespace {
-
-const char* const kMarkerName = "bench_prepared.json";
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 template <class T>
 std::vector<T> tiled(const std::vector<T>& v, const std::vector<std::size_t>& source_of) {
@@ -128,7 +118,7 @@ namespace {
 nlohmann::json tiled_marker(const fs::path& prepared_dir, int copies) {
   const fs::path checkpoint = prepared_dir / "checkpoint.h5";
   return {{"copies", copies},
-          {"prepared", nlohmann::json::parse(read_text(prepared_dir / kMarkerName))},
+          {"prepared", read_prepared_marker(prepared_dir)},
           {"checkpoint_bytes", fs::file_size(checkpoint)},
           {"checkpoint_written", fs::last_write_time(checkpoint).time_since_epoch().count()}};
 }
@@ -136,9 +126,9 @@ nlohmann::json tiled_marker(const fs::path& prepared_dir, int copies) {
 }  // namespace
 
 bool tiled_state_is_usable(const fs::path& prepared_dir, const fs::path& tiled_dir, int copies) {
-  if (!fs::exists(tiled_dir / kMarkerName) || !fs::exists(tiled_dir / "checkpoint.h5")) return false;
+  if (!fs::exists(tiled_dir / kPreparedMarkerName) || !fs::exists(tiled_dir / "checkpoint.h5")) return false;
   try {
-    return nlohmann::json::parse(read_text(tiled_dir / kMarkerName)).value("tiled", nlohmann::json()) ==
+    return read_prepared_marker(tiled_dir).value("tiled", nlohmann::json()) ==
            tiled_marker(prepared_dir, copies);
   } catch (const std::exception&) {
     return false;
@@ -146,7 +136,7 @@ bool tiled_state_is_usable(const fs::path& prepared_dir, const fs::path& tiled_d
 }
 
 void make_tiled_state(const fs::path& prepared_dir, const fs::path& tiled_dir, int copies) {
-  if (!fs::exists(prepared_dir / kMarkerName))
+  if (!fs::exists(prepared_dir / kPreparedMarkerName))
     throw Error(prepared_dir.string() + " holds no prepared benchmark state to tile");
   const SimulationConfig config = parse_config_toml(prepared_dir / "config.toml");
   const fs::path checkpoint = prepared_dir / "checkpoint.h5";
@@ -174,7 +164,7 @@ void make_tiled_state(const fs::path& prepared_dir, const fs::path& tiled_dir, i
   write_text_atomically(building / "config.toml", config_to_toml(bigger));
   fs::copy_file(prepared_dir / "timeseries.csv", building / "timeseries.csv");
   write_checkpoint(building / "checkpoint.h5", sim, progress);
-  write_text_atomically(building / kMarkerName,
+  write_text_atomically(building / kPreparedMarkerName,
                         nlohmann::json{{"tiled", tiled_marker(prepared_dir, copies)}}.dump(2) + "\n");
   fs::remove_all(tiled_dir);
   fs::rename(building, tiled_dir);

@@ -231,9 +231,8 @@ void measure_interleaved(std::vector<Entry>& entries, int repeats, Measure measu
 }
 
 // --sizes: gouge alone on the default cell tiled along x, each size at each thread count.
-void measure_sizes(const BenchArgs& given, const fs::path& gouge_dir, const RankLauncher& launcher,
+void measure_sizes(const BenchArgs& a, const fs::path& gouge_dir, const RankLauncher& launcher,
                    BenchResults& results) {
-  BenchArgs a = given;
   const std::vector<int> threads = a.threads_given ? a.threads : std::vector<int>{1};
   results.settings.gouge_threads = threads;
   results.settings.peer_ranks.clear();
@@ -277,6 +276,90 @@ void measure_sizes(const BenchArgs& given, const fs::path& gouge_dir, const Rank
   for (auto& e : entries) results.sizes.push_back({e.size, std::move(e.series)});
 }
 
+// gouge and the peers on the default cell, at every worker count.
+void measure_against_peers(const BenchArgs& a, const WorkerCounts& counts, const fs::path& work,
+                           const RankLauncher& launcher, BenchResults& results) {
+  const fs::path gouge_dir = work / "gouge";
+  // The peers: what can run. Every peer restarts from LIGGGHTS' sheared state, made by
+  // shear.in in the background while gouge prepares its own.
+  std::vector<PeerPlan> peers = plan_peers(a, work);
+  for (const auto& p : peers) results.settings.peers.push_back(p.spec.name);
+  const bool any_peer = std::any_of(peers.begin(), peers.end(), [](const PeerPlan& p) { return p.bench.has_value(); });
+  std::optional<LiggghtsStatePreparation> liggghts_state;
+  if (any_peer && !a.liggghts_state.empty()) {
+    if (!fs::exists(a.liggghts_state)) throw Error("--liggghts-state " + a.liggghts_state + " does not exist");
+  } else if (any_peer) {
+    const auto liggghts = find_executable("liggghts");
+    const fs::path dir = work / "liggghts";
+    if (!liggghts) {
+      mark_unavailable(peers, "not measured: its starting state is made by LIGGGHTS' shear.in, and liggghts "
+                              "is not in PATH\n(install liggghts, or give --liggghts-state)");
+    } else {
+      try {
+        liggghts_state.emplace(*liggghts, fs::path(a.peers_dir) / "liggghts", dir, a.process_timeout_s);
+        if (liggghts_state->started())
+          std::cerr << "LIGGGHTS: making the peers' sheared state with shear.in in the background "
+                       "(about 95 s of one core; log "
+                    << (dir / "prepare" / "log.shear").string() << ")\n";
+        else
+          std::cerr << "LIGGGHTS: reusing the peers' sheared state " << (dir / "sheared.data").string() << "\n";
+      } catch (const Error& e) {
+        mark_unavailable(peers, std::string("failed: no starting state: ") + e.what());
+      }
+    }
+  }
+  // (the preparation is one process: as many threads as any measurement uses)
+  const int most_threads =
+      counts.gouge_threads.empty() ? 1 : *std::max_element(counts.gouge_threads.begin(), counts.gouge_threads.end());
+  prepare_gouge_state(gouge_dir / "sheared", liggghts_state && liggghts_state->started() ? 1 : most_threads, a);
+  if (liggghts_state) {
+    try {
+      if (liggghts_state->started()) std::cerr << "LIGGGHTS: waiting for shear.in to finish\n";
+      const fs::path data = liggghts_state->finish();
+      for (auto& p : peers)
+        if (p.bench) p.bench->data_file = data;
+    } catch (const Error& e) {
+      mark_unavailable(peers, std::string("failed: making the starting state: ") + e.what());
+    }
+  }
+  for (const auto& p : peers)
+    if (!p.bench) {
+      results.notes.push_back(p.spec.label + " " + p.unavailable);
+      std::cerr << "note: " << results.notes.back() << "\n";
+    }
+
+  // One series per code and worker count, a peer that cannot run included (its rows say why).
+  struct Entry { ThroughputSeries series; const PeerPlan* peer; };
+  std::vector<Entry> entries;
+  auto has = [](const std::vector<int>& v, int n) { return std::find(v.begin(), v.end(), n) != v.end(); };
+  for (int w : counts.peer_ranks) {
+    if (has(counts.gouge_threads, w))
+      entries.push_back({ThroughputSeries{"gouge", "0.1.0", w, {}, "", WorkerKind::threads}, nullptr});
+    if (has(counts.gouge_ranks, w))
+      entries.push_back({ThroughputSeries{"gouge", "0.1.0", w, {}, "", WorkerKind::ranks}, nullptr});
+    for (const auto& p : peers)
+      entries.push_back({ThroughputSeries{p.spec.label, "", w, {}, p.unavailable, WorkerKind::ranks}, &p});
+  }
+  measure_interleaved(entries, a.repeats, [&](Entry& e, int r) -> std::optional<ThroughputSample> {
+    ThroughputSeries& s = e.series;
+    const std::string name = fmt::format("{}{}_r{}", s.kind == WorkerKind::ranks ? "np" : "t", s.workers, r);
+    if (!e.peer) return measure_gouge(gouge_dir / "sheared", gouge_dir, name, s.kind, s.workers, launcher, a);
+    try {
+      const fs::path run_dir = e.peer->bench->deck.parent_path() / "runs" / fmt::format("np{}_r{}", s.workers, r);
+      PeerRun run = run_peer_bench(*e.peer->bench, launcher.mpirun, s.workers, a.warmup_steps, a.steps, run_dir,
+                                   a.process_timeout_s);
+      s.version = short_version(run.version);
+      return run.sample;
+    } catch (const Error& err) {
+      s.failure = std::string("failed: ") + err.what();
+      results.notes.push_back(fmt::format("{} on {} rank(s) {}", s.code, s.workers, s.failure));
+      std::cerr << "note: " << results.notes.back() << "\n";
+      return std::nullopt;
+    }
+  });
+  for (auto& e : entries) results.series.push_back(std::move(e.series));
+}
+
 void execute(const BenchArgs& given) {
   if (!given.worker.empty()) { run_worker(given); return; }
   BenchArgs a = given;
@@ -318,89 +401,10 @@ void execute(const BenchArgs& given) {
         results.machine.load_average_start, results.machine.logical_cpus));
     std::cerr << "note: " << results.notes.back() << "\n";
   }
-  const fs::path gouge_dir = work / "gouge";
-  if (!a.sizes.empty()) {
-    measure_sizes(a, gouge_dir, launcher, results);
-  } else {
-    // The peers: what can run. Every peer restarts from LIGGGHTS' sheared state, made by
-    // shear.in in the background while gouge prepares its own.
-    std::vector<PeerPlan> peers = plan_peers(a, work);
-    for (const auto& p : peers) results.settings.peers.push_back(p.spec.name);
-    const bool any_peer = std::any_of(peers.begin(), peers.end(), [](const PeerPlan& p) { return p.bench.has_value(); });
-    std::optional<LiggghtsStatePreparation> liggghts_state;
-    if (any_peer && !a.liggghts_state.empty()) {
-      if (!fs::exists(a.liggghts_state)) throw Error("--liggghts-state " + a.liggghts_state + " does not exist");
-    } else if (any_peer) {
-      const auto liggghts = find_executable("liggghts");
-      const fs::path dir = work / "liggghts";
-      if (!liggghts) {
-        mark_unavailable(peers, "not measured: its starting state is made by LIGGGHTS' shear.in, and liggghts "
-                                "is not in PATH\n(install liggghts, or give --liggghts-state)");
-      } else {
-        try {
-          liggghts_state.emplace(*liggghts, fs::path(a.peers_dir) / "liggghts", dir, a.process_timeout_s);
-          if (liggghts_state->started())
-            std::cerr << "LIGGGHTS: making the peers' sheared state with shear.in in the background "
-                         "(about 95 s of one core; log "
-                      << (dir / "prepare" / "log.shear").string() << ")\n";
-          else
-            std::cerr << "LIGGGHTS: reusing the peers' sheared state " << (dir / "sheared.data").string() << "\n";
-        } catch (const Error& e) {
-          mark_unavailable(peers, std::string("failed: no starting state: ") + e.what());
-        }
-      }
-    }
-    // (the preparation is one process: as many threads as any measurement uses)
-    const int most_threads =
-        counts.gouge_threads.empty() ? 1 : *std::max_element(counts.gouge_threads.begin(), counts.gouge_threads.end());
-    prepare_gouge_state(gouge_dir / "sheared", liggghts_state && liggghts_state->started() ? 1 : most_threads, a);
-    if (liggghts_state) {
-      try {
-        if (liggghts_state->started()) std::cerr << "LIGGGHTS: waiting for shear.in to finish\n";
-        const fs::path data = liggghts_state->finish();
-        for (auto& p : peers)
-          if (p.bench) p.bench->data_file = data;
-      } catch (const Error& e) {
-        mark_unavailable(peers, std::string("failed: making the starting state: ") + e.what());
-      }
-    }
-    for (const auto& p : peers)
-      if (!p.bench) {
-        results.notes.push_back(p.spec.label + " " + p.unavailable);
-        std::cerr << "note: " << results.notes.back() << "\n";
-      }
-
-    // One series per code and worker count, a peer that cannot run included (its rows say why).
-    struct Entry { ThroughputSeries series; const PeerPlan* peer; };
-    std::vector<Entry> entries;
-    auto has = [](const std::vector<int>& v, int n) { return std::find(v.begin(), v.end(), n) != v.end(); };
-    for (int w : counts.peer_ranks) {
-      if (has(counts.gouge_threads, w))
-        entries.push_back({ThroughputSeries{"gouge", "0.1.0", w, {}, "", WorkerKind::threads}, nullptr});
-      if (has(counts.gouge_ranks, w))
-        entries.push_back({ThroughputSeries{"gouge", "0.1.0", w, {}, "", WorkerKind::ranks}, nullptr});
-      for (const auto& p : peers)
-        entries.push_back({ThroughputSeries{p.spec.label, "", w, {}, p.unavailable, WorkerKind::ranks}, &p});
-    }
-    measure_interleaved(entries, a.repeats, [&](Entry& e, int r) -> std::optional<ThroughputSample> {
-      ThroughputSeries& s = e.series;
-      const std::string name = fmt::format("{}{}_r{}", s.kind == WorkerKind::ranks ? "np" : "t", s.workers, r);
-      if (!e.peer) return measure_gouge(gouge_dir / "sheared", gouge_dir, name, s.kind, s.workers, launcher, a);
-      try {
-        const fs::path run_dir = e.peer->bench->deck.parent_path() / "runs" / fmt::format("np{}_r{}", s.workers, r);
-        PeerRun run = run_peer_bench(*e.peer->bench, launcher.mpirun, s.workers, a.warmup_steps, a.steps, run_dir,
-                                     a.process_timeout_s);
-        s.version = short_version(run.version);
-        return run.sample;
-      } catch (const Error& err) {
-        s.failure = std::string("failed: ") + err.what();
-        results.notes.push_back(fmt::format("{} on {} rank(s) {}", s.code, s.workers, s.failure));
-        std::cerr << "note: " << results.notes.back() << "\n";
-        return std::nullopt;
-      }
-    });
-    for (auto& e : entries) results.series.push_back(std::move(e.series));
-  }
+  if (!a.sizes.empty())
+    measure_sizes(a, work / "gouge", launcher, results);
+  else
+    measure_against_peers(a, counts, work, launcher, results);
   results.machine.load_average_end = load_average_1min();
   results.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "\n" << results_table(results);
