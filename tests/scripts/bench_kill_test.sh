@@ -27,6 +27,16 @@ touch "$W/sheared.data"
   --set output.snapshot_after_compaction=false --set output.checkpoint_every_steps=0 --stop-after-steps 10
 echo '{"target_shear_strain": 0.2}' > "$W/work/gouge/sheared/bench_prepared.json"
 
+first_pid_running() {  # first_pid_running TEXT: a process whose command line holds TEXT (no procps needed)
+  local f cmd
+  for f in /proc/[0-9]*/cmdline; do
+    cmd=$(tr '\0' ' ' < "$f" 2>/dev/null) || continue
+    if [[ "$cmd" == *"$1"* ]]; then
+      f=${f#/proc/}; echo "${f%/cmdline}"; return
+    fi
+  done
+}
+
 alive() {  # alive PID: running (a zombie is dead)
   [ -r "/proc/$1/stat" ] && ! grep -q '^[0-9]* ([^)]*) Z' "/proc/$1/stat"
 }
@@ -56,7 +66,7 @@ PATH="$W/bin:$PATH" "$G" bench --work "$W/work" --threads 1 --peers none --repea
   --warmup-steps 5 --steps 1000000 > "$W/bench1.log" 2>&1 &
 bench=$!
 left+=("$bench")
-worker() { pgrep -f -- "--worker-dir $W/work/gouge/measure/t1_r1" | head -1; }
+worker() { first_pid_running "--worker-dir $W/work/gouge/measure/t1_r1"; }
 has_worker() { [ -n "$(worker)" ]; }
 wait_for 30 has_worker || { cat "$W/bench1.log"; echo "FAIL: no gouge worker"; exit 1; }
 w=$(worker)
@@ -71,7 +81,7 @@ bench=$!
 left+=("$bench")
 two_ranks() { [ -f "$W/peer_pids" ] && [ "$(wc -l < "$W/peer_pids")" -ge 2 ]; }
 wait_for 60 two_ranks || { cat "$W/bench2.log"; echo "FAIL: the stand-in lmp did not start on 2 ranks"; exit 1; }
-launcher=$(pgrep -f -- "-np 2 $W/bin/lmp" | head -1)
+launcher=$(first_pid_running "mpirun --allow-run-as-root --oversubscribe -np 2 $W/bin/lmp")
 [ -n "$launcher" ] || { echo "FAIL: no mpirun"; exit 1; }
 ranks=$(cat "$W/peer_pids")
 left+=($launcher $ranks)
