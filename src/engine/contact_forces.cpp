@@ -85,12 +85,20 @@ ForcePassResult compute_contact_forces(const ContactLaw& law, double dt_s, const
     walls.force_lo_n.assign(n, Vec3{});
     walls.force_hi_n.assign(n, Vec3{});
   }
+  constexpr std::int32_t kSumPrefetch = 16;
+  const std::int32_t count_j = static_cast<std::int32_t>(pairs.pairs_of_j.size());
+  const bool prefetch = pairs.size() * 3 * sizeof(Vec3) > kPairKernelPrefetchBytes;
 #pragma omp parallel for schedule(static) if (n > kParallelMinimum)
   for (std::size_t p = 0; p < n; ++p) {
     Vec3 fp{}, tp{};
     // partners by id: those with smaller ids (p is their j), then the larger (p is i)
     for (std::int32_t q = pairs.first_of_j[p]; q < pairs.first_of_j[p + 1]; ++q) {
       const std::int32_t k = pairs.pairs_of_j[q];
+      // (these pairs are scattered: fetch those a few particles ahead)
+      if (prefetch && q + kSumPrefetch < count_j) {
+        __builtin_prefetch(fk + pairs.pairs_of_j[q + kSumPrefetch]);
+        __builtin_prefetch(tjk + pairs.pairs_of_j[q + kSumPrefetch]);
+      }
       fp -= fk[k];
       tp += tjk[k];
     }

@@ -2,6 +2,7 @@
 #include "engine/neighbour_list.h"
 
 #include "engine/contact_history.h"
+#include "engine/pair_kernel.h"
 
 #include <omp.h>
 
@@ -112,40 +113,10 @@ void index_pairs(PairList& pairs, const ParticleStore& particles, std::size_t lo
               [&](std::int32_t x, std::int32_t y) { return id[pairs.i[x]] < id[pairs.i[y]]; });
 }
 
-namespace {
-
-// 1 if a particle of [begin, end) is more than sqrt(limit2) from its reference. Positions stay
-// inside the box, so a displacement wraps at most once (period 0: not periodic). Branch-free,
-// with everything in arguments, so that it vectorises.
-long long any_moved(const Vec3* x, const Vec3* ref, std::size_t begin, std::size_t end, Vec3 period,
-                    double limit2) {
-  const double hx = 0.5 * period.x, hy = 0.5 * period.y, hz = 0.5 * period.z;
-  long long moved = 0;  // (as wide as a double)
-  for (std::size_t p = begin; p < end; ++p) {
-    double dx = x[p].x - ref[p].x, dy = x[p].y - ref[p].y, dz = x[p].z - ref[p].z;
-    dx = dx < -hx ? dx + period.x : (dx > hx ? dx - period.x : dx);
-    dy = dy < -hy ? dy + period.y : (dy > hy ? dy - period.y : dy);
-    dz = dz < -hz ? dz + period.z : (dz > hz ? dz - period.z : dz);
-    moved |= dx * dx + dy * dy + dz * dz > limit2 ? 1LL : 0LL;
-  }
-  return moved;
-}
-
-}  // namespace
-
 bool NeighbourList::needs_rebuild(const ParticleStore& particles, const Box& box,
                                   std::size_t n) const {
   if (m_reference.size() != n) return true;
-  const double limit2 = 0.25 * m_skin * m_skin;
-  const Vec3* x = particles.position_m.data();
-  const Vec3 len = box.length();
-  const Vec3 period{box.periodic[0] ? len.x : 0.0, box.periodic[1] ? len.y : 0.0, box.periodic[2] ? len.z : 0.0};
-  constexpr std::size_t chunk = 1024;
-  long long moved = 0;
-#pragma omp parallel for schedule(static) reduction(| : moved) if (n > kParallelMinimum)
-  for (std::size_t begin = 0; begin < n; begin += chunk)
-    moved |= any_moved(x, m_reference.data(), begin, std::min(n, begin + chunk), period, limit2);
-  return moved != 0;
+  return any_moved(particles.position_m, m_reference, n, box, 0.25 * m_skin * m_skin);
 }
 
 void NeighbourList::build(const ParticleStore& particles, const Box& box, PairList& pairs) {

@@ -65,6 +65,25 @@ double run_kernel(PairKernelIsa isa, const PairKernelData& d, const Params& law)
 
 }  // namespace
 
+bool any_moved(const std::vector<Vec3>& position, const std::vector<Vec3>& reference, std::size_t count,
+               const Box& box, double limit2, PairKernelIsa isa) {
+  const Vec3 len = box.length();
+  const double period[3] = {box.periodic[0] ? len.x : 0.0, box.periodic[1] ? len.y : 0.0, box.periodic[2] ? len.z : 0.0};
+  const double* x = reinterpret_cast<const double*>(position.data());
+  const double* ref = reinterpret_cast<const double*>(reference.data());
+  switch (isa) {
+    case PairKernelIsa::scalar: return pair_kernel_scalar::any_moved(x, ref, count, period, limit2);
+    case PairKernelIsa::portable: return pair_kernel_portable::any_moved(x, ref, count, period, limit2);
+#if GOUGE_PAIR_KERNEL_X86
+    case PairKernelIsa::avx2: return pair_kernel_avx2::any_moved(x, ref, count, period, limit2);
+    case PairKernelIsa::avx512: return pair_kernel_avx512::any_moved(x, ref, count, period, limit2);
+#else
+    default: break;
+#endif
+  }
+  throw Error("internal: kernel " + name_of(isa) + " is not in this build");
+}
+
 bool cpu_runs(PairKernelIsa isa) {
   switch (isa) {
     case PairKernelIsa::scalar:
@@ -113,6 +132,7 @@ double evaluate_pair_forces(const ContactLaw& law, double dt_s, const Box& box,
   d.length_x_m = box.length().x;
   d.length_y_m = box.length().y;
   d.periodic_y = box.periodic[1];
+  d.prefetch = particles.size() * 12 * sizeof(double) > kPairKernelPrefetchBytes;
   return std::visit([&](const auto& l) { return run_kernel(isa, d, l.params); }, law);
 }
 

@@ -31,7 +31,12 @@ struct PairKernelData {
   double *force_on_i = nullptr, *torque_on_i = nullptr, *torque_on_j = nullptr;
   double dt_s = 0.0, length_x_m = 0.0, length_y_m = 0.0;
   bool periodic_y = false;
+  bool prefetch = false;  // the particles do not fit in the caches: fetch ahead
 };
+
+// Above this many bytes of packed particles the pair pass prefetches them (below, the caches
+// hold them and the prefetches only cost instructions).
+inline constexpr std::size_t kPairKernelPrefetchBytes = std::size_t(2) << 20;
 
 // The fastest kernel this CPU runs (GOUGE_PAIR_KERNEL=scalar|portable|avx2|avx512 overrides it,
 // for tests and benchmarks; an instruction set the CPU lacks is an error).
@@ -44,11 +49,19 @@ double evaluate_pair_forces(const ContactLaw& law, double dt_s, const Box& box,
                             const ParticleStore& particles, PairList& pairs,
                             PairKernelIsa isa = best_pair_kernel());
 
-// One instruction set's kernel (defined in its own translation unit).
+// Whether one of `count` positions is more than sqrt(limit2) from its reference position, the
+// box periodic with `period` along each axis (0: not periodic): the Verlet list's check, every
+// step, on the same lanes.
+bool any_moved(const std::vector<Vec3>& position, const std::vector<Vec3>& reference, std::size_t count,
+               const Box& box, double limit2, PairKernelIsa isa = best_pair_kernel());
+
+// One instruction set's kernels (defined in its own translation unit).
 #define GOUGE_DECLARE_PAIR_KERNEL(ns)                                                         \
   namespace ns {                                                                              \
   double evaluate(const PairKernelData& d, const physics::HertzMindlinParams& law);           \
   double evaluate(const PairKernelData& d, const physics::LinearSpringDashpotParams& law);    \
+  bool any_moved(const double* position, const double* reference, std::size_t count,          \
+                 const double (&period)[3], double limit2);                                   \
   }
 GOUGE_DECLARE_PAIR_KERNEL(pair_kernel_scalar)
 GOUGE_DECLARE_PAIR_KERNEL(pair_kernel_portable)

@@ -17,6 +17,7 @@ using L = Lanes<Real>;
 using Vec = L::Vec;
 using M = physics::LaneMath<Real>;
 constexpr std::size_t kLanes = L::count;
+constexpr std::size_t kPrefetchPairs = 4 * kLanes;  // how far ahead the particles are fetched
 
 template <class Law>
 double evaluate_pairs(const PairKernelData& d, const Law& law) {
@@ -34,6 +35,14 @@ double evaluate_pairs(const PairKernelData& d, const Law& law) {
       k[l] = static_cast<std::int32_t>(first + (l < lanes ? l : lanes - 1));
       a[l] = d.i[k[l]];
       b[l] = d.j[k[l]];
+    }
+    // The second particles are scattered over the cell: in a cell too big for the caches, ask
+    // for those of a few blocks ahead now (the first ones come in order, which the hardware
+    // prefetches by itself).
+    for (std::size_t l = 0, ahead = first + kPrefetchPairs; d.prefetch && l < kLanes && ahead + l < count; ++l) {
+      const double* row = d.packed_particles + kPackedDoubles * static_cast<std::size_t>(d.j[ahead + l]);
+      __builtin_prefetch(row);
+      __builtin_prefetch(row + kPackedDoubles - 1);
     }
     const ParticleLanes<Vec, Real> pa = L::load_particles(d.packed_particles, a);
     const ParticleLanes<Vec, Real> pb = L::load_particles(d.packed_particles, b);
@@ -88,6 +97,29 @@ double evaluate_pairs(const PairKernelData& d, const Law& law) {
 }
 
 }  // namespace
+
+bool any_moved(const double* position, const double* reference, std::size_t count, const double (&period)[3],
+               double limit2) {
+  const double half[3] = {0.5 * period[0], 0.5 * period[1], 0.5 * period[2]};
+  const std::size_t blocks = (count + kLanes - 1) / kLanes;
+  long long moved = 0;
+#pragma omp parallel for schedule(static) reduction(| : moved) if (count > kParallelMinimum)
+  for (std::size_t block = 0; block < blocks; ++block) {
+    const std::size_t first = block * kLanes;
+    const std::size_t lanes = count - first < kLanes ? count - first : kLanes;
+    L::Index k{};
+    for (std::size_t l = 0; l < kLanes; ++l) k[l] = static_cast<std::int32_t>(first + (l < lanes ? l : lanes - 1));
+    Vec d = L::load3_run(position, first, k) - L::load3_run(reference, first, k);
+    // positions stay inside the box: a displacement wraps at most once (period 0: not periodic)
+    Real* c[3] = {&d.x, &d.y, &d.z};
+    for (int a = 0; a < 3; ++a) {
+      if (period[a] > 0.0)
+        *c[a] = M::select(*c[a] < -half[a], *c[a] + period[a], M::select(*c[a] > half[a], *c[a] - period[a], *c[a]));
+    }
+    if (M::any(norm2(d) > limit2)) moved = 1;
+  }
+  return moved != 0;
+}
 
 double evaluate(const PairKernelData& d, const physics::HertzMindlinParams& law) {
   return evaluate_pairs(d, HertzMindlinLaw{law});

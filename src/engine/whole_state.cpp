@@ -1,5 +1,7 @@
 #include "engine/whole_state.h"
 
+#include "engine/spatial_sort.h"
+
 #include <algorithm>
 #include <cmath>
 #include <tuple>
@@ -65,20 +67,12 @@ WholeState gather_whole_state(const Simulation& sim) {
     std::memcpy(all_pairs.data() + k0, at, c[1] * sizeof(PairRecord));
     all_reference = all_reference && c[2] == 1;
   }
-  // Spatial order within each group (cells of the spatial sort, z then y then x, ids within a
-  // cell): what reads the files walks neighbours that are near in memory, and the order depends
-  // only on the positions, not on the ranks.
-  const Vec3 lo = sim.cell.box.lo, len = sim.cell.box.length();
-  const double h = sim.sort_cell_size_m > 0 ? sim.sort_cell_size_m : std::max(len.x, 1e-300);
-  const auto along = [&](double l) { return std::max<std::int64_t>(1, static_cast<std::int64_t>(l / h)); };
-  const std::int64_t nx = along(len.x), ny = along(len.y);
-  auto cell_key = [&](const Vec3& x) {
-    const auto c = [&](double v, double origin, std::int64_t n) {
-      return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((v - origin) / h)), 0, n - 1);
-    };
-    return (static_cast<std::int64_t>(std::floor((x.z - lo.z) / h)) * ny + c(x.y, lo.y, ny)) * nx + c(x.x, lo.x, nx);
-  };
-  std::vector<std::tuple<int, std::int64_t, std::int64_t, std::size_t>> keys(all.size());
+  // Spatial order within each group (the curve of the spatial sort, ids within a cell): what
+  // reads the files walks neighbours that are near in memory, and the order depends only on
+  // the positions, not on the ranks.
+  const double h = sim.sort_cell_size_m > 0 ? sim.sort_cell_size_m : std::max(sim.cell.box.length().x, 1e-300);
+  auto cell_key = [&](const Vec3& x) { return spatial_key(x, sim.cell.box, h); };
+  std::vector<std::tuple<int, std::uint64_t, std::int64_t, std::size_t>> keys(all.size());
   for (std::size_t p = 0; p < all.size(); ++p)
     keys[p] = {role_rank(all[p].role), cell_key(all[p].position_m), all[p].id, p};
   std::sort(keys.begin(), keys.end());

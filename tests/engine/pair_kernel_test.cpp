@@ -173,3 +173,48 @@ TEST(PairKernel, TheChosenKernelRunsOnThisCpu) {
 
 }  // namespace
 }  // namespace gouge
+
+namespace gouge {
+namespace {
+
+// The Verlet list's displacement check on every instruction set against the minimum image of
+// core/, particle by particle: with one particle over the limit (anywhere, across the periodic
+// boundary too) the answer is yes, with none it is no.
+TEST(PairKernel, DisplacementCheckFindsTheOneParticleThatMoved) {
+  Box box;
+  box.lo = {0, 0, 0};
+  box.hi = {0.01, 0.005, 0.01};
+  box.periodic = {true, false, false};
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double limit = 2.5e-5;
+  for (std::size_t n : {1u, 5u, 8u, 13u, 3000u}) {
+    std::vector<Vec3> ref(n), x(n);
+    for (std::size_t p = 0; p < n; ++p) {
+      ref[p] = {u(rng) * 0.01, u(rng) * 0.005, u(rng) * 0.01};
+      if (p % 7 == 0) ref[p].x = p % 2 ? 1e-7 : 0.01 - 1e-7;  // at the periodic boundary
+      Vec3 step{u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5};
+      x[p] = ref[p] + step * (0.9 * limit / norm(step));  // within the limit
+      x[p].x = std::fmod(x[p].x + 0.01, 0.01);
+    }
+    for (PairKernelIsa isa : {PairKernelIsa::scalar, PairKernelIsa::portable, PairKernelIsa::avx2, PairKernelIsa::avx512}) {
+      if (!cpu_runs(isa)) continue;
+      SCOPED_TRACE(name_of(isa) + ", " + std::to_string(n) + " particles");
+      EXPECT_FALSE(any_moved(x, ref, n, box, limit * limit, isa));
+      for (std::size_t moved : {std::size_t(0), n / 2, n - 1}) {
+        std::vector<Vec3> y = x;
+        y[moved] = ref[moved] + Vec3{-1.1 * limit, 0, 0};  // across x = 0 when ref is near it
+        y[moved].x = std::fmod(y[moved].x + 0.01, 0.01);
+        ASSERT_GT(norm(minimum_image(box, ref[moved], y[moved])), limit);
+        EXPECT_TRUE(any_moved(y, ref, n, box, limit * limit, isa)) << moved;
+        // the last particles are outside `count`: not looked at
+        if (moved == n - 1 && n > 1) {
+          EXPECT_FALSE(any_moved(y, ref, n - 1, box, limit * limit, isa));
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gouge
