@@ -36,25 +36,31 @@ void wall_contact(const Law& law, double dt, double overlap, const Vec3& normal,
 
 // The side walls, after the pairs (the same order of sums on every rank). Returns the largest
 // overlap / radius against a wall.
-template <class Law>
-double add_wall_contacts(const Law& law, double dt_s, ParticleStore& particles, std::size_t n,
-                         SideWalls& walls) {
-  double worst = 0.0;
-  const auto release = [](Vec3& spring, Vec3& force) {  // (most grains touch no wall: no stores)
-    if (spring != Vec3{}) spring = Vec3{};
-    if (force != Vec3{}) force = Vec3{};
-  };
-#pragma omp parallel for schedule(static) reduction(max : worst) if (n > kParallelMinimum)
+void list_wall_candidates(const ParticleStore& particles, std::size_t n, SideWalls& walls) {
+  walls.candidates.clear();
   for (std::size_t p = 0; p < n; ++p) {
     if (particles.role[p] != Role::gouge) continue;
     const double r = particles.radius_m[p];
     const double y = particles.position_m[p].y;
+    const double gap = std::min(y - walls.y_lo_m, walls.y_hi_m - y) - r;
+    const bool holds = walls.spring_lo_m[p] != Vec3{} || walls.spring_hi_m[p] != Vec3{} ||
+                       walls.force_lo_n[p] != Vec3{} || walls.force_hi_n[p] != Vec3{};
+    if (gap < walls.skin_m || holds) walls.candidates.push_back(static_cast<std::int32_t>(p));
+  }
+}
+
+// The side walls, after the pairs (the same order of sums on every rank). Returns the largest
+// overlap / radius against a wall.
+template <class Law>
+double add_wall_contacts(const Law& law, double dt_s, ParticleStore& particles, SideWalls& walls) {
+  double worst = 0.0;
+  const std::size_t count = walls.candidates.size();
+#pragma omp parallel for schedule(static) reduction(max : worst) if (count > kParallelMinimum)
+  for (std::size_t c = 0; c < count; ++c) {
+    const std::size_t p = static_cast<std::size_t>(walls.candidates[c]);
+    const double r = particles.radius_m[p];
+    const double y = particles.position_m[p].y;
     const double over_lo = r - (y - walls.y_lo_m), over_hi = r - (walls.y_hi_m - y);
-    if (over_lo <= 0.0 && over_hi <= 0.0) {
-      release(walls.spring_lo_m[p], walls.force_lo_n[p]);
-      release(walls.spring_hi_m[p], walls.force_hi_n[p]);
-      continue;
-    }
     Vec3& fp = particles.force_n[p];
     Vec3& tp = particles.torque_n_m[p];
     wall_contact(law, dt_s, over_lo, Vec3{0, 1, 0}, r, particles.mass_kg[p], particles.velocity_m_per_s[p],
@@ -111,7 +117,11 @@ ForcePassResult compute_contact_forces(const ContactLaw& law, double dt_s, const
   }
   double wall_worst = 0.0;
   if (walls.present) {
-    std::visit([&](const auto& l) { wall_worst = add_wall_contacts(l, dt_s, particles, n, walls); }, walls.law);
+    if (walls.candidates_generation != pairs.generation) {
+      list_wall_candidates(particles, n, walls);
+      walls.candidates_generation = pairs.generation;
+    }
+    std::visit([&](const auto& l) { wall_worst = add_wall_contacts(l, dt_s, particles, walls); }, walls.law);
   }
   if (wall_worst > result.max_overlap_fraction) result = {wall_worst, -1};
   return result;

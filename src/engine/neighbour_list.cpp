@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 
 namespace gouge {
@@ -63,6 +64,8 @@ void order_pairs(PairList& pairs, const ParticleStore& particles, std::size_t lo
 }  // namespace
 
 void index_pairs(PairList& pairs, const ParticleStore& particles, std::size_t local_count) {
+  static std::atomic<std::uint64_t> generations{0};
+  pairs.generation = ++generations;
   order_pairs(pairs, particles, local_count);
   const std::size_t total = pairs.i.size();
   const double* r = particles.radius_m.data();
@@ -242,17 +245,22 @@ void NeighbourList::build(const ParticleStore& particles, const Box& box,
   }
 
   // Concatenate in thread order (= particle order).
-  PairList next;
+  // The list's own buffers are reused (fresh memory costs a page fault per 4 KiB); the
+  // force-pass results are dropped, so that index_pairs zeroes them.
   std::size_t total = 0;
   for (int t = 0; t < threads; ++t) total += m_thread_i[t].size();
-  next.i.reserve(total);
-  next.j.reserve(total);
+  pairs.i.clear();
+  pairs.j.clear();
+  pairs.i.reserve(total);
+  pairs.j.reserve(total);
   for (int t = 0; t < threads; ++t) {
-    next.i.insert(next.i.end(), m_thread_i[t].begin(), m_thread_i[t].end());
-    next.j.insert(next.j.end(), m_thread_j[t].begin(), m_thread_j[t].end());
+    pairs.i.insert(pairs.i.end(), m_thread_i[t].begin(), m_thread_i[t].end());
+    pairs.j.insert(pairs.j.end(), m_thread_j[t].begin(), m_thread_j[t].end());
   }
-  next.spring_m.assign(total, Vec3{});
-  pairs = std::move(next);
+  pairs.spring_m.assign(total, Vec3{});
+  pairs.force_on_i_n.clear();
+  pairs.torque_on_i_n_m.clear();
+  pairs.torque_on_j_n_m.clear();
   m_reference.assign(x, x + n_local);
   ++m_builds;
 }

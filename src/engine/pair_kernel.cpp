@@ -4,6 +4,7 @@
 #include <variant>
 
 #include "core/error.h"
+#include "core/large_buffer.h"
 
 namespace gouge {
 
@@ -34,7 +35,7 @@ const double* pack_particles(const ParticleStore& particles) {
   constexpr std::size_t width = 12;
   thread_local std::vector<double> packed;
   const std::size_t n = particles.size();
-  packed.resize(width * n);
+  resize_large(packed, width * n);  // (huge pages: a big cell's pairs reach all over it)
   double* out = packed.data();
   const Vec3 *x = particles.position_m.data(), *v = particles.velocity_m_per_s.data(),
              *w = particles.angular_velocity_rad_per_s.data();

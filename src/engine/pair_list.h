@@ -22,6 +22,9 @@ struct PairList {
   // first_of_j[p+1]), by id of i. Partners as j have the smaller ids, so "as j, then as i" is
   // the order of the partners' ids.
   std::vector<std::int32_t> first_of_i, first_of_j, pairs_of_j;
+  // A number no other list has had (set by index_pairs): what was derived from the list's
+  // particle slots knows whether it is still this list's.
+  std::uint64_t generation = 0;
 
   std::size_t size() const { return i.size(); }
 };

@@ -75,6 +75,7 @@ Simulation::Simulation(const SimulationConfig& config, ShearCell shear_cell, Com
   law = make_law(config, config.material.friction, r_mean, Counterpart::particle);
   walls.present = !cell.box.periodic[1];
   walls.y_lo_m = cell.box.lo.y;
+  walls.skin_m = neighbours.skin_m();
   walls.y_hi_m = cell.box.hi.y;
   walls.law = make_law(config, config.material.wall_friction, r_mean, Counterpart::rigid_wall);
   max_overlap_fraction_limit = config.run.max_overlap_fraction;
