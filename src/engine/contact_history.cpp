@@ -56,4 +56,18 @@ void apply_spring_records(PairList& pairs, const ParticleStore& particles,
   }
 }
 
+void carry_springs_by_slot(const PairList& previous, PairList& pairs, std::size_t local_count) {
+  pairs.spring_m.assign(pairs.size(), Vec3{});
+  if (previous.first_of_i.size() != local_count + 1) return;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const std::int32_t a = pairs.i[k], b = pairs.j[k];
+    for (std::int32_t q = previous.first_of_i[a]; q < previous.first_of_i[a + 1]; ++q) {
+      if (previous.j[q] == b) {
+        pairs.spring_m[k] = previous.spring_m[q];
+        break;
+      }
+    }
+  }
+}
+
 }  // namespace gouge

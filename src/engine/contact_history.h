@@ -24,4 +24,9 @@ void sort_unique(std::vector<SpringRecord>& records);
 void apply_spring_records(PairList& pairs, const ParticleStore& particles,
                           const std::vector<SpringRecord>& sorted_records);
 
+// The springs of `previous` given to the same pairs of `pairs` when no particle has changed its
+// slot since `previous` was built (one process, no spatial sort in between): found by slot in
+// each particle's few pairs, without sorting by id.
+void carry_springs_by_slot(const PairList& previous, PairList& pairs, std::size_t local_count);
+
 }  // namespace gouge

@@ -193,6 +193,22 @@ void NeighbourList::build(const ParticleStore& particles, const Box& box,
   }
   const double skin = m_skin;
   const Role* role = particles.role.data();
+  // The squared distance of the nearest images (core's minimum_image without its library
+  // call: rounding by truncation, the same for |d| < half a period)
+  const Vec3 len = box.length();
+  const Vec3 period{box.periodic[0] ? len.x : 0.0, box.periodic[1] ? len.y : 0.0, box.periodic[2] ? len.z : 0.0};
+  const Vec3 inverse{box.periodic[0] ? 1.0 / len.x : 0.0, box.periodic[1] ? 1.0 / len.y : 0.0,
+                     box.periodic[2] ? 1.0 / len.z : 0.0};
+  auto distance2 = [&](const Vec3& a, const Vec3& b) {
+    double sum = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      double d = b[k] - a[k];
+      const double t = d * inverse[k];
+      d -= period[k] * static_cast<double>(static_cast<long long>(t + (t >= 0.0 ? 0.5 : -0.5)));
+      sum += d * d;
+    }
+    return sum;
+  };
 #pragma omp parallel num_threads(threads) if (n_local > kParallelMinimum)
   {
     const int t = omp_get_thread_num();
@@ -227,7 +243,7 @@ void NeighbourList::build(const ParticleStore& particles, const Box& box,
           const bool local_q = static_cast<std::size_t>(q) < n_local;
           if ((local_q ? id[q] <= id[p] : id[q] == id[p]) || excluded(role[p], role[q])) continue;
           const double reach = r[p] + r[q] + skin;
-          if (norm2(minimum_image(box, x[p], x[q])) < reach * reach) candidates.push_back(q);
+          if (distance2(x[p], x[q]) < reach * reach) candidates.push_back(q);
         }
       }
       std::sort(candidates.begin(), candidates.end(),

@@ -239,6 +239,15 @@ void Simulation::update_neighbours() {
     if (m_halo.decomposed()) m_halo.forward(ps);
     return;
   }
+  if (!m_halo.decomposed() && neighbours.builds() % kSortEveryBuilds != 0) {
+    // No particle changes its slot: the springs go over by slot (and the old list's buffers
+    // serve the next one).
+    std::swap(pairs, m_previous_pairs);
+    neighbours.build(ps, cell.box, search_layout(), pairs);
+    carry_springs_by_slot(m_previous_pairs, pairs, local_count());
+    index_pairs(pairs, ps, local_count());
+    return;
+  }
   auto springs = spring_records(pairs, ps);
   if (m_halo.decomposed()) m_halo.migrate(cell, walls, springs);
   // Every so many builds the particles are put back in spatial order (cheap next to the

@@ -106,6 +106,7 @@ class Simulation {
   std::int64_t m_top_count = 0, m_bottom_count = 0;  // plate particles on all ranks
   std::size_t m_particle_count = 0, m_gouge_count = 0;
   std::vector<double> m_plate_terms[8];  // (reused: reduce_plates runs every step)
+  PairList m_previous_pairs;             // the list before the last build (its buffers reused)
 };
 
 }  // namespace gouge
