@@ -57,19 +57,19 @@ gouge_library(gouge_engine engine gouge_model gouge_physics gouge_io)
 # and vectorise those loops (the same values; no reassociation).
 target_compile_options(gouge_engine PRIVATE -fno-trapping-math)
 # The pair kernel: one source per instruction set, the best the CPU runs chosen at run time
-# (engine/pair_kernel.h). No fused multiply-add in any of them: every one gives the same bits
+# (engine/lane_kernels.h). No fused multiply-add in any of them: every one gives the same bits
 # (no errno from sqrt: the constants of the law are hoisted out of the loop).
-set(pair_kernel ${CMAKE_CURRENT_SOURCE_DIR}/src/engine/pair_kernel)
-set_source_files_properties(${pair_kernel}_scalar.cpp ${pair_kernel}_portable.cpp
+set(lane_kernels ${CMAKE_CURRENT_SOURCE_DIR}/src/engine/lane_kernels)
+set_source_files_properties(${lane_kernels}_scalar.cpp ${lane_kernels}_portable.cpp
                             PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set_source_files_properties(${pair_kernel}_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off;-fno-math-errno")
+  set_source_files_properties(${lane_kernels}_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off;-fno-math-errno")
   # (-Wno-*uninitialized: GCC 12's _mm512_sqrt_pd trips its own warning, GCC bug 105593)
-  set_source_files_properties(${pair_kernel}_avx512.cpp PROPERTIES COMPILE_OPTIONS
+  set_source_files_properties(${lane_kernels}_avx512.cpp PROPERTIES COMPILE_OPTIONS
                               "-mavx512f;-mavx512dq;-mavx512vl;-mavx512bw;-mavx2;-mfma;-ffp-contract=off;-fno-math-errno;-Wno-uninitialized;-Wno-maybe-uninitialized")
-  target_compile_definitions(gouge_engine PRIVATE GOUGE_PAIR_KERNEL_X86=1)
+  target_compile_definitions(gouge_engine PRIVATE GOUGE_LANE_KERNELS_X86=1)
 else()
-  set_source_files_properties(${pair_kernel}_avx2.cpp ${pair_kernel}_avx512.cpp PROPERTIES HEADER_FILE_ONLY ON)
+  set_source_files_properties(${lane_kernels}_avx2.cpp ${lane_kernels}_avx512.cpp PROPERTIES HEADER_FILE_ONLY ON)
 endif()
 if(GOUGE_WITH_MPI)
   if(NOT MPI_C_FOUND)

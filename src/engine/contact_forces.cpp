@@ -1,7 +1,7 @@
 #include "engine/parallel.h"
 #include "engine/contact_forces.h"
 
-#include "engine/pair_kernel.h"
+#include "engine/lane_kernels.h"
 
 #include <algorithm>
 #include <cmath>

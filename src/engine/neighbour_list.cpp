@@ -2,7 +2,7 @@
 #include "engine/neighbour_list.h"
 
 #include "engine/contact_history.h"
-#include "engine/pair_kernel.h"
+#include "engine/lane_kernels.h"
 
 #include <omp.h>
 

@@ -10,6 +10,7 @@
 #include "physics/material.h"
 #include "engine/contact_history.h"
 #include "engine/exact_sum.h"
+#include "engine/lane_kernels.h"
 #include "engine/slots_by_id.h"
 #include "engine/spatial_sort.h"
 #include "engine/timestep.h"
@@ -186,29 +187,29 @@ void Simulation::check_overlap(double worst) const {
   throw Error(msg.str());
 }
 
-void Simulation::integrate_first_half() {
+IntegrationData Simulation::integration_data() {
   auto& ps = cell.particles;
-  const std::size_t ng = cell.gouge_count;
-  const double half = 0.5 * dt_s;
-  const Vec3 len = cell.box.length();
-  const bool periodic_y = cell.box.periodic[1];
-  Vec3* x = ps.position_m.data();
-  Vec3* v = ps.velocity_m_per_s.data();
-  Vec3* w = ps.angular_velocity_rad_per_s.data();
-  const Vec3* f = ps.force_n.data();
-  const Vec3* t = ps.torque_n_m.data();
-  const double* im = ps.inverse_mass.data();
-  const double* ii = ps.inverse_inertia.data();
-  const Vec3 g_half = body_acceleration_m_per_s2 * half;
-#pragma omp parallel for schedule(static) if (ng > kParallelMinimum)
-  for (std::size_t p = 0; p < ng; ++p) {
-    v[p] += f[p] * (half * im[p]) + g_half;
-    w[p] += t[p] * (half * ii[p]);
-    x[p] += v[p] * dt_s;
-    if (x[p].x >= len.x) x[p].x -= len.x; else if (x[p].x < 0.0) x[p].x += len.x;
-    if (periodic_y) { if (x[p].y >= len.y) x[p].y -= len.y; else if (x[p].y < 0.0) x[p].y += len.y; }
-  }
+  IntegrationData d;
+  d.count = cell.gouge_count;
+  d.position = reinterpret_cast<double*>(ps.position_m.data());
+  d.velocity = reinterpret_cast<double*>(ps.velocity_m_per_s.data());
+  d.angular_velocity = reinterpret_cast<double*>(ps.angular_velocity_rad_per_s.data());
+  d.force = reinterpret_cast<const double*>(ps.force_n.data());
+  d.torque = reinterpret_cast<const double*>(ps.torque_n_m.data());
+  d.inverse_mass = ps.inverse_mass.data();
+  d.inverse_inertia = ps.inverse_inertia.data();
+  d.dt_s = dt_s;
+  const Vec3 g_half = body_acceleration_m_per_s2 * (0.5 * dt_s);
+  d.half_gravity_kick[0] = g_half.x;
+  d.half_gravity_kick[1] = g_half.y;
+  d.half_gravity_kick[2] = g_half.z;
+  d.length_x_m = cell.box.length().x;
+  d.length_y_m = cell.box.length().y;
+  d.periodic_y = cell.box.periodic[1];
+  return d;
 }
+
+void Simulation::integrate_first_half() { integrate(integration_data(), true); }
 
 void Simulation::move_top_plate() {
   auto& ps = cell.particles;
@@ -263,23 +264,7 @@ ForcePassResult Simulation::compute_forces() {
   return compute_contact_forces(law, dt_s, cell.box, cell.particles, local_count(), pairs, walls);
 }
 
-void Simulation::integrate_second_half() {
-  auto& ps = cell.particles;
-  const std::size_t ng = cell.gouge_count;
-  const double half = 0.5 * dt_s;
-  Vec3* v = ps.velocity_m_per_s.data();
-  Vec3* w = ps.angular_velocity_rad_per_s.data();
-  const Vec3* f = ps.force_n.data();
-  const Vec3* t = ps.torque_n_m.data();
-  const double* im = ps.inverse_mass.data();
-  const double* ii = ps.inverse_inertia.data();
-  const Vec3 g_half = body_acceleration_m_per_s2 * half;
-#pragma omp parallel for schedule(static) if (ng > kParallelMinimum)
-  for (std::size_t p = 0; p < ng; ++p) {
-    v[p] += f[p] * (half * im[p]) + g_half;
-    w[p] += t[p] * (half * ii[p]);
-  }
-}
+void Simulation::integrate_second_half() { integrate(integration_data(), false); }
 
 void Simulation::step() {
   integrate_first_half();

@@ -13,6 +13,7 @@
 #include "engine/contact_forces.h"
 #include "engine/contact_law.h"
 #include "engine/halo.h"
+#include "engine/lane_kernels.h"
 #include "engine/neighbour_list.h"
 #include "engine/pair_list.h"
 #include "engine/plate_control.h"
@@ -93,6 +94,7 @@ class Simulation {
   void update_neighbours();     // rebuild (migrate, sort, ghosts, list) or forward the ghosts
   ForcePassResult compute_forces();
   void integrate_second_half();
+  IntegrationData integration_data();  // what the integrator's lane kernel works on
   // plate forces and thickness over all ranks; the largest overlap, when given, becomes the
   // largest of all ranks if one of them passed the limit
   void reduce_plates(double* max_overlap_fraction = nullptr);

@@ -1,11 +1,11 @@
 #pragma once
 // The few operations beyond + - * / that a contact law needs, for one contact (double) or for
-// several contacts side by side in SIMD lanes (engine/pair_lanes.h specialises LaneMath for
+// several contacts side by side in SIMD lanes (engine/lanes.h specialises LaneMath for
 // its lane type). The laws are written once against this, branch-free, so that a lane computes
 // exactly the bits the scalar code computes for the same contact.
 #include <cmath>
 
-// The laws are small and called in the pair kernel's inner loop, once per block of lanes:
+// The laws are small and called in the pair pass's inner loop, once per block of lanes:
 // inlined, the lanes stay in registers.
 #define GOUGE_LANE_INLINE [[gnu::always_inline]] inline
 

@@ -1,4 +1,4 @@
-#include "engine/pair_kernel.h"
+#include "engine/lane_kernels.h"
 
 #include <cstdlib>
 #include <variant>
@@ -14,20 +14,20 @@ static_assert(sizeof(Vec3) == 3 * sizeof(double), "the kernels read Vec3 arrays 
 
 double* doubles(std::vector<Vec3>& v) { return reinterpret_cast<double*>(v.data()); }
 
-PairKernelIsa kernel_from_environment() {
-  const char* asked = std::getenv("GOUGE_PAIR_KERNEL");
+KernelIsa kernel_from_environment() {
+  const char* asked = std::getenv("GOUGE_KERNEL");
   if (!asked || !*asked) {
-    for (PairKernelIsa isa : {PairKernelIsa::avx512, PairKernelIsa::avx2})
+    for (KernelIsa isa : {KernelIsa::avx512, KernelIsa::avx2})
       if (cpu_runs(isa)) return isa;
-    return PairKernelIsa::portable;
+    return KernelIsa::portable;
   }
-  for (PairKernelIsa isa : {PairKernelIsa::scalar, PairKernelIsa::portable, PairKernelIsa::avx2,
-                            PairKernelIsa::avx512}) {
+  for (KernelIsa isa : {KernelIsa::scalar, KernelIsa::portable, KernelIsa::avx2,
+                            KernelIsa::avx512}) {
     if (name_of(isa) != asked) continue;
-    if (!cpu_runs(isa)) throw Error("GOUGE_PAIR_KERNEL=" + name_of(isa) + ": this CPU (or this build) has no " + name_of(isa));
+    if (!cpu_runs(isa)) throw Error("GOUGE_KERNEL=" + name_of(isa) + ": this CPU (or this build) has no " + name_of(isa));
     return isa;
   }
-  throw Error(std::string("GOUGE_PAIR_KERNEL=") + asked + ": expected scalar, portable, avx2 or avx512");
+  throw Error(std::string("GOUGE_KERNEL=") + asked + ": expected scalar, portable, avx2 or avx512");
 }
 
 // x y z r, vx vy vz 1/r, wx wy wz 0 per particle (reused from step to step)
@@ -50,34 +50,13 @@ const double* pack_particles(const ParticleStore& particles) {
 }
 
 template <class Params>
-double run_kernel(PairKernelIsa isa, const PairKernelData& d, const Params& law) {
+double run_kernel(KernelIsa isa, const PairKernelData& d, const Params& law) {
   switch (isa) {
-    case PairKernelIsa::scalar: return pair_kernel_scalar::evaluate(d, law);
-    case PairKernelIsa::portable: return pair_kernel_portable::evaluate(d, law);
-#if GOUGE_PAIR_KERNEL_X86
-    case PairKernelIsa::avx2: return pair_kernel_avx2::evaluate(d, law);
-    case PairKernelIsa::avx512: return pair_kernel_avx512::evaluate(d, law);
-#else
-    default: break;
-#endif
-  }
-  throw Error("internal: pair kernel " + name_of(isa) + " is not in this build");
-}
-
-}  // namespace
-
-bool any_moved(const std::vector<Vec3>& position, const std::vector<Vec3>& reference, std::size_t count,
-               const Box& box, double limit2, PairKernelIsa isa) {
-  const Vec3 len = box.length();
-  const double period[3] = {box.periodic[0] ? len.x : 0.0, box.periodic[1] ? len.y : 0.0, box.periodic[2] ? len.z : 0.0};
-  const double* x = reinterpret_cast<const double*>(position.data());
-  const double* ref = reinterpret_cast<const double*>(reference.data());
-  switch (isa) {
-    case PairKernelIsa::scalar: return pair_kernel_scalar::any_moved(x, ref, count, period, limit2);
-    case PairKernelIsa::portable: return pair_kernel_portable::any_moved(x, ref, count, period, limit2);
-#if GOUGE_PAIR_KERNEL_X86
-    case PairKernelIsa::avx2: return pair_kernel_avx2::any_moved(x, ref, count, period, limit2);
-    case PairKernelIsa::avx512: return pair_kernel_avx512::any_moved(x, ref, count, period, limit2);
+    case KernelIsa::scalar: return lane_kernels_scalar::evaluate(d, law);
+    case KernelIsa::portable: return lane_kernels_portable::evaluate(d, law);
+#if GOUGE_LANE_KERNELS_X86
+    case KernelIsa::avx2: return lane_kernels_avx2::evaluate(d, law);
+    case KernelIsa::avx512: return lane_kernels_avx512::evaluate(d, law);
 #else
     default: break;
 #endif
@@ -85,13 +64,48 @@ bool any_moved(const std::vector<Vec3>& position, const std::vector<Vec3>& refer
   throw Error("internal: kernel " + name_of(isa) + " is not in this build");
 }
 
-bool cpu_runs(PairKernelIsa isa) {
+}  // namespace
+
+bool any_moved(const std::vector<Vec3>& position, const std::vector<Vec3>& reference, std::size_t count,
+               const Box& box, double limit2, KernelIsa isa) {
+  const Vec3 len = box.length();
+  const double period[3] = {box.periodic[0] ? len.x : 0.0, box.periodic[1] ? len.y : 0.0, box.periodic[2] ? len.z : 0.0};
+  const double* x = reinterpret_cast<const double*>(position.data());
+  const double* ref = reinterpret_cast<const double*>(reference.data());
   switch (isa) {
-    case PairKernelIsa::scalar:
-    case PairKernelIsa::portable: return true;
-#if GOUGE_PAIR_KERNEL_X86
-    case PairKernelIsa::avx2: return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-    case PairKernelIsa::avx512:
+    case KernelIsa::scalar: return lane_kernels_scalar::any_moved(x, ref, count, period, limit2);
+    case KernelIsa::portable: return lane_kernels_portable::any_moved(x, ref, count, period, limit2);
+#if GOUGE_LANE_KERNELS_X86
+    case KernelIsa::avx2: return lane_kernels_avx2::any_moved(x, ref, count, period, limit2);
+    case KernelIsa::avx512: return lane_kernels_avx512::any_moved(x, ref, count, period, limit2);
+#else
+    default: break;
+#endif
+  }
+  throw Error("internal: kernel " + name_of(isa) + " is not in this build");
+}
+
+void integrate(const IntegrationData& d, bool drift, KernelIsa isa) {
+  switch (isa) {
+    case KernelIsa::scalar: return lane_kernels_scalar::integrate(d, drift);
+    case KernelIsa::portable: return lane_kernels_portable::integrate(d, drift);
+#if GOUGE_LANE_KERNELS_X86
+    case KernelIsa::avx2: return lane_kernels_avx2::integrate(d, drift);
+    case KernelIsa::avx512: return lane_kernels_avx512::integrate(d, drift);
+#else
+    default: break;
+#endif
+  }
+  throw Error("internal: kernel " + name_of(isa) + " is not in this build");
+}
+
+bool cpu_runs(KernelIsa isa) {
+  switch (isa) {
+    case KernelIsa::scalar:
+    case KernelIsa::portable: return true;
+#if GOUGE_LANE_KERNELS_X86
+    case KernelIsa::avx2: return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    case KernelIsa::avx512:
       return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
              __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
 #else
@@ -101,23 +115,23 @@ bool cpu_runs(PairKernelIsa isa) {
   return false;
 }
 
-std::string name_of(PairKernelIsa isa) {
+std::string name_of(KernelIsa isa) {
   switch (isa) {
-    case PairKernelIsa::scalar: return "scalar";
-    case PairKernelIsa::portable: return "portable";
-    case PairKernelIsa::avx2: return "avx2";
-    case PairKernelIsa::avx512: return "avx512";
+    case KernelIsa::scalar: return "scalar";
+    case KernelIsa::portable: return "portable";
+    case KernelIsa::avx2: return "avx2";
+    case KernelIsa::avx512: return "avx512";
   }
   return "?";
 }
 
-PairKernelIsa best_pair_kernel() {
-  static const PairKernelIsa chosen = kernel_from_environment();
+KernelIsa best_kernel() {
+  static const KernelIsa chosen = kernel_from_environment();
   return chosen;
 }
 
 double evaluate_pair_forces(const ContactLaw& law, double dt_s, const Box& box,
-                            const ParticleStore& particles, PairList& pairs, PairKernelIsa isa) {
+                            const ParticleStore& particles, PairList& pairs, KernelIsa isa) {
   PairKernelData d;
   d.count = pairs.size();
   d.i = pairs.i.data();

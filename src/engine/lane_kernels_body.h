@@ -1,18 +1,18 @@
-// The pair kernel's body, included once per instruction set by pair_kernel_*.cpp with
-// GOUGE_PAIR_KERNEL_NS naming its namespace and GOUGE_PAIR_LANES its lane type (a SIMD type of
+// The lane kernels, included once per instruction set by lane_kernels_*.cpp with
+// GOUGE_LANE_KERNELS_NS naming its namespace and GOUGE_LANES its lane type (a SIMD type of
 // doubles, or double itself for the scalar reference). Nothing here may be an inline function
 // of external linkage shared with other translation units: they are compiled for other CPUs.
 #include <cstddef>
 
-#include "engine/pair_kernel.h"
-#include "engine/pair_lanes.h"
+#include "engine/lane_kernels.h"
+#include "engine/lanes.h"
 #include "engine/parallel.h"
 
-namespace gouge::GOUGE_PAIR_KERNEL_NS {
+namespace gouge::GOUGE_LANE_KERNELS_NS {
 
 namespace {
 
-using Real = GOUGE_PAIR_LANES;
+using Real = GOUGE_LANES;
 using L = Lanes<Real>;
 using Vec = L::Vec;
 using M = physics::LaneMath<Real>;
@@ -121,6 +121,32 @@ bool any_moved(const double* position, const double* reference, std::size_t coun
   return moved != 0;
 }
 
+void integrate(const IntegrationData& d, bool drift) {
+  const std::size_t count = d.count;
+  const std::size_t blocks = (count + kLanes - 1) / kLanes;
+  const double half = 0.5 * d.dt_s;
+  const Vec g_half{Real(d.half_gravity_kick[0]), Real(d.half_gravity_kick[1]), Real(d.half_gravity_kick[2])};
+  const double lx = d.length_x_m, ly = d.length_y_m;
+#pragma omp parallel for schedule(static) if (count > kParallelMinimum)
+  for (std::size_t block = 0; block < blocks; ++block) {
+    const std::size_t first = block * kLanes;
+    const std::size_t lanes = count - first < kLanes ? count - first : kLanes;
+    L::Index k{};
+    for (std::size_t l = 0; l < kLanes; ++l) k[l] = static_cast<std::int32_t>(first + (l < lanes ? l : lanes - 1));
+    Vec v = L::load3_run(d.velocity, first, k), w = L::load3_run(d.angular_velocity, first, k);
+    v += L::load3_run(d.force, first, k) * (half * L::load_run(d.inverse_mass, first, k)) + g_half;
+    w += L::load3_run(d.torque, first, k) * (half * L::load_run(d.inverse_inertia, first, k));
+    L::store3(d.velocity, first, lanes, v);
+    L::store3(d.angular_velocity, first, lanes, w);
+    if (!drift) continue;
+    Vec x = L::load3_run(d.position, first, k);
+    x += v * d.dt_s;
+    x.x = M::select(x.x >= lx, x.x - lx, M::select(x.x < 0.0, x.x + lx, x.x));
+    if (d.periodic_y) x.y = M::select(x.y >= ly, x.y - ly, M::select(x.y < 0.0, x.y + ly, x.y));
+    L::store3(d.position, first, lanes, x);
+  }
+}
+
 double evaluate(const PairKernelData& d, const physics::HertzMindlinParams& law) {
   return evaluate_pairs(d, HertzMindlinLaw{law});
 }
@@ -128,4 +154,4 @@ double evaluate(const PairKernelData& d, const physics::LinearSpringDashpotParam
   return evaluate_pairs(d, LinearSpringDashpotLaw{law});
 }
 
-}  // namespace gouge::GOUGE_PAIR_KERNEL_NS
+}  // namespace gouge::GOUGE_LANE_KERNELS_NS

@@ -1,10 +1,12 @@
 #pragma once
-// The pair pass: the contact law on every pair of the Verlet list, several pairs at a time in
-// SIMD lanes. One kernel source is compiled for each instruction set (pair_kernel_avx512.cpp,
-// pair_kernel_avx2.cpp, pair_kernel_portable.cpp) and the best the CPU has is chosen once. Every
-// lane computes the bits the scalar law computes for its pair (no fused multiply-add, the
-// branches as selects), so the results are the same for every instruction set, lane position,
-// thread count and rank count.
+// The loops of a step that run on every pair or particle, several at a time in SIMD lanes: the
+// pair pass (the contact law on every pair of the Verlet list), the Verlet list's displacement
+// check and the two half steps of the integrator. One source (lane_kernels_body.h) is compiled
+// for each instruction set (lane_kernels_avx512.cpp, lane_kernels_avx2.cpp,
+// lane_kernels_portable.cpp, and the scalar reference) and the best the CPU has is chosen once.
+// Every lane computes the bits the scalar code computes for its pair or particle (no fused
+// multiply-add, the branches as selects), so the results are the same for every instruction
+// set, lane position, thread count and rank count.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -17,7 +19,7 @@
 
 namespace gouge {
 
-enum class PairKernelIsa { scalar, portable, avx2, avx512 };
+enum class KernelIsa { scalar, portable, avx2, avx512 };
 
 // Raw views of what the pass reads and writes (Vec3 arrays as 3 doubles each).
 struct PairKernelData {
@@ -38,35 +40,50 @@ struct PairKernelData {
 // hold them and the prefetches only cost instructions).
 inline constexpr std::size_t kPairKernelPrefetchBytes = std::size_t(2) << 20;
 
-// The fastest kernel this CPU runs (GOUGE_PAIR_KERNEL=scalar|portable|avx2|avx512 overrides it,
+// The fastest kernel this CPU runs (GOUGE_KERNEL=scalar|portable|avx2|avx512 overrides it,
 // for tests and benchmarks; an instruction set the CPU lacks is an error).
-PairKernelIsa best_pair_kernel();
-bool cpu_runs(PairKernelIsa isa);
-std::string name_of(PairKernelIsa isa);
+KernelIsa best_kernel();
+bool cpu_runs(KernelIsa isa);
+std::string name_of(KernelIsa isa);
 
 // Forces, torques and springs of every pair; returns the largest overlap / smaller radius.
 double evaluate_pair_forces(const ContactLaw& law, double dt_s, const Box& box,
                             const ParticleStore& particles, PairList& pairs,
-                            PairKernelIsa isa = best_pair_kernel());
+                            KernelIsa isa = best_kernel());
 
 // Whether one of `count` positions is more than sqrt(limit2) from its reference position, the
 // box periodic with `period` along each axis (0: not periodic): the Verlet list's check, every
 // step, on the same lanes.
 bool any_moved(const std::vector<Vec3>& position, const std::vector<Vec3>& reference, std::size_t count,
-               const Box& box, double limit2, PairKernelIsa isa = best_pair_kernel());
+               const Box& box, double limit2, KernelIsa isa = best_kernel());
+
+// Velocity Verlet on the first `count` particles (the gouge): with `drift`, the half kick of
+// v and w then the drift of x, wrapped into the box along x (and y when periodic); without,
+// the second half kick only.
+struct IntegrationData {
+  std::size_t count = 0;
+  double *position = nullptr, *velocity = nullptr, *angular_velocity = nullptr;
+  const double *force = nullptr, *torque = nullptr, *inverse_mass = nullptr, *inverse_inertia = nullptr;
+  double dt_s = 0.0;
+  double half_gravity_kick[3] = {0, 0, 0};  // body acceleration x dt / 2
+  double length_x_m = 0.0, length_y_m = 0.0;
+  bool periodic_y = false;
+};
+void integrate(const IntegrationData& d, bool drift, KernelIsa isa = best_kernel());
 
 // One instruction set's kernels (defined in its own translation unit).
-#define GOUGE_DECLARE_PAIR_KERNEL(ns)                                                         \
+#define GOUGE_DECLARE_LANE_KERNELS(ns)                                                         \
   namespace ns {                                                                              \
   double evaluate(const PairKernelData& d, const physics::HertzMindlinParams& law);           \
   double evaluate(const PairKernelData& d, const physics::LinearSpringDashpotParams& law);    \
   bool any_moved(const double* position, const double* reference, std::size_t count,          \
                  const double (&period)[3], double limit2);                                   \
+  void integrate(const IntegrationData& d, bool drift);                                       \
   }
-GOUGE_DECLARE_PAIR_KERNEL(pair_kernel_scalar)
-GOUGE_DECLARE_PAIR_KERNEL(pair_kernel_portable)
-GOUGE_DECLARE_PAIR_KERNEL(pair_kernel_avx2)
-GOUGE_DECLARE_PAIR_KERNEL(pair_kernel_avx512)
-#undef GOUGE_DECLARE_PAIR_KERNEL
+GOUGE_DECLARE_LANE_KERNELS(lane_kernels_scalar)
+GOUGE_DECLARE_LANE_KERNELS(lane_kernels_portable)
+GOUGE_DECLARE_LANE_KERNELS(lane_kernels_avx2)
+GOUGE_DECLARE_LANE_KERNELS(lane_kernels_avx512)
+#undef GOUGE_DECLARE_LANE_KERNELS
 
 }  // namespace gouge

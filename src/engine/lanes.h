@@ -1,5 +1,5 @@
 #pragma once
-// The lane types of the pair kernel (engine/pair_kernel_body.h): Real is double (the scalar
+// The lane types of the lane kernels (engine/lane_kernels_body.h): Real is double (the scalar
 // reference) or a SIMD type of doubles; Lanes<Real> loads the data of several pairs into lanes
 // and stores them back. Everything here has internal linkage or depends on the lane type:
 // each kernel translation unit is compiled for another instruction set, and none may hand its
@@ -63,7 +63,7 @@ Real norm2(const LaneVec3<Real>& a) { return dot(a, a); }
 template <class Real>
 struct Lanes;
 
-// What the kernel reads of a particle, packed by pair_kernel.cpp: x y z r, vx vy vz 1/r, wx wy wz -.
+// What the kernel reads of a particle, packed by lane_kernels.cpp: x y z r, vx vy vz 1/r, wx wy wz -.
 inline constexpr std::size_t kPackedDoubles = 12;
 
 template <class Vec, class Real>

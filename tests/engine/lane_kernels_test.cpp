@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "engine/pair_kernel.h"
+#include "engine/lane_kernels.h"
 #include "physics/material.h"
 #include "physics/restitution.h"
 
@@ -84,15 +84,15 @@ bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
 }
 
-TEST(PairKernel, EveryInstructionSetGivesTheScalarBits) {
+TEST(LaneKernels, EveryInstructionSetGivesTheScalarBits) {
   int compared = 0;
   for (std::size_t count : {1u, 7u, 8u, 9u, 17u, 1001u}) {
     for (const ContactLaw& law : laws()) {
       PairCase reference = random_pairs(count, 7 + count);
       const double dt = 5e-8;
       const double worst_ref = evaluate_pair_forces(law, dt, reference.box, reference.particles, reference.pairs,
-                                                    PairKernelIsa::scalar);
-      for (PairKernelIsa isa : {PairKernelIsa::portable, PairKernelIsa::avx2, PairKernelIsa::avx512}) {
+                                                    KernelIsa::scalar);
+      for (KernelIsa isa : {KernelIsa::portable, KernelIsa::avx2, KernelIsa::avx512}) {
         if (!cpu_runs(isa)) continue;
         PairCase c = random_pairs(count, 7 + count);
         const double worst = evaluate_pair_forces(law, dt, c.box, c.particles, c.pairs, isa);
@@ -111,13 +111,13 @@ TEST(PairKernel, EveryInstructionSetGivesTheScalarBits) {
 
 // The scalar kernel is the law of physics/ on each pair: written out here once more, from the
 // definitions (minimum image in x, normal from j to i, lever arms r - overlap / 2).
-TEST(PairKernel, ScalarKernelIsTheContactLawPairByPair) {
+TEST(LaneKernels, ScalarKernelIsTheContactLawPairByPair) {
   const std::size_t count = 2000;
   for (const ContactLaw& law : laws()) {
     PairCase c = random_pairs(count, 99);
     const PairCase before = c;
     const double dt = 5e-8;
-    const double worst = evaluate_pair_forces(law, dt, c.box, c.particles, c.pairs, PairKernelIsa::scalar);
+    const double worst = evaluate_pair_forces(law, dt, c.box, c.particles, c.pairs, KernelIsa::scalar);
     double expected_worst = 0.0;
     int touching = 0, sliding = 0;
     for (std::size_t k = 0; k < count; ++k) {
@@ -165,10 +165,10 @@ TEST(PairKernel, ScalarKernelIsTheContactLawPairByPair) {
   }
 }
 
-TEST(PairKernel, TheChosenKernelRunsOnThisCpu) {
-  EXPECT_TRUE(cpu_runs(PairKernelIsa::scalar));
-  EXPECT_TRUE(cpu_runs(PairKernelIsa::portable));
-  EXPECT_TRUE(cpu_runs(best_pair_kernel()));
+TEST(LaneKernels, TheChosenKernelRunsOnThisCpu) {
+  EXPECT_TRUE(cpu_runs(KernelIsa::scalar));
+  EXPECT_TRUE(cpu_runs(KernelIsa::portable));
+  EXPECT_TRUE(cpu_runs(best_kernel()));
 }
 
 }  // namespace
@@ -180,7 +180,7 @@ namespace {
 // The Verlet list's displacement check on every instruction set against the minimum image of
 // core/, particle by particle: with one particle over the limit (anywhere, across the periodic
 // boundary too) the answer is yes, with none it is no.
-TEST(PairKernel, DisplacementCheckFindsTheOneParticleThatMoved) {
+TEST(LaneKernels, DisplacementCheckFindsTheOneParticleThatMoved) {
   Box box;
   box.lo = {0, 0, 0};
   box.hi = {0.01, 0.005, 0.01};
@@ -197,7 +197,7 @@ TEST(PairKernel, DisplacementCheckFindsTheOneParticleThatMoved) {
       x[p] = ref[p] + step * (0.9 * limit / norm(step));  // within the limit
       x[p].x = std::fmod(x[p].x + 0.01, 0.01);
     }
-    for (PairKernelIsa isa : {PairKernelIsa::scalar, PairKernelIsa::portable, PairKernelIsa::avx2, PairKernelIsa::avx512}) {
+    for (KernelIsa isa : {KernelIsa::scalar, KernelIsa::portable, KernelIsa::avx2, KernelIsa::avx512}) {
       if (!cpu_runs(isa)) continue;
       SCOPED_TRACE(name_of(isa) + ", " + std::to_string(n) + " particles");
       EXPECT_FALSE(any_moved(x, ref, n, box, limit * limit, isa));
@@ -211,6 +211,74 @@ TEST(PairKernel, DisplacementCheckFindsTheOneParticleThatMoved) {
         if (moved == n - 1 && n > 1) {
           EXPECT_FALSE(any_moved(y, ref, n - 1, box, limit * limit, isa));
         }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gouge
+
+namespace gouge {
+namespace {
+
+// The integrator's half steps on every instruction set give the scalar bits, and the scalar
+// one is velocity Verlet as written out here (with the wrap into a periodic box).
+TEST(LaneKernels, IntegratorHalfStepsAreVelocityVerletOnEveryInstructionSet) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (std::size_t n : {1u, 6u, 8u, 9u, 1003u}) {
+    std::vector<Vec3> x(n), v(n), w(n), f(n), t(n);
+    std::vector<double> im(n), ii(n);
+    for (std::size_t p = 0; p < n; ++p) {
+      x[p] = {u(rng) * 0.01, u(rng) * 0.005, u(rng) * 0.01};
+      if (p % 5 == 0) x[p].x = p % 2 ? 1e-9 : 0.01 - 1e-9;  // at x = 0 or x = Lx
+      v[p] = {20 * (u(rng) - 0.5), 20 * (u(rng) - 0.5), u(rng) - 0.5};
+      if (p % 5 == 0) v[p].x = p % 2 ? -5.0 : 5.0;  // towards that boundary
+      w[p] = {u(rng), u(rng), u(rng)};
+      f[p] = {u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5};
+      t[p] = {u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5};
+      im[p] = 1e7 * (0.5 + u(rng));
+      ii[p] = 1e14 * (0.5 + u(rng));
+    }
+    const double dt = 5e-8, lx = 0.01;
+    auto run = [&](KernelIsa isa, bool drift) {
+      std::vector<Vec3> xs = x, vs = v, ws = w;
+      IntegrationData d;
+      d.count = n;
+      d.position = reinterpret_cast<double*>(xs.data());
+      d.velocity = reinterpret_cast<double*>(vs.data());
+      d.angular_velocity = reinterpret_cast<double*>(ws.data());
+      d.force = reinterpret_cast<const double*>(f.data());
+      d.torque = reinterpret_cast<const double*>(t.data());
+      d.inverse_mass = im.data();
+      d.inverse_inertia = ii.data();
+      d.dt_s = dt;
+      d.half_gravity_kick[2] = -9.81 * 0.5 * dt;
+      d.length_x_m = lx;
+      d.length_y_m = 0.005;
+      integrate(d, drift, isa);
+      return std::vector<std::vector<Vec3>>{xs, vs, ws};
+    };
+    for (bool drift : {true, false}) {
+      const auto reference = run(KernelIsa::scalar, drift);
+      int wrapped = 0;
+      for (std::size_t p = 0; p < n; ++p) {
+        const Vec3 v1 = v[p] + (f[p] * (0.5 * dt * im[p]) + Vec3{0, 0, -9.81 * 0.5 * dt});
+        EXPECT_EQ(reference[1][p], v1);
+        EXPECT_EQ(reference[2][p], w[p] + t[p] * (0.5 * dt * ii[p]));
+        Vec3 x1 = drift ? x[p] + v1 * dt : x[p];
+        if (x1.x >= lx) x1.x -= lx, ++wrapped;
+        if (x1.x < 0) x1.x += lx, ++wrapped;
+        EXPECT_EQ(reference[0][p], x1);
+      }
+      if (drift && n > 5) {
+        EXPECT_GT(wrapped, 0);
+      }
+      for (KernelIsa isa : {KernelIsa::portable, KernelIsa::avx2, KernelIsa::avx512}) {
+        if (!cpu_runs(isa)) continue;
+        const auto lanes = run(isa, drift);
+        for (int a = 0; a < 3; ++a) EXPECT_TRUE(same_bits(lanes[a], reference[a])) << name_of(isa) << " " << n;
       }
     }
   }
