@@ -10,15 +10,9 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <utility>
 
 namespace gouge {
-
-namespace {
-
-// Plate particles never interact with plate particles (both move rigidly).
-inline bool excluded(Role a, Role b) { return a != Role::gouge && b != Role::gouge; }
-
-}  // namespace
 
 namespace {
 
@@ -203,57 +197,76 @@ void NeighbourList::build(const ParticleStore& particles, const Box& box,
     double sum = 0.0;
     for (int k = 0; k < 3; ++k) {
       double d = b[k] - a[k];
-      const double t = d * inverse[k];
-      d -= period[k] * static_cast<double>(static_cast<long long>(t + (t >= 0.0 ? 0.5 : -0.5)));
+      if (box.periodic[k]) {
+        const double t = d * inverse[k];
+        d -= period[k] * static_cast<double>(static_cast<long long>(t + (t >= 0.0 ? 0.5 : -0.5)));
+      }
       sum += d * d;
     }
     return sum;
   };
+  // The neighbour cells along each axis, each once: -1, 0 and +1, but a periodic axis of two
+  // cells has one neighbour (-1 and +1 are the same cell) and of one cell none.
+  int offsets[3][3], offset_count[3];
+  for (int k = 0; k < 3; ++k) {
+    offset_count[k] = layout.wrap[k] ? std::min(nc[k], 3) : 3;
+    const int first = offset_count[k] == 3 ? -1 : 0;
+    for (int o = 0; o < offset_count[k]; ++o) offsets[k][o] = first + o;
+  }
 #pragma omp parallel num_threads(threads) if (n_local > kParallelMinimum)
   {
     const int t = omp_get_thread_num();
     auto& out_i = m_thread_i[t];
     auto& out_j = m_thread_j[t];
-    std::vector<std::int32_t> candidates;
+    std::vector<std::pair<std::int64_t, std::int32_t>> candidates;  // (id, slot)
     std::array<std::size_t, 27> cells{};
 #pragma omp for schedule(static)
     for (std::size_t p = 0; p < n_local; ++p) {
       const int cx = cell_coord(bin[p], 0), cy = cell_coord(bin[p], 1), cz = cell_coord(bin[p], 2);
       int count = 0;
-      for (int dz = -1; dz <= 1; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            int c[3] = {cx + dx, cy + dy, cz + dz};
+      for (int oz = 0; oz < offset_count[2]; ++oz)
+        for (int oy = 0; oy < offset_count[1]; ++oy)
+          for (int ox = 0; ox < offset_count[0]; ++ox) {
+            int c[3] = {cx + offsets[0][ox], cy + offsets[1][oy], cz + offsets[2][oz]};
             bool inside = true;
             for (int k = 0; k < 3; ++k) {
               if (c[k] < 0 || c[k] >= nc[k]) {
                 if (layout.wrap[k]) c[k] = (c[k] + nc[k]) % nc[k]; else inside = false;
               }
             }
-            if (!inside) continue;
-            const std::size_t ci = cell_index(c[0], c[1], c[2]);
-            if (std::find(cells.begin(), cells.begin() + count, ci) == cells.begin() + count)
-              cells[count++] = ci;
+            if (inside) cells[count++] = cell_index(c[0], c[1], c[2]);
           }
-      candidates.clear();
+      std::size_t room = 0;
+      for (int c = 0; c < count; ++c) room += m_cell_start[cells[c] + 1] - m_cell_start[cells[c]];
+      candidates.resize(room);
+      std::size_t found = 0;
+      const std::int64_t id_p = id[p];
+      const Vec3 x_p = x[p];
+      const double reach_p = r[p] + skin;
+      const bool plate_p = role[p] != Role::gouge;
       for (int c = 0; c < count; ++c) {
         for (std::int32_t k = m_cell_start[cells[c]]; k < m_cell_start[cells[c] + 1]; ++k) {
           const std::int32_t q = m_cell_particles[k];
-          // a local pair once (from its smaller id), a pair with a ghost from the local end
+          // a local pair once (from its smaller id), a pair with a ghost from the local end;
+          // branch-free (each test is a coin toss for the branch predictor)
           const bool local_q = static_cast<std::size_t>(q) < n_local;
-          if ((local_q ? id[q] <= id[p] : id[q] == id[p]) || excluded(role[p], role[q])) continue;
-          const double reach = r[p] + r[q] + skin;
-          if (distance2(x[p], x[q]) < reach * reach) candidates.push_back(q);
+          const bool other_end = local_q ? id[q] > id_p : id[q] != id_p;
+          const bool both_plates = plate_p & (role[q] != Role::gouge);  // (both move rigidly)
+          const double reach = reach_p + r[q];
+          const bool near = distance2(x_p, x[q]) < reach * reach;
+          candidates[found] = {id[q], q};
+          found += other_end & !both_plates & near;
         }
       }
-      std::sort(candidates.begin(), candidates.end(),
-                [&](std::int32_t a, std::int32_t b) { return id[a] < id[b]; });
-      // A ghost may come twice (two periodic images of a narrow brick): one pair.
+      candidates.resize(found);
+      // by id (the ids beside the slots: no lookups while sorting); a ghost may come twice
+      // (two periodic images of a narrow brick): one pair
+      std::sort(candidates.begin(), candidates.end());
       candidates.erase(std::unique(candidates.begin(), candidates.end(),
-                                   [&](std::int32_t a, std::int32_t b) { return id[a] == id[b]; }),
+                                   [](const auto& a, const auto& b) { return a.first == b.first; }),
                        candidates.end());
-      for (std::int32_t q : candidates) {
-        const bool p_first = id[p] < id[q];
+      for (const auto& [id_q, q] : candidates) {
+        const bool p_first = id_p < id_q;
         out_i.push_back(p_first ? static_cast<std::int32_t>(p) : q);
         out_j.push_back(p_first ? q : static_cast<std::int32_t>(p));
       }
