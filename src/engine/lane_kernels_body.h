@@ -31,10 +31,18 @@ double evaluate_pairs(const PairKernelData& d, const Law& law) {
     const std::size_t lanes = count - first < kLanes ? count - first : kLanes;
     // the last block repeats its last pair in the unused lanes (computed, never stored)
     L::Index a{}, b{}, k{};
-    for (std::size_t l = 0; l < kLanes; ++l) {
-      k[l] = static_cast<std::int32_t>(first + (l < lanes ? l : lanes - 1));
-      a[l] = d.i[k[l]];
-      b[l] = d.j[k[l]];
+    if (lanes == kLanes) {
+      for (std::size_t l = 0; l < kLanes; ++l) {  // (contiguous: vectorised)
+        k[l] = static_cast<std::int32_t>(first + l);
+        a[l] = d.i[first + l];
+        b[l] = d.j[first + l];
+      }
+    } else {
+      for (std::size_t l = 0; l < kLanes; ++l) {
+        k[l] = static_cast<std::int32_t>(first + (l < lanes ? l : lanes - 1));
+        a[l] = d.i[k[l]];
+        b[l] = d.j[k[l]];
+      }
     }
     // The second particles are scattered over the cell: in a cell too big for the caches, ask
     // for those of a few blocks ahead now (the first ones come in order, which the hardware
@@ -88,10 +96,9 @@ double evaluate_pairs(const PairKernelData& d, const Law& law) {
     L::store3(d.force_on_i, first, lanes, physics::select_vec(touching, total, zero));
     L::store3(d.torque_on_i, first, lanes, physics::select_vec(touching, nxf * (-arm_a), zero));
     L::store3(d.torque_on_j, first, lanes, physics::select_vec(touching, nxf * (-arm_b), zero));
-    for (std::size_t l = 0; l < lanes; ++l) {
-      const double fraction = L::lane(overlap_fraction, l);
-      if (fraction > worst) worst = fraction;
-    }
+    // (the unused lanes repeat a used one: the largest of all lanes is that of the pairs)
+    const double block_worst = L::largest(overlap_fraction);
+    if (block_worst > worst) worst = block_worst;
   }
   return worst;
 }

@@ -95,7 +95,7 @@ struct Lanes<double> {
     p[0] = v.x; p[1] = v.y; p[2] = v.z;
   }
   static bool none(bool mask) { return !mask; }
-  static double lane(double value, std::size_t) { return value; }
+  static double largest(double value) { return value; }
 };
 
 template <class Abi>
@@ -170,7 +170,7 @@ struct Lanes<std::experimental::simd<double, Abi>> {
     }
   }
   static bool none(const typename Real::mask_type& mask) { return std::experimental::none_of(mask); }
-  static double lane(const Real& value, std::size_t l) { return value[l]; }
+  static double largest(const Real& value) { return std::experimental::hmax(value); }
 
 #if defined(__AVX512F__)
   static __m512d mix(__m512d a, __m512d b, long long i0, long long i1, long long i2, long long i3,
