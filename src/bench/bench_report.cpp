@@ -1,5 +1,7 @@
 #include "bench/bench_report.h"
 
+#include "engine/lane_kernels.h"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <sys/utsname.h>
@@ -18,6 +20,7 @@ namespace gouge::bench {
 
 MachineInfo describe_machine() {
   MachineInfo m;
+  m.gouge_kernels = name_of(best_kernel());
   utsname u{};
   if (::uname(&u) == 0) m.system = fmt::format("{} {} {}", u.sysname, u.release, u.machine);
   std::ifstream cpuinfo("/proc/cpuinfo");
@@ -149,10 +152,10 @@ std::string results_table(const BenchResults& r) {
   std::string out = fmt::format(
       "gouge bench: steady shear of the default cell (from shear strain {:.3g}), {} warm-up + {} timed "
       "steps, {} repeat(s)\nmachine: {}, {} logical CPUs ({}), load average {:.2f} at the start, "
-      "{:.2f} at the end\n\n",
+      "{:.2f} at the end; gouge's lane kernels: {}\n\n",
       r.settings.prepare_strain, r.settings.warmup_steps, r.settings.steps, r.settings.repeats,
       r.machine.system, r.machine.logical_cpus, r.machine.cpu_model, r.machine.load_average_start,
-      r.machine.load_average_end);
+      r.machine.load_average_end, r.machine.gouge_kernels);
   if (!r.machine.openmp_environment.empty())
     out = out.substr(0, out.size() - 1) + fmt::format("environment: {}\n\n", fmt::join(r.machine.openmp_environment, " "));
   if (!r.sizes.empty()) out += size_table(r.sizes);
@@ -219,6 +222,7 @@ nlohmann::json results_json(const BenchResults& r) {
           {"machine",
            {{"system", r.machine.system},
             {"cpu_model", r.machine.cpu_model},
+            {"gouge_kernels", r.machine.gouge_kernels},
             {"logical_cpus", r.machine.logical_cpus},
             {"load_average_start", r.machine.load_average_start},
             {"load_average_end", r.machine.load_average_end},

@@ -28,6 +28,7 @@ struct MachineInfo {
   std::string system;     // uname: "Linux 6.1.0 x86_64"
   std::string cpu_model;  // /proc/cpuinfo "model name"
   int logical_cpus = 0;
+  std::string gouge_kernels;  // the instruction set of gouge's lane kernels (engine/lane_kernels.h)
   double load_average_start = 0.0, load_average_end = 0.0;  // 1-minute
   // OpenMP and Open MPI (OMPI_MCA_*) settings from the environment that change how the
   // workers run (name=value, if set)

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/memory_reuse.h"
 #include "engine/communicator.h"
+#include "engine/lane_kernels.h"
 #include "engine/mpi_session.h"
 
 namespace {
@@ -55,8 +56,10 @@ int main(int argc, char** argv) {
       "gouge: simulate sheared granular layers with the discrete element method and measure\n"
       "their strong force networks by percolation (Mair, Jettestuen & Abe, 2019)."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("gouge 0.1.0") +
-                                        (gouge::built_with_mpi() ? " (with MPI)" : " (without MPI)"));
+  app.set_version_flag("--version", [] {
+    return std::string("gouge 0.1.0") + (gouge::built_with_mpi() ? " (with MPI" : " (without MPI") +
+           ", lane kernels: " + gouge::name_of(gouge::best_kernel()) + ")";
+  });
   gouge::cli::add_run_command(app);
   gouge::cli::add_analyze_command(app);
   gouge::cli::add_report_command(app);

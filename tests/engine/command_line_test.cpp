@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -64,6 +65,29 @@ TEST(CommandLine, resume_of_a_finished_run_prints_its_real_strain) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find(fmt::format("shear_strain={:.4f}", strain)), std::string::npos) << r.output;
   fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace gouge
+
+namespace gouge {
+namespace {
+
+// GOUGE_KERNEL picks the lane kernels' instruction set; a name gouge does not know is an error
+// that says what is expected, never a silent fallback.
+TEST(CommandLine, lane_kernels_are_named_in_the_version_and_a_wrong_choice_is_an_error) {
+  const auto version = testing::run_gouge("--version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_NE(version.output.find("lane kernels: "), std::string::npos) << version.output;
+  ::setenv("GOUGE_KERNEL", "scalar", 1);  // (the children inherit it)
+  const auto scalar = testing::run_gouge("--version");
+  ::setenv("GOUGE_KERNEL", "sse9", 1);
+  const auto wrong = testing::run_gouge("--version");
+  ::unsetenv("GOUGE_KERNEL");
+  EXPECT_NE(scalar.output.find("lane kernels: scalar"), std::string::npos) << scalar.output;
+  EXPECT_EQ(wrong.exit_code, 1) << wrong.output;
+  EXPECT_NE(wrong.output.find("GOUGE_KERNEL=sse9"), std::string::npos) << wrong.output;
+  EXPECT_NE(wrong.output.find("expected scalar, portable, avx2 or avx512"), std::string::npos) << wrong.output;
 }
 
 }  // namespace
