@@ -34,8 +34,9 @@ void wall_contact(const Law& law, double dt, double overlap, const Vec3& normal,
   torque += cross(normal, f.tangential_n) * (-arm);
 }
 
-// The side walls, after the pairs (the same order of sums on every rank). Returns the largest
-// overlap / radius against a wall.
+// The grains that may touch a side wall before the next list build (SideWalls::candidates):
+// within the skin of one now (a grain moves at most the skin from here before the next build,
+// half of it when the list was just built) or still holding a wall spring or force.
 void list_wall_candidates(const ParticleStore& particles, std::size_t n, SideWalls& walls) {
   walls.candidates.clear();
   for (std::size_t p = 0; p < n; ++p) {

@@ -1,5 +1,7 @@
 #include "engine/lane_kernels.h"
 
+#include "engine/parallel.h"
+
 #include <cstdlib>
 #include <variant>
 
@@ -40,6 +42,7 @@ const double* pack_particles(const ParticleStore& particles) {
   const Vec3 *x = particles.position_m.data(), *v = particles.velocity_m_per_s.data(),
              *w = particles.angular_velocity_rad_per_s.data();
   const double* r = particles.radius_m.data();
+#pragma omp parallel for schedule(static) if (n > kParallelMinimum)
   for (std::size_t p = 0; p < n; ++p) {
     double* o = out + width * p;
     o[0] = x[p].x; o[1] = x[p].y; o[2] = x[p].z; o[3] = r[p];
