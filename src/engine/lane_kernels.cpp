@@ -34,7 +34,7 @@ KernelIsa kernel_from_environment() {
 
 // x y z r, vx vy vz 1/r, wx wy wz 0 per particle (reused from step to step)
 const double* pack_particles(const ParticleStore& particles) {
-  constexpr std::size_t width = 12;
+  constexpr std::size_t width = kPackedDoubles;
   thread_local std::vector<double> packed;
   const std::size_t n = particles.size();
   resize_large(packed, width * n);  // (huge pages: a big cell's pairs reach all over it)
@@ -150,7 +150,7 @@ double evaluate_pair_forces(const ContactLaw& law, double dt_s, const Box& box,
   d.length_x_m = box.length().x;
   d.length_y_m = box.length().y;
   d.periodic_y = box.periodic[1];
-  d.prefetch = particles.size() * 12 * sizeof(double) > kPairKernelPrefetchBytes;
+  d.prefetch = particles.size() * kPackedDoubles * sizeof(double) > kPairKernelPrefetchBytes;
   return std::visit([&](const auto& l) { return run_kernel(isa, d, l.params); }, law);
 }
 

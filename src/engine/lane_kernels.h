@@ -36,6 +36,10 @@ struct PairKernelData {
   bool prefetch = false;  // the particles do not fit in the caches: fetch ahead
 };
 
+// What the pair pass reads of a particle, packed by evaluate_pair_forces: x y z r, vx vy vz 1/r,
+// wx wy wz and one unused (rows of 4 doubles, transposed into lanes in registers).
+inline constexpr std::size_t kPackedDoubles = 12;
+
 // Above this many bytes of packed particles the pair pass prefetches them (below, the caches
 // hold them and the prefetches only cost instructions).
 inline constexpr std::size_t kPairKernelPrefetchBytes = std::size_t(2) << 20;

@@ -14,6 +14,7 @@
 #include <type_traits>
 
 #include "core/vec3.h"
+#include "engine/lane_kernels.h"
 #include "physics/lane_math.h"
 
 namespace gouge::physics {
@@ -62,9 +63,6 @@ Real norm2(const LaneVec3<Real>& a) { return dot(a, a); }
 
 template <class Real>
 struct Lanes;
-
-// What the kernel reads of a particle, packed by lane_kernels.cpp: x y z r, vx vy vz 1/r, wx wy wz -.
-inline constexpr std::size_t kPackedDoubles = 12;
 
 template <class Vec, class Real>
 struct ParticleLanes {
