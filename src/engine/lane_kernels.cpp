@@ -52,19 +52,44 @@ const double* pack_particles(const ParticleStore& particles) {
   return out;
 }
 
-template <class Params>
-double run_kernel(KernelIsa isa, const PairKernelData& d, const Params& law) {
+// One instruction set's kernels, as a table, so that each entry point below is one call.
+struct KernelTable {
+  double (*hertz)(const PairKernelData&, const physics::HertzMindlinParams&);
+  double (*linear)(const PairKernelData&, const physics::LinearSpringDashpotParams&);
+  bool (*any_moved)(const double*, const double*, std::size_t, const double (&)[3], double);
+  void (*integrate)(const IntegrationData&, bool);
+};
+
+#define GOUGE_KERNEL_TABLE(ns) KernelTable{ns::evaluate, ns::evaluate, ns::any_moved, ns::integrate}
+
+const KernelTable& kernels_for(KernelIsa isa) {
+  static const KernelTable scalar = GOUGE_KERNEL_TABLE(lane_kernels_scalar);
+  static const KernelTable portable = GOUGE_KERNEL_TABLE(lane_kernels_portable);
   switch (isa) {
-    case KernelIsa::scalar: return lane_kernels_scalar::evaluate(d, law);
-    case KernelIsa::portable: return lane_kernels_portable::evaluate(d, law);
+    case KernelIsa::scalar: return scalar;
+    case KernelIsa::portable: return portable;
 #if GOUGE_LANE_KERNELS_X86
-    case KernelIsa::avx2: return lane_kernels_avx2::evaluate(d, law);
-    case KernelIsa::avx512: return lane_kernels_avx512::evaluate(d, law);
+    case KernelIsa::avx2: {
+      static const KernelTable avx2 = GOUGE_KERNEL_TABLE(lane_kernels_avx2);
+      return avx2;
+    }
+    case KernelIsa::avx512: {
+      static const KernelTable avx512 = GOUGE_KERNEL_TABLE(lane_kernels_avx512);
+      return avx512;
+    }
 #else
     default: break;
 #endif
   }
   throw Error("internal: kernel " + name_of(isa) + " is not in this build");
+}
+#undef GOUGE_KERNEL_TABLE
+
+double run_kernel(const KernelTable& k, const PairKernelData& d, const physics::HertzMindlinParams& law) {
+  return k.hertz(d, law);
+}
+double run_kernel(const KernelTable& k, const PairKernelData& d, const physics::LinearSpringDashpotParams& law) {
+  return k.linear(d, law);
 }
 
 }  // namespace
@@ -75,31 +100,11 @@ bool any_moved(const std::vector<Vec3>& position, const std::vector<Vec3>& refer
   const double period[3] = {box.periodic[0] ? len.x : 0.0, box.periodic[1] ? len.y : 0.0, box.periodic[2] ? len.z : 0.0};
   const double* x = reinterpret_cast<const double*>(position.data());
   const double* ref = reinterpret_cast<const double*>(reference.data());
-  switch (isa) {
-    case KernelIsa::scalar: return lane_kernels_scalar::any_moved(x, ref, count, period, limit2);
-    case KernelIsa::portable: return lane_kernels_portable::any_moved(x, ref, count, period, limit2);
-#if GOUGE_LANE_KERNELS_X86
-    case KernelIsa::avx2: return lane_kernels_avx2::any_moved(x, ref, count, period, limit2);
-    case KernelIsa::avx512: return lane_kernels_avx512::any_moved(x, ref, count, period, limit2);
-#else
-    default: break;
-#endif
-  }
-  throw Error("internal: kernel " + name_of(isa) + " is not in this build");
+  return kernels_for(isa).any_moved(x, ref, count, period, limit2);
 }
 
 void integrate(const IntegrationData& d, bool drift, KernelIsa isa) {
-  switch (isa) {
-    case KernelIsa::scalar: return lane_kernels_scalar::integrate(d, drift);
-    case KernelIsa::portable: return lane_kernels_portable::integrate(d, drift);
-#if GOUGE_LANE_KERNELS_X86
-    case KernelIsa::avx2: return lane_kernels_avx2::integrate(d, drift);
-    case KernelIsa::avx512: return lane_kernels_avx512::integrate(d, drift);
-#else
-    default: break;
-#endif
-  }
-  throw Error("internal: kernel " + name_of(isa) + " is not in this build");
+  kernels_for(isa).integrate(d, drift);
 }
 
 bool cpu_runs(KernelIsa isa) {
@@ -151,7 +156,7 @@ double evaluate_pair_forces(const ContactLaw& law, double dt_s, const Box& box,
   d.length_y_m = box.length().y;
   d.periodic_y = box.periodic[1];
   d.prefetch = particles.size() * kPackedDoubles * sizeof(double) > kPairKernelPrefetchBytes;
-  return std::visit([&](const auto& l) { return run_kernel(isa, d, l.params); }, law);
+  return std::visit([&](const auto& l) { return run_kernel(kernels_for(isa), d, l.params); }, law);
 }
 
 }  // namespace gouge

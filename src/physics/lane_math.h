@@ -22,11 +22,9 @@ struct LaneMath<double> {
   static bool any(bool mask) { return mask; }
 };
 
-// As std::max and std::min (the first argument when they compare equal), for any lane type.
+// As std::max (the first argument when they compare equal), for any lane type.
 template <class Real>
 GOUGE_LANE_INLINE Real lane_max(const Real& a, const Real& b) { return LaneMath<Real>::select(a < b, b, a); }
-template <class Real>
-GOUGE_LANE_INLINE Real lane_min(const Real& a, const Real& b) { return LaneMath<Real>::select(b < a, b, a); }
 
 // Per component, for a 3-vector of any lane type (Vec3 or the lanes' own).
 template <class Mask, class Vec>
