@@ -87,9 +87,9 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim,
     s.set_attribute("top_plate_displacement_x_m", sim.top_plate_displacement_x_m);
     s.write("top_plate_velocity", std::vector<Vec3>{sim.top_plate_velocity_m_per_s});
     s.write("plate_forces", std::vector<Vec3>{sim.plate_forces.top_n, sim.plate_forces.bottom_n});
-    s.set_attribute("vertical_control", static_cast<std::int64_t>(sim.motion.vertical));
-    s.set_attribute("approach_velocity_m_per_s", sim.motion.approach_velocity_m_per_s);
-    s.set_attribute("shear_velocity_m_per_s", sim.motion.shear_velocity_m_per_s);
+    s.set_attribute("vertical_control", static_cast<std::int64_t>(sim.motion().vertical));
+    s.set_attribute("approach_velocity_m_per_s", sim.motion().approach_velocity_m_per_s);
+    s.set_attribute("shear_velocity_m_per_s", sim.motion().shear_velocity_m_per_s);
     auto r = f.create_group("progress");
     r.set_attribute("stage", static_cast<std::int64_t>(pr.stage));
     r.set_attribute("compaction_chunks", pr.compaction_chunks);
@@ -162,6 +162,12 @@ void read_checkpoint(const std::filesystem::path& path, Simulation& sim, RunProg
   whole.wall_spring_hi_m = walls.read_vec3s("spring_hi");
   whole.wall_force_lo_n = walls.read_vec3s("force_lo");
   whole.wall_force_hi_n = walls.read_vec3s("force_hi");
+  // (the motion first: restoring decides whether the next step rebuilds, which its plate speed is part of)
+  TopPlateMotion motion;
+  motion.vertical = static_cast<VerticalControl>(s.int64_attribute("vertical_control"));
+  motion.approach_velocity_m_per_s = s.double_attribute("approach_velocity_m_per_s");
+  motion.shear_velocity_m_per_s = s.double_attribute("shear_velocity_m_per_s");
+  sim.set_motion(motion);
   sim.restore(std::move(whole), s.int64_attribute("neighbour_builds"));
   sim.step_count = s.int64_attribute("step");
   sim.time_s = s.double_attribute("time_s");
@@ -171,9 +177,6 @@ void read_checkpoint(const std::filesystem::path& path, Simulation& sim, RunProg
   sim.top_plate_velocity_m_per_s = s.read_vec3s("top_plate_velocity").at(0);
   const auto pf = s.read_vec3s("plate_forces");
   sim.plate_forces = {pf.at(0), pf.at(1)};
-  sim.motion.vertical = static_cast<VerticalControl>(s.int64_attribute("vertical_control"));
-  sim.motion.approach_velocity_m_per_s = s.double_attribute("approach_velocity_m_per_s");
-  sim.motion.shear_velocity_m_per_s = s.double_attribute("shear_velocity_m_per_s");
   auto r = f.open_group("progress");
   pr.stage = static_cast<Stage>(r.int64_attribute("stage"));
   pr.compaction_chunks = r.int64_attribute("compaction_chunks");

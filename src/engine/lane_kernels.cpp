@@ -58,9 +58,10 @@ struct KernelTable {
   double (*linear)(const PairKernelData&, const physics::LinearSpringDashpotParams&);
   bool (*any_moved)(const double*, const double*, std::size_t, const double (&)[3], double);
   void (*integrate)(const IntegrationData&, bool);
+  bool (*any_will_move)(const IntegrationData&, const double*, const double (&)[3], double);
 };
 
-#define GOUGE_KERNEL_TABLE(ns) KernelTable{ns::evaluate, ns::evaluate, ns::any_moved, ns::integrate}
+#define GOUGE_KERNEL_TABLE(ns) KernelTable{ns::evaluate, ns::evaluate, ns::any_moved, ns::integrate, ns::any_will_move}
 
 const KernelTable& kernels_for(KernelIsa isa) {
   static const KernelTable scalar = GOUGE_KERNEL_TABLE(lane_kernels_scalar);
@@ -85,6 +86,15 @@ const KernelTable& kernels_for(KernelIsa isa) {
 }
 #undef GOUGE_KERNEL_TABLE
 
+// The box's period along each axis (0: not periodic), as the kernels take it.
+struct Periods {
+  double axis[3];
+};
+Periods periods_of(const Box& box) {
+  const Vec3 len = box.length();
+  return {{box.periodic[0] ? len.x : 0.0, box.periodic[1] ? len.y : 0.0, box.periodic[2] ? len.z : 0.0}};
+}
+
 double run_kernel(const KernelTable& k, const PairKernelData& d, const physics::HertzMindlinParams& law) {
   return k.hertz(d, law);
 }
@@ -94,13 +104,19 @@ double run_kernel(const KernelTable& k, const PairKernelData& d, const physics::
 
 }  // namespace
 
-bool any_moved(const std::vector<Vec3>& position, const std::vector<Vec3>& reference, std::size_t count,
-               const Box& box, double limit2, KernelIsa isa) {
-  const Vec3 len = box.length();
-  const double period[3] = {box.periodic[0] ? len.x : 0.0, box.periodic[1] ? len.y : 0.0, box.periodic[2] ? len.z : 0.0};
-  const double* x = reinterpret_cast<const double*>(position.data());
-  const double* ref = reinterpret_cast<const double*>(reference.data());
-  return kernels_for(isa).any_moved(x, ref, count, period, limit2);
+bool any_moved(const std::vector<Vec3>& position, const std::vector<Vec3>& reference, std::size_t first,
+               std::size_t end, const Box& box, double limit2, KernelIsa isa) {
+  if (end <= first) return false;
+  const double* x = reinterpret_cast<const double*>(position.data() + first);
+  const double* ref = reinterpret_cast<const double*>(reference.data() + first);
+  return kernels_for(isa).any_moved(x, ref, end - first, periods_of(box).axis, limit2);
+}
+
+bool any_will_move(const IntegrationData& d, const std::vector<Vec3>& reference, const Box& box, double limit2,
+                   KernelIsa isa) {
+  if (reference.size() < d.count) throw Error("internal: fewer reference positions than particles");
+  return kernels_for(isa).any_will_move(d, reinterpret_cast<const double*>(reference.data()),
+                                        periods_of(box).axis, limit2);
 }
 
 void integrate(const IntegrationData& d, bool drift, KernelIsa isa) {

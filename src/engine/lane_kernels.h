@@ -55,11 +55,10 @@ double evaluate_pair_forces(const ContactLaw& law, double dt_s, const Box& box,
                             const ParticleStore& particles, PairList& pairs,
                             KernelIsa isa = best_kernel());
 
-// Whether one of `count` positions is more than sqrt(limit2) from its reference position, the
-// box periodic with `period` along each axis (0: not periodic): the Verlet list's check, every
-// step, on the same lanes.
-bool any_moved(const std::vector<Vec3>& position, const std::vector<Vec3>& reference, std::size_t count,
-               const Box& box, double limit2, KernelIsa isa = best_kernel());
+// Whether one of the positions of slots [first, end) is more than sqrt(limit2) from its
+// reference position, in the periodic box: the Verlet list's check, every step, on the same lanes.
+bool any_moved(const std::vector<Vec3>& position, const std::vector<Vec3>& reference, std::size_t first,
+               std::size_t end, const Box& box, double limit2, KernelIsa isa = best_kernel());
 
 // Velocity Verlet on the first `count` particles (the gouge): with `drift`, the half kick of
 // v and w then the drift of x, wrapped into the box along x (and y when periodic); without,
@@ -75,6 +74,13 @@ struct IntegrationData {
 };
 void integrate(const IntegrationData& d, bool drift, KernelIsa isa = best_kernel());
 
+// Whether the next drift (the half kick and drift integrate would do now, from the current
+// velocities and forces) takes one of the first `d.count` particles more than sqrt(limit2)
+// from its reference position: the Verlet list's check one step ahead, so that ranks can
+// agree on it together with the plate sums.
+bool any_will_move(const IntegrationData& d, const std::vector<Vec3>& reference, const Box& box, double limit2,
+                   KernelIsa isa = best_kernel());
+
 // One instruction set's kernels (defined in its own translation unit).
 #define GOUGE_DECLARE_LANE_KERNELS(ns)                                                         \
   namespace ns {                                                                              \
@@ -83,6 +89,8 @@ void integrate(const IntegrationData& d, bool drift, KernelIsa isa = best_kernel
   bool any_moved(const double* position, const double* reference, std::size_t count,          \
                  const double (&period)[3], double limit2);                                   \
   void integrate(const IntegrationData& d, bool drift);                                       \
+  bool any_will_move(const IntegrationData& d, const double* reference, const double (&period)[3], \
+                     double limit2);                                                          \
   }
 GOUGE_DECLARE_LANE_KERNELS(lane_kernels_scalar)
 GOUGE_DECLARE_LANE_KERNELS(lane_kernels_portable)

@@ -105,25 +105,58 @@ double evaluate_pairs(const PairKernelData& d, const Law& law) {
 
 }  // namespace
 
+namespace {
+
+// Whether one lane's displacement `d` is longer than sqrt(limit2), wrapped once along the
+// periodic axes (positions stay inside the box; period 0: not periodic).
+bool lane_moved(Vec d, const double (&period)[3], double limit2) {
+  Real* c[3] = {&d.x, &d.y, &d.z};
+  for (int a = 0; a < 3; ++a) {
+    if (period[a] > 0.0) {
+      const double half = 0.5 * period[a];
+      *c[a] = M::select(*c[a] < -half, *c[a] + period[a], M::select(*c[a] > half, *c[a] - period[a], *c[a]));
+    }
+  }
+  return M::any(norm2(d) > limit2);
+}
+
+L::Index lane_slots(std::size_t first, std::size_t lanes) {
+  L::Index k{};
+  for (std::size_t l = 0; l < kLanes; ++l) k[l] = static_cast<std::int32_t>(first + (l < lanes ? l : lanes - 1));
+  return k;
+}
+
+}  // namespace
+
 bool any_moved(const double* position, const double* reference, std::size_t count, const double (&period)[3],
                double limit2) {
-  const double half[3] = {0.5 * period[0], 0.5 * period[1], 0.5 * period[2]};
   const std::size_t blocks = (count + kLanes - 1) / kLanes;
   long long moved = 0;
 #pragma omp parallel for schedule(static) reduction(| : moved) if (count > kParallelMinimum)
   for (std::size_t block = 0; block < blocks; ++block) {
     const std::size_t first = block * kLanes;
-    const std::size_t lanes = count - first < kLanes ? count - first : kLanes;
-    L::Index k{};
-    for (std::size_t l = 0; l < kLanes; ++l) k[l] = static_cast<std::int32_t>(first + (l < lanes ? l : lanes - 1));
-    Vec d = L::load3_run(position, first, k) - L::load3_run(reference, first, k);
-    // positions stay inside the box: a displacement wraps at most once (period 0: not periodic)
-    Real* c[3] = {&d.x, &d.y, &d.z};
-    for (int a = 0; a < 3; ++a) {
-      if (period[a] > 0.0)
-        *c[a] = M::select(*c[a] < -half[a], *c[a] + period[a], M::select(*c[a] > half[a], *c[a] - period[a], *c[a]));
-    }
-    if (M::any(norm2(d) > limit2)) moved = 1;
+    const L::Index k = lane_slots(first, count - first < kLanes ? count - first : kLanes);
+    if (lane_moved(L::load3_run(position, first, k) - L::load3_run(reference, first, k), period, limit2)) moved = 1;
+  }
+  return moved != 0;
+}
+
+bool any_will_move(const IntegrationData& d, const double* reference, const double (&period)[3], double limit2) {
+  const std::size_t count = d.count;
+  const std::size_t blocks = (count + kLanes - 1) / kLanes;
+  const double half = 0.5 * d.dt_s;
+  const Vec g_half{Real(d.half_gravity_kick[0]), Real(d.half_gravity_kick[1]), Real(d.half_gravity_kick[2])};
+  long long moved = 0;
+#pragma omp parallel for schedule(static) reduction(| : moved) if (count > kParallelMinimum)
+  for (std::size_t block = 0; block < blocks; ++block) {
+    const std::size_t first = block * kLanes;
+    const L::Index k = lane_slots(first, count - first < kLanes ? count - first : kLanes);
+    // the next step's half kick and drift, as integrate does them (not wrapped: the
+    // displacement is)
+    Vec v = L::load3_run(d.velocity, first, k);
+    v += L::load3_run(d.force, first, k) * (half * L::load_run(d.inverse_mass, first, k)) + g_half;
+    const Vec x = L::load3_run(d.position, first, k) + v * d.dt_s;
+    if (lane_moved(x - L::load3_run(reference, first, k), period, limit2)) moved = 1;
   }
   return moved != 0;
 }
@@ -138,8 +171,7 @@ void integrate(const IntegrationData& d, bool drift) {
   for (std::size_t block = 0; block < blocks; ++block) {
     const std::size_t first = block * kLanes;
     const std::size_t lanes = count - first < kLanes ? count - first : kLanes;
-    L::Index k{};
-    for (std::size_t l = 0; l < kLanes; ++l) k[l] = static_cast<std::int32_t>(first + (l < lanes ? l : lanes - 1));
+    const L::Index k = lane_slots(first, lanes);
     Vec v = L::load3_run(d.velocity, first, k), w = L::load3_run(d.angular_velocity, first, k);
     v += L::load3_run(d.force, first, k) * (half * L::load_run(d.inverse_mass, first, k)) + g_half;
     w += L::load3_run(d.torque, first, k) * (half * L::load_run(d.inverse_inertia, first, k));

@@ -113,7 +113,17 @@ void index_pairs(PairList& pairs, const ParticleStore& particles, std::size_t lo
 bool NeighbourList::needs_rebuild(const ParticleStore& particles, const Box& box,
                                   std::size_t n) const {
   if (m_reference.size() != n) return true;
-  return any_moved(particles.position_m, m_reference, n, box, 0.25 * m_skin * m_skin);
+  return any_moved(particles.position_m, m_reference, 0, n, box, 0.25 * m_skin * m_skin);
+}
+
+bool NeighbourList::will_need_rebuild(const IntegrationData& gouge, const ParticleStore& particles,
+                                      const Box& box, std::size_t n, double plate_step_m) const {
+  if (m_reference.size() != n) return true;
+  // (the prediction and the step's own arithmetic may differ by a rounding of the box length)
+  const double limit = 0.5 * m_skin * (1.0 - 1e-9);
+  if (any_will_move(gouge, m_reference, box, limit * limit)) return true;
+  const double plate_limit = std::max(0.0, limit - plate_step_m * (1.0 + 1e-9));
+  return any_moved(particles.position_m, m_reference, gouge.count, n, box, plate_limit * plate_limit);
 }
 
 void NeighbourList::build(const ParticleStore& particles, const Box& box, PairList& pairs) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/snapshot.h"
+#include "engine/lane_kernels.h"
 #include "engine/pair_list.h"
 #include "model/particle_store.h"
 
@@ -39,6 +40,12 @@ class NeighbourList {
   // Whether one of the first `local_count` particles moved more than half the skin.
   bool needs_rebuild(const ParticleStore& particles, const Box& box,
                      std::size_t local_count) const;
+  // The same check for the next step, made now: whether the next drift of the gouge (the
+  // first `gouge.count` slots) or a plate move of at most `plate_step_m` can take one of the
+  // first `local_count` particles past half the skin. Never false when the next step's
+  // needs_rebuild is true (it keeps a margin for rounding); a little early at times.
+  bool will_need_rebuild(const IntegrationData& gouge, const ParticleStore& particles, const Box& box,
+                         std::size_t local_count, double plate_step_m) const;
 
   double skin_m() const { return m_skin; }
   std::int64_t builds() const { return m_builds; }

@@ -48,4 +48,16 @@ struct TopPlateMotion {
   double shear_velocity_m_per_s = 0.0;     // along +x
 };
 
+// The fastest the top plate can move in the next step under `motion` (the servo's speed is
+// not known before the plate forces are summed; its cap is).
+inline double top_plate_speed_bound_m_per_s(const TopPlateMotion& motion, const ServoParams& servo) {
+  double vertical = 0.0;
+  switch (motion.vertical) {
+    case VerticalControl::hold: break;
+    case VerticalControl::approach: vertical = std::abs(motion.approach_velocity_m_per_s); break;
+    case VerticalControl::servo: vertical = servo.max_velocity_m_per_s; break;
+  }
+  return std::hypot(motion.shear_velocity_m_per_s, vertical);
+}
+
 }  // namespace gouge

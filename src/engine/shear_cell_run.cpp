@@ -140,7 +140,9 @@ class Runner {
       case Stage::approach:
         if (m_sim.plate_forces.top_n.z > 0.5 * m_sim.servo.target_force_n) {
           m_progress.stage = Stage::compaction;
-          m_sim.motion.vertical = VerticalControl::servo;
+          TopPlateMotion motion = m_sim.motion();
+          motion.vertical = VerticalControl::servo;
+          m_sim.set_motion(motion);
           m_progress.chunk_start_step = step;
         }
         break;
@@ -223,7 +225,9 @@ class Runner {
            std::sqrt(m_config.material.density_kg_m3 / load.normal_stress_pa));
     }
     m_progress.shear_velocity_m_per_s = v;
-    m_sim.motion.shear_velocity_m_per_s = v;
+    TopPlateMotion motion = m_sim.motion();
+    motion.shear_velocity_m_per_s = v;
+    m_sim.set_motion(motion);
     // config.toml now says the velocity too; written before the checkpoint, so that a resume
     // from a shear checkpoint always finds it (a rerun with it set gives the same bits).
     m_resolved.loading.shear_velocity_m_per_s = v;
@@ -243,7 +247,7 @@ class Runner {
     // a grain struck by the rough plate leaves at up to (1 + e) times its speed.
     const double speed_limit =
         std::max(0.1 * std::sqrt(m_config.material.shear_modulus_pa / m_config.material.density_kg_m3),
-                 3.0 * std::abs(m_sim.motion.shear_velocity_m_per_s));
+                 3.0 * std::abs(m_sim.motion().shear_velocity_m_per_s));
     if (m.max_speed_m_per_s > speed_limit)
       throw Error(fmt::format(
           "the run went unstable at step {}: a particle moves at {:.3g} m/s (over 10 % of the "
@@ -266,7 +270,7 @@ class Runner {
     r.friction_bottom = ratio(m.shear_stress_bottom_pa, m.normal_stress_bottom_pa);
     r.friction = ratio(r.shear_stress_pa, r.normal_stress_pa);
     r.thickness_m = m.thickness_m;
-    r.inertial_number = m.thickness_m > 0 ? m_sim.motion.shear_velocity_m_per_s / m.thickness_m *
+    r.inertial_number = m.thickness_m > 0 ? m_sim.motion().shear_velocity_m_per_s / m.thickness_m *
                                                 m_sim.cell.mean_diameter_m *
                                                 std::sqrt(m_config.material.density_kg_m3 /
                                                           m_config.loading.normal_stress_pa)
@@ -367,8 +371,10 @@ RunSummary start_run(const SimulationConfig& config, const fs::path& run_dir,
   const auto diameters = sample_diameters(config.psd, config.cell.particles, config.seed);
   ShearCell cell = build_shear_cell(config, diameters, psd_mean_diameter(config.psd));
   Simulation sim(config, std::move(cell), comm);
-  sim.motion.vertical = VerticalControl::approach;
-  sim.motion.approach_velocity_m_per_s = config.loading.approach_velocity_m_per_s;
+  TopPlateMotion approach;
+  approach.vertical = VerticalControl::approach;
+  approach.approach_velocity_m_per_s = config.loading.approach_velocity_m_per_s;
+  sim.set_motion(approach);
 
   const bool created = !fs::exists(run_dir);
   try {

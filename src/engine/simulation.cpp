@@ -162,9 +162,15 @@ void Simulation::reduce_plates(double* max_overlap_fraction) {
       std::ilogb(std::max({std::abs(cell.box.lo.z), std::abs(cell.box.hi.z), 1e-300})) + 1;
   const int exponents[8] = {force_exponent, force_exponent, force_exponent, force_exponent,
                             force_exponent, force_exponent, height_exponent, height_exponent};
-  std::int64_t over_limit = max_overlap_fraction && *max_overlap_fraction > max_overlap_fraction_limit;
-  const std::vector<double> sum = exact_sums_at(*m_comm, std::span(m_plate_terms), exponents, {&over_limit, 1});
-  if (over_limit > 0) m_comm->max_in_place({max_overlap_fraction, 1});  // for the message
+  // (both flags are summed: > 0 when a rank raised one)
+  std::int64_t flags[2] = {max_overlap_fraction && *max_overlap_fraction > max_overlap_fraction_limit,
+                           neighbours.will_need_rebuild(
+                               integration_data(), ps, cell.box, local_count(),
+                               top_plate_speed_bound_m_per_s(m_motion, servo) * dt_s)};
+  const std::vector<double> sum = exact_sums_at(*m_comm, std::span(m_plate_terms), exponents, flags);
+  if (flags[0] > 0) m_comm->max_in_place({max_overlap_fraction, 1});  // for the message
+  m_next_step_rebuilds = flags[1] > 0;
+  m_rebuild_decided = true;
   plate_forces.top_n = {sum[0], sum[1], sum[2]};
   plate_forces.bottom_n = {sum[3], sum[4], sum[5]};
   const double top = sum[6] / static_cast<double>(std::max<std::int64_t>(1, m_top_count));
@@ -199,7 +205,7 @@ IntegrationData Simulation::integration_data() {
   d.inverse_mass = ps.inverse_mass.data();
   d.inverse_inertia = ps.inverse_inertia.data();
   d.dt_s = dt_s;
-  const Vec3 g_half = body_acceleration_m_per_s2 * (0.5 * dt_s);
+  const Vec3 g_half = m_body_acceleration_m_per_s2 * (0.5 * dt_s);
   d.half_gravity_kick[0] = g_half.x;
   d.half_gravity_kick[1] = g_half.y;
   d.half_gravity_kick[2] = g_half.z;
@@ -215,10 +221,10 @@ void Simulation::move_top_plate() {
   auto& ps = cell.particles;
   const Vec3 len = cell.box.length();
   // The velocity is decided from the forces of the previous step (the same on every rank).
-  Vec3 vt{motion.shear_velocity_m_per_s, 0.0, 0.0};
-  switch (motion.vertical) {
+  Vec3 vt{m_motion.shear_velocity_m_per_s, 0.0, 0.0};
+  switch (m_motion.vertical) {
     case VerticalControl::hold: break;
-    case VerticalControl::approach: vt.z = -motion.approach_velocity_m_per_s; break;
+    case VerticalControl::approach: vt.z = -m_motion.approach_velocity_m_per_s; break;
     case VerticalControl::servo:
       vt.z = servo_velocity(servo, plate_forces.top_n.z, thickness_m());
       break;
@@ -234,9 +240,35 @@ void Simulation::move_top_plate() {
   top_plate_displacement_x_m += vt.x * dt_s;
 }
 
+void Simulation::set_motion(const TopPlateMotion& motion) {
+  m_motion = motion;
+  m_rebuild_decided = false;  // (decided for the old motion's plate speed)
+}
+
+void Simulation::set_body_acceleration(Vec3 acceleration_m_per_s2) {
+  m_body_acceleration_m_per_s2 = acceleration_m_per_s2;
+  m_rebuild_decided = false;
+}
+
+bool Simulation::next_step_rebuilds() {
+  const bool moved_here = neighbours.needs_rebuild(cell.particles, cell.box, local_count());
+  if (!m_rebuild_decided) return m_comm->any(moved_here);
+  m_rebuild_decided = false;
+  if (moved_here && !m_next_step_rebuilds) {
+    // Something changed the particles between steps without telling: rebuilding keeps the
+    // list right on one rank; across ranks the others have already decided.
+    if (m_comm->size() > 1)
+      throw Error("internal: a particle moved past the Verlet skin where the step before ruled it out "
+                  "(the state was changed between steps)");
+    ++m_unforeseen_rebuilds;
+    return true;
+  }
+  return m_next_step_rebuilds;
+}
+
 void Simulation::update_neighbours() {
   auto& ps = cell.particles;
-  if (!m_comm->any(neighbours.needs_rebuild(ps, cell.box, local_count()))) {
+  if (!next_step_rebuilds()) {
     if (m_halo.decomposed()) m_halo.forward(ps);
     return;
   }

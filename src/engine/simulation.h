@@ -57,7 +57,6 @@ class Simulation {
   SideWalls walls;
   ContactLaw law;
   ServoParams servo;
-  TopPlateMotion motion;
   Vec3 top_plate_velocity_m_per_s{};
   PlateForces plate_forces{};
   double dt_s = 0.0;
@@ -68,8 +67,6 @@ class Simulation {
   double max_overlap_fraction_limit = 0.25;
   double sort_cell_size_m = 0.0;  // grid of the spatial sort (the neighbour cutoff)
   static constexpr std::int64_t kSortEveryBuilds = 20;
-  // A uniform body acceleration on the gouge particles (gravity); zero in the shear cell.
-  Vec3 body_acceleration_m_per_s2{};
   double last_max_overlap_fraction = 0.0;  // this rank's (all ranks' when one passed the limit)
 
   double area_m2() const { return cell.box.length().x * cell.box.length().y; }
@@ -79,6 +76,16 @@ class Simulation {
   void refresh_forces();  // recompute forces for the current positions (after set-up or restore)
   // Replaces the state with a whole one read from a checkpoint (any rank count wrote it).
   void restore(WholeState whole, std::int64_t neighbour_builds);
+
+  // How the top plate moves (the run's stages change it between steps).
+  const TopPlateMotion& motion() const { return m_motion; }
+  void set_motion(const TopPlateMotion& motion);
+  // A uniform body acceleration on the gouge particles (gravity); zero in the shear cell.
+  Vec3 body_acceleration_m_per_s2() const { return m_body_acceleration_m_per_s2; }
+  void set_body_acceleration(Vec3 acceleration_m_per_s2);
+  // Steps whose rebuild the decision of the step before missed (the particles were changed
+  // between steps from outside); on one rank they rebuild all the same, on several it is an error.
+  std::int64_t unforeseen_rebuilds() const { return m_unforeseen_rebuilds; }
 
   Communicator& comm() const { return *m_comm; }
   const BrickGrid& bricks() const { return m_halo.grid(); }
@@ -95,9 +102,11 @@ class Simulation {
   ForcePassResult compute_forces();
   void integrate_second_half();
   IntegrationData integration_data();  // what the integrator's lane kernel works on
-  // plate forces and thickness over all ranks; the largest overlap, when given, becomes the
-  // largest of all ranks if one of them passed the limit
+  // plate forces and thickness over all ranks, and whether the next step rebuilds the Verlet
+  // list; the largest overlap, when given, becomes the largest of all ranks if one of them
+  // passed the limit
   void reduce_plates(double* max_overlap_fraction = nullptr);
+  bool next_step_rebuilds();  // (decided by the last reduce_plates, or asked of all ranks now)
   void check_overlap(double max_overlap_fraction) const;
   SearchLayout search_layout() const;
 
@@ -109,6 +118,12 @@ class Simulation {
   std::size_t m_particle_count = 0, m_gouge_count = 0;
   std::vector<double> m_plate_terms[8];  // (reused: reduce_plates runs every step)
   PairList m_previous_pairs;             // the list before the last build (its buffers reused)
+  TopPlateMotion m_motion;
+  Vec3 m_body_acceleration_m_per_s2{};
+  // Whether the next step rebuilds, decided with the plate sums of the step before (one
+  // message a step less); invalid once something outside changes how the particles move.
+  bool m_rebuild_decided = false, m_next_step_rebuilds = true;
+  std::int64_t m_unforeseen_rebuilds = 0;
 };
 
 }  // namespace gouge

@@ -200,16 +200,16 @@ TEST(LaneKernels, DisplacementCheckFindsTheOneParticleThatMoved) {
     for (KernelIsa isa : {KernelIsa::scalar, KernelIsa::portable, KernelIsa::avx2, KernelIsa::avx512}) {
       if (!cpu_runs(isa)) continue;
       SCOPED_TRACE(name_of(isa) + ", " + std::to_string(n) + " particles");
-      EXPECT_FALSE(any_moved(x, ref, n, box, limit * limit, isa));
+      EXPECT_FALSE(any_moved(x, ref, 0, n, box, limit * limit, isa));
       for (std::size_t moved : {std::size_t(0), n / 2, n - 1}) {
         std::vector<Vec3> y = x;
         y[moved] = ref[moved] + Vec3{-1.1 * limit, 0, 0};  // across x = 0 when ref is near it
         y[moved].x = std::fmod(y[moved].x + 0.01, 0.01);
         ASSERT_GT(norm(minimum_image(box, ref[moved], y[moved])), limit);
-        EXPECT_TRUE(any_moved(y, ref, n, box, limit * limit, isa)) << moved;
+        EXPECT_TRUE(any_moved(y, ref, 0, n, box, limit * limit, isa)) << moved;
         // the last particles are outside `count`: not looked at
         if (moved == n - 1 && n > 1) {
-          EXPECT_FALSE(any_moved(y, ref, n - 1, box, limit * limit, isa));
+          EXPECT_FALSE(any_moved(y, ref, 0, n - 1, box, limit * limit, isa));
         }
       }
     }
@@ -281,6 +281,98 @@ TEST(LaneKernels, IntegratorHalfStepsAreVelocityVerletOnEveryInstructionSet) {
         for (int a = 0; a < 3; ++a) EXPECT_TRUE(same_bits(lanes[a], reference[a])) << name_of(isa) << " " << n;
       }
     }
+  }
+}
+
+}  // namespace
+}  // namespace gouge
+
+namespace gouge {
+namespace {
+
+// The displacement check made one step ahead (any_will_move) against the check made after the
+// step (integrate's drift, then any_moved), on every instruction set: for particles that land
+// anywhere from 0.5 to 1.5 times the limit from their reference, across the periodic boundary
+// too, the ahead check says yes whenever the check after the drift does, and no when every
+// particle lands inside the limit.
+TEST(LaneKernels, DisplacementCheckAheadAgreesWithTheCheckAfterTheDrift) {
+  Box box;
+  box.lo = {0, 0, 0};
+  box.hi = {0.01, 0.005, 0.01};
+  box.periodic = {true, false, false};
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double limit = 2.5e-5, dt = 5e-8;
+  int said_yes = 0, said_no = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const std::size_t n = 1 + trial % 19;
+    std::vector<Vec3> x(n), v(n), f(n), ref(n), w(n), t(n);
+    std::vector<double> im(n), ii(n, 1.0);
+    const double reach = 0.5 + u(rng);  // where the farthest particle lands, in limits
+    for (std::size_t p = 0; p < n; ++p) {
+      x[p] = {u(rng) * 0.01, u(rng) * 0.005, u(rng) * 0.01};
+      if (p % 3 == 0) x[p].x = p % 2 ? 1e-7 : 0.01 - 1e-7;
+      v[p] = {20 * (u(rng) - 0.5), 20 * (u(rng) - 0.5), u(rng) - 0.5};
+      f[p] = {u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5};
+      im[p] = 1e7 * (0.5 + u(rng));
+      // the reference at `reach` (the last particle) or less from where the drift takes x
+      const Vec3 v1 = v[p] + f[p] * (0.5 * dt * im[p]);
+      Vec3 dir{u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5};
+      const double here = p + 1 == n ? reach : reach * u(rng);
+      ref[p] = x[p] + v1 * dt - dir * (here * limit / norm(dir));
+      ref[p].x = std::fmod(ref[p].x + 0.02, 0.01);
+    }
+    IntegrationData d;
+    d.count = n;
+    d.position = reinterpret_cast<double*>(x.data());
+    d.velocity = reinterpret_cast<double*>(v.data());
+    d.angular_velocity = reinterpret_cast<double*>(w.data());
+    d.force = reinterpret_cast<const double*>(f.data());
+    d.torque = reinterpret_cast<const double*>(t.data());
+    d.inverse_mass = im.data();
+    d.inverse_inertia = ii.data();
+    d.dt_s = dt;
+    d.length_x_m = 0.01;
+    d.length_y_m = 0.005;
+    for (KernelIsa isa : {KernelIsa::scalar, KernelIsa::portable, KernelIsa::avx2, KernelIsa::avx512}) {
+      if (!cpu_runs(isa)) continue;
+      SCOPED_TRACE(name_of(isa) + ", trial " + std::to_string(trial));
+      const double ahead_limit = limit * (1.0 - 1e-9);
+      const bool ahead = any_will_move(d, ref, box, ahead_limit * ahead_limit, isa);
+      std::vector<Vec3> xs = x, vs = v, ws = w;
+      IntegrationData after = d;
+      after.position = reinterpret_cast<double*>(xs.data());
+      after.velocity = reinterpret_cast<double*>(vs.data());
+      after.angular_velocity = reinterpret_cast<double*>(ws.data());
+      integrate(after, true, isa);
+      const bool moved = any_moved(xs, ref, 0, n, box, limit * limit, isa);
+      if (moved) {
+        EXPECT_TRUE(ahead);
+      }
+      if (reach < 0.999) {
+        EXPECT_FALSE(ahead);
+      }
+      if (reach > 1.001) {
+        EXPECT_TRUE(ahead);
+      }
+      (ahead ? said_yes : said_no)++;
+    }
+  }
+  EXPECT_GT(said_yes, 100);
+  EXPECT_GT(said_no, 100);
+}
+
+// The check of slots [first, end) looks at those slots only.
+TEST(LaneKernels, DisplacementCheckOfARangeLooksAtThatRangeOnly) {
+  Box box;
+  box.hi = {1, 1, 1};
+  std::vector<Vec3> ref(20, Vec3{0.5, 0.5, 0.5}), x = ref;
+  x[3].z += 0.1;  // moved, outside [4, 20)
+  for (KernelIsa isa : {KernelIsa::scalar, KernelIsa::portable, KernelIsa::avx2, KernelIsa::avx512}) {
+    if (!cpu_runs(isa)) continue;
+    EXPECT_FALSE(any_moved(x, ref, 4, 20, box, 0.01 * 0.01, isa)) << name_of(isa);
+    EXPECT_TRUE(any_moved(x, ref, 3, 20, box, 0.01 * 0.01, isa)) << name_of(isa);
+    EXPECT_FALSE(any_moved(x, ref, 3, 3, box, 0.01 * 0.01, isa)) << name_of(isa);
   }
 }
 

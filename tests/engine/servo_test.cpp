@@ -49,7 +49,9 @@ std::pair<double, double> relaxation_steps(int grains, double time_constant_step
 
   Simulation sim(c, std::move(cell));
   EXPECT_NEAR(sim.thickness_m() / thickness, 1.0, 1e-9);
-  sim.motion.vertical = VerticalControl::servo;
+  TopPlateMotion servo;
+  servo.vertical = VerticalControl::servo;
+  sim.set_motion(servo);
   const double start_error = sim.plate_forces.top_n.z - kTargetForce;
   EXPECT_NEAR(start_error / (0.5 * kTargetForce), 1.0, 1e-6);
   double one = -1, two = -1;

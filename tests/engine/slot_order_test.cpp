@@ -18,8 +18,10 @@ namespace {
 // positions and angular velocities by id after `steps` steps
 std::map<std::int64_t, std::pair<Vec3, Vec3>> state_after(ShearCell cell, const SimulationConfig& config, int steps) {
   Simulation sim(config, std::move(cell));
-  sim.motion.vertical = VerticalControl::approach;
-  sim.motion.approach_velocity_m_per_s = 10.0;
+  TopPlateMotion approach;
+  approach.vertical = VerticalControl::approach;
+  approach.approach_velocity_m_per_s = 10.0;
+  sim.set_motion(approach);
   for (int k = 0; k < steps; ++k) sim.step();
   std::map<std::int64_t, std::pair<Vec3, Vec3>> out;
   const auto& ps = sim.cell.particles;

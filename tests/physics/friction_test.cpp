@@ -33,7 +33,7 @@ TEST(Friction, sliding_sphere_force_is_capped_at_mu_fn_then_rolls_at_five_sevent
       {r, {0.25, 0.25, plate_r + r - d_static}, {v0, 0, 0}},
       {plate_r, {0.25, 0.25, 0.0}, {}, {}, Role::bottom}};
   Simulation sim = testing::make_simulation(c, s, {0.5, 0.5, 0.5});
-  sim.body_acceleration_m_per_s2 = {0, 0, -g};
+  sim.set_body_acceleration({0, 0, -g});
   int sliding_samples = 0;
   double worst_cap_error = 0.0;
   bool slipping = true;
