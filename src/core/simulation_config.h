@@ -80,6 +80,7 @@ struct RunConfig {
   double neighbour_skin_diameters = 0.1; // Verlet skin, in mean diameters
   int threads = 0;                       // 0 = OpenMP default
   double max_overlap_fraction = 0.25;    // stop if an overlap exceeds this x the smaller radius
+  bool balance_bricks = true;            // several ranks: move the cuts by the measured times
 };
 
 struct OutputConfig {

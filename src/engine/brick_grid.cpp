@@ -12,12 +12,25 @@ namespace gouge {
 int BrickGrid::index_along(int dim, double coordinate) const {
   const int n = count(dim);
   if (n == 1) return 0;
+  const auto& f = faces[dim];
+  if (!f.empty()) {
+    // the brick whose lower face is the last one at or below the coordinate
+    const auto above = std::upper_bound(f.begin() + 1, f.end() - 1, coordinate);
+    return static_cast<int>(above - f.begin()) - 1;
+  }
   const double t = (coordinate - box.lo[dim]) / (box.hi[dim] - box.lo[dim]);
   return std::clamp(static_cast<int>(std::floor(t * n)), 0, n - 1);
 }
 
 double BrickGrid::lower(int dim, int index) const {
+  if (!faces[dim].empty()) return faces[dim][index];
   return box.lo[dim] + (box.hi[dim] - box.lo[dim]) * index / count(dim);
+}
+
+std::vector<double> BrickGrid::faces_along(int dim) const {
+  std::vector<double> out(count(dim) + 1);
+  for (int k = 0; k <= count(dim); ++k) out[k] = lower(dim, k);
+  return out;
 }
 
 int BrickGrid::neighbour(int rank, int dim, int step) const {

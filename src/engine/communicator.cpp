@@ -14,10 +14,8 @@ class SerialCommunicator final : public Communicator {
   void sum_in_place(std::span<std::int64_t>) override {}
   Bytes send_receive(const Bytes& message, int, int) override { return message; }
   Bytes send_receive(const Bytes& message, int, int, std::size_t) override { return message; }
-  std::vector<Bytes> send_receive_all(const std::vector<Exchange>& exchanges) override {
-    std::vector<Bytes> out;
-    for (const auto& e : exchanges) out.push_back(e.message);
-    return out;
+  void send_receive_all(std::span<const Exchange> exchanges, std::span<Bytes> received) override {
+    for (std::size_t k = 0; k < exchanges.size(); ++k) received[k] = exchanges[k].message;
   }
   std::vector<Bytes> gather_to_root(const Bytes& message) override { return {message}; }
   Bytes broadcast_from_root(const Bytes& message) override { return message; }

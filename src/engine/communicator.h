@@ -25,13 +25,14 @@ class Communicator {
   virtual Bytes send_receive(const Bytes& message, int to, int from) = 0;
   virtual Bytes send_receive(const Bytes& message, int to, int from, std::size_t expected_bytes) = 0;
   // Several such exchanges at once (one wait for all of them), each with its size known to
-  // both sides; exchange k of one rank pairs with exchange k of its peers.
+  // both sides; exchange k of one rank pairs with exchange k of its peers and its message
+  // lands in received[k] (resized: buffers kept from call to call are not reallocated).
   struct Exchange {
     Bytes message;
     int to = -1, from = -1;
     std::size_t expected_bytes = 0;
   };
-  virtual std::vector<Bytes> send_receive_all(const std::vector<Exchange>& exchanges) = 0;
+  virtual void send_receive_all(std::span<const Exchange> exchanges, std::span<Bytes> received) = 0;
   // Every rank's message, in rank order, on rank 0; an empty list on the others.
   virtual std::vector<Bytes> gather_to_root(const Bytes& message) = 0;
   // Rank 0's message on every rank.

@@ -165,34 +165,39 @@ void Halo::build_ghosts(ShearCell& cell, double reach_m) {
 
 void Halo::forward(ParticleStore& ps) {
   // The routes of one direction (up and down) at once; y after x, since y passes x ghosts on.
+  m_exchanges.resize(2);
+  m_received.resize(2);
   for (std::size_t first = 0; first < m_routes.size(); first += 2) {
-    std::vector<Communicator::Exchange> exchanges;
-    for (std::size_t r = first; r < std::min(first + 2, m_routes.size()); ++r) {
-      const Route& route = m_routes[r];
-      std::vector<ForwardState> out;
-      out.reserve(route.send_slots.size());
-      for (std::int32_t p : route.send_slots)
-        out.push_back({ps.position_m[p], ps.velocity_m_per_s[p], ps.angular_velocity_rad_per_s[p]});
-      Communicator::Exchange e;
-      append_pod(e.message, out.data(), out.size());
+    const std::size_t count = std::min<std::size_t>(2, m_routes.size() - first);
+    for (std::size_t r = 0; r < count; ++r) {
+      const Route& route = m_routes[first + r];
+      Communicator::Exchange& e = m_exchanges[r];
+      e.message.resize(route.send_slots.size() * sizeof(ForwardState));
+      std::byte* at = e.message.data();
+      for (std::int32_t p : route.send_slots) {
+        const ForwardState s{ps.position_m[p], ps.velocity_m_per_s[p], ps.angular_velocity_rad_per_s[p]};
+        std::memcpy(at, &s, sizeof s);
+        at += sizeof s;
+      }
       e.to = route.to;
       e.from = route.from;
       e.expected_bytes = (route.receive_end - route.receive_begin) * sizeof(ForwardState);
-      exchanges.push_back(std::move(e));
     }
-    const std::vector<Bytes> received = m_comm->send_receive_all(exchanges);
-    for (std::size_t r = first; r < std::min(first + 2, m_routes.size()); ++r) {
-      const Route& route = m_routes[r];
-      const auto got = pods_of<ForwardState>(received[r - first]);
-      if (got.size() != route.receive_end - route.receive_begin)
-        throw Error("internal: a ghost exchange received " + std::to_string(got.size()) +
-                    " particles where it expected " +
-                    std::to_string(route.receive_end - route.receive_begin));
-      for (std::size_t k = 0; k < got.size(); ++k) {
-        const std::size_t g = route.receive_begin + k;
-        ps.position_m[g] = got[k].position_m;
-        ps.velocity_m_per_s[g] = got[k].velocity_m_per_s;
-        ps.angular_velocity_rad_per_s[g] = got[k].angular_velocity_rad_per_s;
+    m_comm->send_receive_all(std::span(m_exchanges.data(), count), std::span(m_received.data(), count));
+    for (std::size_t r = 0; r < count; ++r) {
+      const Route& route = m_routes[first + r];
+      const Bytes& got = m_received[r];
+      const std::size_t expected = route.receive_end - route.receive_begin;
+      if (got.size() != expected * sizeof(ForwardState))
+        throw Error("internal: a ghost exchange received " + std::to_string(got.size() / sizeof(ForwardState)) +
+                    " particles where it expected " + std::to_string(expected));
+      const std::byte* at = got.data();
+      for (std::size_t g = route.receive_begin; g < route.receive_end; ++g, at += sizeof(ForwardState)) {
+        ForwardState s;
+        std::memcpy(&s, at, sizeof s);
+        ps.position_m[g] = s.position_m;
+        ps.velocity_m_per_s[g] = s.velocity_m_per_s;
+        ps.angular_velocity_rad_per_s[g] = s.angular_velocity_rad_per_s;
       }
     }
   }

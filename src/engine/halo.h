@@ -22,6 +22,8 @@ class Halo {
   Halo(const BrickGrid& grid, Communicator& comm) : m_grid(grid), m_comm(&comm) {}
 
   const BrickGrid& grid() const { return m_grid; }
+  // New brick faces (the load balance), taking effect at the next migrate.
+  void set_grid(const BrickGrid& grid) { m_grid = grid; }
   bool decomposed() const { return m_grid.bricks() > 1; }
   // Keeps this rank's particles of a whole cell (every rank builds the same one).
   void keep_own(ShearCell& cell, SideWalls& walls) const;
@@ -47,6 +49,9 @@ class Halo {
   BrickGrid m_grid;
   Communicator* m_comm;
   std::vector<Route> m_routes;
+  // forward's messages, kept from step to step so that a step allocates nothing
+  std::vector<Communicator::Exchange> m_exchanges;
+  std::vector<Bytes> m_received;
   std::vector<Vec3> m_bin;
   std::size_t m_local_count = 0;
 };

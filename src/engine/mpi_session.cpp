@@ -62,13 +62,16 @@ class MpiCommunicator final : public Communicator {
                  checked(in.size()), MPI_BYTE, source, 2, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     return in;
   }
-  std::vector<Bytes> send_receive_all(const std::vector<Exchange>& exchanges) override {
-    std::vector<Bytes> in(exchanges.size());
-    std::vector<MPI_Request> requests;
+  void send_receive_all(std::span<const Exchange> exchanges, std::span<Bytes> in) override {
+    std::vector<MPI_Request>& requests = m_requests;
+    requests.clear();
     requests.reserve(2 * exchanges.size());
     for (std::size_t k = 0; k < exchanges.size(); ++k) {
       const auto& e = exchanges[k];
-      if (e.from < 0) continue;
+      if (e.from < 0) {
+        in[k].clear();
+        continue;
+      }
       in[k].resize(e.expected_bytes);
       requests.emplace_back();
       MPI_Irecv(in[k].data(), checked(in[k].size()), MPI_BYTE, e.from, 10 + static_cast<int>(k),
@@ -82,7 +85,6 @@ class MpiCommunicator final : public Communicator {
                 MPI_COMM_WORLD, &requests.back());
     }
     MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
-    return in;
   }
   std::vector<Bytes> gather_to_root(const Bytes& message) override {
     std::uint64_t size = message.size();
@@ -115,6 +117,7 @@ class MpiCommunicator final : public Communicator {
 
  private:
   int m_rank = 0, m_size = 1;
+  std::vector<MPI_Request> m_requests;  // (reused: the ghost exchange runs every step)
 };
 
 }  // namespace

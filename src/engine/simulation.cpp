@@ -2,11 +2,13 @@
 #include "engine/simulation.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
 #include "core/error.h"
+#include "engine/brick_balance.h"
 #include "physics/material.h"
 #include "engine/contact_history.h"
 #include "engine/exact_sum.h"
@@ -19,6 +21,9 @@
 namespace gouge {
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // What a particle touches: another particle of the same material (a grain or a plate grain),
 // or a side wall, which is rigid and flat.
@@ -80,6 +85,7 @@ Simulation::Simulation(const SimulationConfig& config, ShearCell shear_cell, Com
   walls.y_hi_m = cell.box.hi.y;
   walls.law = make_law(config, config.material.wall_friction, r_mean, Counterpart::rigid_wall);
   max_overlap_fraction_limit = config.run.max_overlap_fraction;
+  balance_bricks = config.run.balance_bricks;
   double r_max = 0.0;
   for (double r : cell.particles.radius_m) r_max = std::max(r_max, r);
   sort_cell_size_m = 2.0 * r_max + neighbours.skin_m();
@@ -282,7 +288,11 @@ void Simulation::update_neighbours() {
     return;
   }
   auto springs = spring_records(pairs, ps);
-  if (m_halo.decomposed()) m_halo.migrate(cell, walls, springs);
+  if (m_halo.decomposed()) {
+    if (balance_bricks) rebalance_bricks();
+    m_halo.migrate(cell, walls, springs);
+  }
+  const auto build_start = Clock::now();
   // Every so many builds the particles are put back in spatial order (cheap next to the
   // build, and what keeps two threads from fighting over cache lines).
   if (neighbours.builds() % kSortEveryBuilds == 0) sort_spatially(cell, walls, sort_cell_size_m);
@@ -290,6 +300,28 @@ void Simulation::update_neighbours() {
   neighbours.build(ps, cell.box, search_layout(), pairs);
   apply_spring_records(pairs, ps, springs);
   index_pairs(pairs, ps, local_count());
+  m_busy_s += seconds_since(build_start);
+}
+
+void Simulation::rebalance_bricks() {
+  // every rank's busy time, to every rank (each fills its own place)
+  std::vector<double> busy(static_cast<std::size_t>(m_comm->size()), 0.0);
+  busy[static_cast<std::size_t>(m_comm->rank())] = m_busy_s;
+  m_comm->max_in_place(busy);
+  m_busy_s = 0.0;
+  BrickGrid grid = m_halo.grid();
+  for (int dim = 0; dim < 2; ++dim) {
+    const int n = grid.count(dim);
+    if (n == 1) continue;
+    std::vector<double> slab_busy(static_cast<std::size_t>(n), 0.0);  // the slowest brick of each slab
+    for (int r = 0; r < m_comm->size(); ++r) {
+      double& s = slab_busy[static_cast<std::size_t>(grid.index_of_rank(r, dim))];
+      s = std::max(s, busy[static_cast<std::size_t>(r)]);
+    }
+    // (a face moves at most half a ghost reach a build: no particle skips a brick)
+    grid.faces[dim] = balanced_faces(grid.faces_along(dim), slab_busy, m_ghost_reach_m, 0.5 * m_ghost_reach_m);
+  }
+  m_halo.set_grid(grid);
 }
 
 ForcePassResult Simulation::compute_forces() {
@@ -299,11 +331,15 @@ ForcePassResult Simulation::compute_forces() {
 void Simulation::integrate_second_half() { integrate(integration_data(), false); }
 
 void Simulation::step() {
+  auto start = Clock::now();
   integrate_first_half();
   move_top_plate();
+  m_busy_s += seconds_since(start);
   update_neighbours();
+  start = Clock::now();
   last_max_overlap_fraction = compute_forces().max_overlap_fraction;
   integrate_second_half();
+  m_busy_s += seconds_since(start);
   reduce_plates(&last_max_overlap_fraction);  // (all ranks learn whether one passed the limit)
   ++step_count;
   time_s += dt_s;

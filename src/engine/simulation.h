@@ -65,6 +65,7 @@ class Simulation {
   std::int64_t step_count = 0;
   double top_plate_displacement_x_m = 0.0;  // total x travel of the top plate
   double max_overlap_fraction_limit = 0.25;
+  bool balance_bricks = true;  // (run.balance_bricks)
   double sort_cell_size_m = 0.0;  // grid of the spatial sort (the neighbour cutoff)
   static constexpr std::int64_t kSortEveryBuilds = 20;
   double last_max_overlap_fraction = 0.0;  // this rank's (all ranks' when one passed the limit)
@@ -124,6 +125,9 @@ class Simulation {
   // message a step less); invalid once something outside changes how the particles move.
   bool m_rebuild_decided = false, m_next_step_rebuilds = true;
   std::int64_t m_unforeseen_rebuilds = 0;
+  // Seconds this rank computed (not waited) since the bricks were last balanced.
+  double m_busy_s = 0.0;
+  void rebalance_bricks();  // moves the cuts by the ranks' busy times (engine/brick_balance)
 };
 
 }  // namespace gouge

@@ -242,6 +242,10 @@ std::vector<ConfigKey> make_keys() {
   keys.push_back(real_key(GOUGE_FIELD(run, max_overlap_fraction), "", interval(0, false, 1, true),
                           "the run stops as unstable if an overlap exceeds this fraction of the "
                           "smaller radius"));
+  keys.push_back(boolean_key(GOUGE_FIELD(run, balance_bricks),
+                             "on several MPI ranks: move the cuts between the bricks at every neighbour-list "
+                             "build so that every rank computes for the same time (slower cores get smaller "
+                             "bricks); changes no result, only the speed; false: even cuts"));
 
   keys.push_back(integer_key(GOUGE_FIELD(output, timeseries_every_steps), "steps", at_least(1),
                              "one row of timeseries.csv every this many steps"));

@@ -140,7 +140,7 @@ TEST(ConfigSchema, EveryKeyNameIsUniqueAndRangesHoldTheirDefaults) {
       EXPECT_TRUE(key.range.contains(static_cast<double>(*integer))) << key.full_name();
     }
   }
-  EXPECT_EQ(names.size(), 52u) << "a field was added: add it to the schema and to same_config.h";
+  EXPECT_EQ(names.size(), 53u) << "a field was added: add it to the schema and to same_config.h";
 }
 
 TEST(ConfigSchema, RangesDescribeThemselvesAsWritten) {

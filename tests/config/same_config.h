@@ -52,6 +52,7 @@ inline void expect_same_config(const SimulationConfig& a, const SimulationConfig
   EXPECT_EQ(a.run.neighbour_skin_diameters, b.run.neighbour_skin_diameters);
   EXPECT_EQ(a.run.threads, b.run.threads);
   EXPECT_EQ(a.run.max_overlap_fraction, b.run.max_overlap_fraction);
+  EXPECT_EQ(a.run.balance_bricks, b.run.balance_bricks);
   EXPECT_EQ(a.output.timeseries_every_steps, b.output.timeseries_every_steps);
   EXPECT_EQ(a.output.snapshot_every_steps, b.output.snapshot_every_steps);
   EXPECT_EQ(a.output.snapshot_every_strain, b.output.snapshot_every_strain);
