@@ -117,11 +117,25 @@ class Runner {
                       ? fmt::format("finished: shear strain {:.3f} after {} steps", strain(), s.steps)
                       : fmt::format("stopped at step {} (strain {:.3f}): continue with gouge run --resume {}",
                                     s.steps, strain(), m_dir.string()));
+    print_brick_faces();
     return s;
   }
 
  private:
   double strain() const { return shear_strain(m_sim, m_progress); }
+
+  // Where the load balance left the cuts (on several ranks, with the progress line).
+  void print_brick_faces() const {
+    if (m_sim.comm().size() == 1 || !is_root() || !m_control.progress) return;
+    const BrickGrid& bricks = m_sim.bricks();
+    for (int dim = 0; dim < 2; ++dim) {
+      if (bricks.count(dim) == 1) continue;
+      std::string faces;
+      for (double f : bricks.faces_along(dim)) faces += fmt::format(" {:.3f}", f * 1e3);
+      fmt::print(stderr, "gouge run: the brick faces along {} at{} mm (run.balance_bricks)\n", dim == 0 ? "x" : "y",
+                 faces);
+    }
+  }
 
   // Ranks get a signal at slightly different times: they agree on the step to stop at, every
   // 50 steps on several ranks (a message each), every step on one.

@@ -37,6 +37,12 @@ for np in 2 4; do
   same r1 r$np
 done
 grep -q "4 ranks, the box cut into 2 x 2 bricks" r4.err || { echo "4 ranks did not cut y"; exit 1; }
+# 4 ranks on fewer cores compute unevenly: the load balance moved the cuts (and the bits above
+# are still those of one rank)
+faces=$(grep "brick faces along x" r4.err | sed 's/.* at //; s/ mm.*//')
+echo "x faces: $faces"
+echo "$faces" | awk '{ if (NF != 3) exit 1; even = ($1 + $3) / 2; d = $2 - even; if (d < 0) d = -d; exit !(d > 1e-3) }' \
+  || { echo "the load balance did not move the x cut of 4 ranks ($faces)"; exit 1; }
 steps=$(tail -1 r1/timeseries.csv | cut -d, -f1)
 "${MPI[@]}" -np 2 "$G" run -q "${SETS[@]}" -o s23 --stop-after-steps $((steps / 2))
 "${MPI[@]}" -np 3 "$G" run -q --resume s23
