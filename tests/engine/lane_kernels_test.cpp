@@ -177,14 +177,20 @@ TEST(LaneKernels, TheChosenKernelRunsOnThisCpu) {
 namespace gouge {
 namespace {
 
-// The Verlet list's displacement check on every instruction set against the minimum image of
-// core/, particle by particle: with one particle over the limit (anywhere, across the periodic
-// boundary too) the answer is yes, with none it is no.
-TEST(LaneKernels, DisplacementCheckFindsTheOneParticleThatMoved) {
+// A 10 x 5 x 10 mm box, periodic along x only (as the shear cell).
+Box periodic_x_box() {
   Box box;
   box.lo = {0, 0, 0};
   box.hi = {0.01, 0.005, 0.01};
   box.periodic = {true, false, false};
+  return box;
+}
+
+// The Verlet list's displacement check on every instruction set against the minimum image of
+// core/, particle by particle: with one particle over the limit (anywhere, across the periodic
+// boundary too) the answer is yes, with none it is no.
+TEST(LaneKernels, DisplacementCheckFindsTheOneParticleThatMoved) {
+  const Box box = periodic_x_box();
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double limit = 2.5e-5;
@@ -296,10 +302,7 @@ namespace {
 // too, the ahead check says yes whenever the check after the drift does, and no when every
 // particle lands inside the limit.
 TEST(LaneKernels, DisplacementCheckAheadAgreesWithTheCheckAfterTheDrift) {
-  Box box;
-  box.lo = {0, 0, 0};
-  box.hi = {0.01, 0.005, 0.01};
-  box.periodic = {true, false, false};
+  const Box box = periodic_x_box();
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double limit = 2.5e-5, dt = 5e-8;
