@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
     gouge::read_checkpoint(checkpoint, sim, progress);
     // engineering shear strain as the run defines it (0 before shear)
     const double strain = progress.stage >= gouge::Stage::shear && progress.shear_start_thickness_m > 0
-                              ? (sim.top_plate_displacement_x_m - progress.shear_start_displacement_x_m) /
+                              ? (sim.top_plate_displacement_x_m() - progress.shear_start_displacement_x_m) /
                                     progress.shear_start_thickness_m
                               : 0.0;
     const gouge::Snapshot s = gouge::snapshot_of(sim, strain);

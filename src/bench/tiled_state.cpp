@@ -150,12 +150,10 @@ void make_tiled_state(const fs::path& prepared_dir, const fs::path& tiled_dir, i
   WholeState whole = tile_along_x(gather_whole_state(original), copies);
   Simulation sim(bigger, whole.cell);
   sim.set_motion(original.motion());
-  sim.restore(std::move(whole), original.neighbours.builds());  // (the plate forces: sums of the copies')
-  sim.step_count = original.step_count;
-  sim.time_s = original.time_s;
-  sim.top_plate_displacement_x_m = original.top_plate_displacement_x_m;
-  sim.top_plate_velocity_m_per_s = original.top_plate_velocity_m_per_s;
-  if (sim.dt_s != original.dt_s) throw Error("internal: the tiled cell has another time step");
+  const RunClock clock{original.step_count(), original.time_s(), original.top_plate_displacement_x_m(),
+                       original.top_plate_velocity_m_per_s()};
+  sim.restore(std::move(whole), original.neighbours().builds(), clock);  // (the plate forces: sums of the copies')
+  if (sim.dt_s() != original.dt_s()) throw Error("internal: the tiled cell has another time step");
 
   // Built beside the final folder and renamed: a half-made folder is never taken for a state.
   const fs::path building = tiled_dir.string() + ".building";

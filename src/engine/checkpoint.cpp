@@ -80,13 +80,13 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim,
     walls.write("force_lo", whole.wall_force_lo_n);
     walls.write("force_hi", whole.wall_force_hi_n);
     auto s = f.create_group("state");
-    s.set_attribute("step", sim.step_count);
-    s.set_attribute("time_s", sim.time_s);
-    s.set_attribute("dt_s", sim.dt_s);
-    s.set_attribute("neighbour_builds", sim.neighbours.builds());
-    s.set_attribute("top_plate_displacement_x_m", sim.top_plate_displacement_x_m);
-    s.write("top_plate_velocity", std::vector<Vec3>{sim.top_plate_velocity_m_per_s});
-    s.write("plate_forces", std::vector<Vec3>{sim.plate_forces.top_n, sim.plate_forces.bottom_n});
+    s.set_attribute("step", sim.step_count());
+    s.set_attribute("time_s", sim.time_s());
+    s.set_attribute("dt_s", sim.dt_s());
+    s.set_attribute("neighbour_builds", sim.neighbours().builds());
+    s.set_attribute("top_plate_displacement_x_m", sim.top_plate_displacement_x_m());
+    s.write("top_plate_velocity", std::vector<Vec3>{sim.top_plate_velocity_m_per_s()});
+    s.write("plate_forces", std::vector<Vec3>{sim.plate_forces().top_n, sim.plate_forces().bottom_n});
     s.set_attribute("vertical_control", static_cast<std::int64_t>(sim.motion().vertical));
     s.set_attribute("approach_velocity_m_per_s", sim.motion().approach_velocity_m_per_s);
     s.set_attribute("shear_velocity_m_per_s", sim.motion().shear_velocity_m_per_s);
@@ -168,15 +168,15 @@ void read_checkpoint(const std::filesystem::path& path, Simulation& sim, RunProg
   motion.approach_velocity_m_per_s = s.double_attribute("approach_velocity_m_per_s");
   motion.shear_velocity_m_per_s = s.double_attribute("shear_velocity_m_per_s");
   sim.set_motion(motion);
-  sim.restore(std::move(whole), s.int64_attribute("neighbour_builds"));
-  sim.step_count = s.int64_attribute("step");
-  sim.time_s = s.double_attribute("time_s");
-  if (s.double_attribute("dt_s") != sim.dt_s)
+  if (s.double_attribute("dt_s") != sim.dt_s())
     f.fail("the time step of the checkpoint differs from the configuration's: config.toml was changed");
-  sim.top_plate_displacement_x_m = s.double_attribute("top_plate_displacement_x_m");
-  sim.top_plate_velocity_m_per_s = s.read_vec3s("top_plate_velocity").at(0);
+  RunClock clock;
+  clock.step_count = s.int64_attribute("step");
+  clock.time_s = s.double_attribute("time_s");
+  clock.top_plate_displacement_x_m = s.double_attribute("top_plate_displacement_x_m");
+  clock.top_plate_velocity_m_per_s = s.read_vec3s("top_plate_velocity").at(0);
   const auto pf = s.read_vec3s("plate_forces");
-  sim.plate_forces = {pf.at(0), pf.at(1)};
+  sim.restore(std::move(whole), s.int64_attribute("neighbour_builds"), clock, PlateForces{pf.at(0), pf.at(1)});
   auto r = f.open_group("progress");
   pr.stage = static_cast<Stage>(r.int64_attribute("stage"));
   pr.compaction_chunks = r.int64_attribute("compaction_chunks");

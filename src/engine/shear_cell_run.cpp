@@ -47,7 +47,7 @@ void write_status(const fs::path& run_dir, const std::string& state, std::int64_
 // then; 0 before shear.
 double shear_strain(const Simulation& sim, const RunProgress& progress) {
   if (progress.stage < Stage::shear || progress.shear_start_thickness_m <= 0) return 0.0;
-  return (sim.top_plate_displacement_x_m - progress.shear_start_displacement_x_m) /
+  return (sim.top_plate_displacement_x_m() - progress.shear_start_displacement_x_m) /
          progress.shear_start_thickness_m;
 }
 
@@ -77,7 +77,7 @@ class Runner {
   RunSummary run(std::optional<TimeseriesWriter> timeseries) {
     m_timeseries = std::move(timeseries);
     const auto t0 = std::chrono::steady_clock::now();
-    const std::int64_t first_step = m_sim.step_count;
+    const std::int64_t first_step = m_sim.step_count();
     std::string state = "finished";
     bool interrupted = false;
     try {
@@ -89,7 +89,7 @@ class Runner {
           break;
         }
         if (m_control.stop_after_steps >= 0 &&
-            m_sim.step_count - first_step >= m_control.stop_after_steps) {
+            m_sim.step_count() - first_step >= m_control.stop_after_steps) {
           state = "stopped";
           break;
         }
@@ -97,21 +97,21 @@ class Runner {
         after_step();
       }
     } catch (const Error& e) {
-      write_status(m_dir, "failed", m_sim.step_count, strain(), e.what());
+      write_status(m_dir, "failed", m_sim.step_count(), strain(), e.what());
       m_line.finish("");
       throw;
     }
     write_checkpoint(m_dir / "checkpoint.h5", m_sim, m_progress);
-    write_status(m_dir, state, m_sim.step_count, strain());
+    write_status(m_dir, state, m_sim.step_count(), strain());
     RunSummary s;
     s.state = state;
     s.interrupted = interrupted;
-    s.steps = m_sim.step_count;
+    s.steps = m_sim.step_count();
     s.shear_strain = strain();
     s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     s.particles = m_sim.particle_count();
     if (s.wall_seconds > 0)
-      s.particle_steps_per_second = static_cast<double>(m_sim.step_count - first_step) *
+      s.particle_steps_per_second = static_cast<double>(m_sim.step_count() - first_step) *
                                     s.particles / s.wall_seconds;
     m_line.finish(state == "finished"
                       ? fmt::format("finished: shear strain {:.3f} after {} steps", strain(), s.steps)
@@ -143,16 +143,16 @@ class Runner {
     Communicator& comm = m_sim.comm();
     const bool asked = g_stop_requested || m_stop_asked;
     if (comm.size() == 1) return asked;
-    return m_sim.step_count % 50 == 0 && comm.any(asked);
+    return m_sim.step_count() % 50 == 0 && comm.any(asked);
   }
 
   void after_step() {
     const auto& out = m_config.output;
-    const std::int64_t step = m_sim.step_count;
+    const std::int64_t step = m_sim.step_count();
     const Measurement m = m_sim.measure_plates_only();
     switch (m_progress.stage) {
       case Stage::approach:
-        if (m_sim.plate_forces.top_n.z > 0.5 * m_sim.servo.target_force_n) {
+        if (m_sim.plate_forces().top_n.z > 0.5 * m_sim.servo().target_force_n) {
           m_progress.stage = Stage::compaction;
           TopPlateMotion motion = m_sim.motion();
           motion.vertical = VerticalControl::servo;
@@ -201,11 +201,11 @@ class Runner {
     m_progress.chunk_sum_normal_top_pa += m.normal_stress_top_pa;
     m_progress.chunk_sum_normal_bottom_pa += m.normal_stress_bottom_pa;
     ++m_progress.chunk_samples;
-    if (m_sim.step_count - m_progress.chunk_start_step < load.compaction_chunk_steps) return;
+    if (m_sim.step_count() - m_progress.chunk_start_step < load.compaction_chunk_steps) return;
     const double top = m_progress.chunk_sum_normal_top_pa / m_progress.chunk_samples;
     const double bottom = m_progress.chunk_sum_normal_bottom_pa / m_progress.chunk_samples;
     ++m_progress.compaction_chunks;
-    m_progress.chunk_start_step = m_sim.step_count;
+    m_progress.chunk_start_step = m_sim.step_count();
     m_progress.chunk_samples = 0;
     m_progress.chunk_sum_normal_top_pa = m_progress.chunk_sum_normal_bottom_pa = 0.0;
     const double target = load.normal_stress_pa;
@@ -227,15 +227,15 @@ class Runner {
 
   void begin_shear() {
     m_progress.stage = Stage::shear;
-    m_progress.shear_start_step = m_sim.step_count;
+    m_progress.shear_start_step = m_sim.step_count();
     m_progress.shear_start_thickness_m = m_sim.thickness_m();
-    m_progress.shear_start_displacement_x_m = m_sim.top_plate_displacement_x_m;
+    m_progress.shear_start_displacement_x_m = m_sim.top_plate_displacement_x_m();
     const auto& load = m_config.loading;
     double v = load.shear_velocity_m_per_s;
     if (v <= 0.0) {
       // I = gamma_dot d sqrt(rho / sigma), gamma_dot = V / H
       v = load.inertial_number * m_progress.shear_start_thickness_m /
-          (m_sim.cell.mean_diameter_m *
+          (m_sim.cell().mean_diameter_m *
            std::sqrt(m_config.material.density_kg_m3 / load.normal_stress_pa));
     }
     m_progress.shear_velocity_m_per_s = v;
@@ -255,7 +255,7 @@ class Runner {
     if (!std::isfinite(m.kinetic_energy_j) || !std::isfinite(m.normal_stress_top_pa))
       throw Error(fmt::format("the run went unstable at step {}: NaN in the state. Lower "
                               "run.timestep_safety or the plate velocities",
-                              m_sim.step_count));
+                              m_sim.step_count()));
     // 10 % of the shear-wave speed: nothing in a shear cell moves that fast unless it exploded.
     // Fast shear (I ~ 0.1 moves the plate at several % of it) is allowed 3 x the plate speed:
     // a grain struck by the rough plate leaves at up to (1 + e) times its speed.
@@ -267,10 +267,10 @@ class Runner {
           "the run went unstable at step {}: a particle moves at {:.3g} m/s (over 10 % of the "
           "shear-wave speed and 3 x the plate speed, {:.3g} m/s): the kinetic energy exploded. "
           "Lower run.timestep_safety (time step {:.3g} s) or the plate velocities",
-          m_sim.step_count, m.max_speed_m_per_s, speed_limit, m_sim.dt_s));
+          m_sim.step_count(), m.max_speed_m_per_s, speed_limit, m_sim.dt_s()));
     TimeseriesRow r{};
-    r.step = m_sim.step_count;
-    r.time_s = m_sim.time_s;
+    r.step = m_sim.step_count();
+    r.time_s = m_sim.time_s();
     r.stage = m_progress.stage == Stage::shear || m_progress.stage == Stage::finished ? "shear" : "compaction";
     r.shear_strain = strain();
     r.shear_stress_top_pa = m.shear_stress_top_pa;
@@ -285,7 +285,7 @@ class Runner {
     r.friction = ratio(r.shear_stress_pa, r.normal_stress_pa);
     r.thickness_m = m.thickness_m;
     r.inertial_number = m.thickness_m > 0 ? m_sim.motion().shear_velocity_m_per_s / m.thickness_m *
-                                                m_sim.cell.mean_diameter_m *
+                                                m_sim.cell().mean_diameter_m *
                                                 std::sqrt(m_config.material.density_kg_m3 /
                                                           m_config.loading.normal_stress_pa)
                                           : 0.0;
@@ -317,7 +317,7 @@ class Runner {
     std::sort(files.begin(), files.end());
     for (const auto& f : files) {
       const Snapshot s = read_snapshot_hdf5(f);
-      if (s.step <= m_sim.step_count) m_vtk->add_existing(s);
+      if (s.step <= m_sim.step_count()) m_vtk->add_existing(s);
     }
   }
 
@@ -332,12 +332,12 @@ class Runner {
                          target, m_last_friction, m_last_normal * 1e-6);
     } else {
       text = fmt::format("{}  sigma_top {:.2f}/{:.2f} MPa", stage_name(m_progress.stage),
-                         m_sim.plate_forces.top_n.z / m_sim.area_m2() * 1e-6,
+                         m_sim.plate_forces().top_n.z / m_sim.area_m2() * 1e-6,
                          m_config.loading.normal_stress_pa * 1e-6);
     }
-    m_line.update(text, m_sim.step_count, m_sim.particle_count(), fraction);
+    m_line.update(text, m_sim.step_count(), m_sim.particle_count(), fraction);
     if (m_control.on_progress &&
-        !m_control.on_progress({stage_name(m_progress.stage), m_sim.step_count, strain(), fraction, text}))
+        !m_control.on_progress({stage_name(m_progress.stage), m_sim.step_count(), strain(), fraction, text}))
       m_stop_asked = true;
   }
 
@@ -420,12 +420,12 @@ RunSummary resume_run(const SimulationConfig& config, const fs::path& run_dir,
   if (progress.stage == Stage::finished) {
     RunSummary s;
     s.state = "finished";
-    s.steps = sim.step_count;
+    s.steps = sim.step_count();
     s.shear_strain = shear_strain(sim, progress);
     s.particles = sim.particle_count();
     return s;
   }
-  const std::int64_t step = sim.step_count;
+  const std::int64_t step = sim.step_count();
   write_status(run_dir, "running", step, shear_strain(sim, progress));
   Runner runner(config, run_dir, std::move(sim), progress, control);
   return runner.run(comm.is_root() ? std::optional(TimeseriesWriter::resume(run_dir / "timeseries.csv", step))

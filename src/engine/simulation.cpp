@@ -63,57 +63,57 @@ ContactLaw make_law(const SimulationConfig& config, double friction, double mean
 }  // namespace
 
 Simulation::Simulation(const SimulationConfig& config, ShearCell shear_cell, Communicator& comm)
-    : cell(std::move(shear_cell)),
-      neighbours(config.run.neighbour_skin_diameters * cell.mean_diameter_m),
+    : m_cell(std::move(shear_cell)),
+      m_neighbours(config.run.neighbour_skin_diameters * m_cell.mean_diameter_m),
       m_comm(&comm),
-      m_halo(BrickGrid{cell.box}, comm) {
+      m_halo(BrickGrid{m_cell.box}, comm) {
   double r_min = std::numeric_limits<double>::max(), m_min = r_min, r_mean = 0.0;
-  for (std::size_t p = 0; p < cell.gouge_count; ++p) {
-    r_min = std::min(r_min, cell.particles.radius_m[p]);
-    m_min = std::min(m_min, cell.particles.mass_kg[p]);
-    r_mean += cell.particles.radius_m[p];
+  for (std::size_t p = 0; p < m_cell.gouge_count; ++p) {
+    r_min = std::min(r_min, m_cell.particles.radius_m[p]);
+    m_min = std::min(m_min, m_cell.particles.mass_kg[p]);
+    r_mean += m_cell.particles.radius_m[p];
   }
-  r_mean /= std::max<std::size_t>(1, cell.gouge_count);
-  dt_s = default_timestep_s(config, r_min, m_min, r_mean);
-  rayleigh_time_s = physics::rayleigh_time_s(r_min, config.material.density_kg_m3,
+  r_mean /= std::max<std::size_t>(1, m_cell.gouge_count);
+  m_dt_s = default_timestep_s(config, r_min, m_min, r_mean);
+  m_rayleigh_time_s = physics::rayleigh_time_s(r_min, config.material.density_kg_m3,
                                              config.material.shear_modulus_pa,
                                              config.material.poisson_ratio);
-  law = make_law(config, config.material.friction, r_mean, Counterpart::particle);
-  walls.present = !cell.box.periodic[1];
-  walls.y_lo_m = cell.box.lo.y;
-  walls.skin_m = neighbours.skin_m();
-  walls.y_hi_m = cell.box.hi.y;
-  walls.law = make_law(config, config.material.wall_friction, r_mean, Counterpart::rigid_wall);
-  max_overlap_fraction_limit = config.run.max_overlap_fraction;
-  balance_bricks = config.run.balance_bricks;
+  m_law = make_law(config, config.material.friction, r_mean, Counterpart::particle);
+  m_walls.present = !m_cell.box.periodic[1];
+  m_walls.y_lo_m = m_cell.box.lo.y;
+  m_walls.skin_m = m_neighbours.skin_m();
+  m_walls.y_hi_m = m_cell.box.hi.y;
+  m_walls.law = make_law(config, config.material.wall_friction, r_mean, Counterpart::rigid_wall);
+  m_max_overlap_fraction_limit = config.run.max_overlap_fraction;
+  m_balance_bricks = config.run.balance_bricks;
   double r_max = 0.0;
-  for (double r : cell.particles.radius_m) r_max = std::max(r_max, r);
-  sort_cell_size_m = 2.0 * r_max + neighbours.skin_m();
-  m_ghost_reach_m = 2.0 * r_max + neighbours.skin_m();
+  for (double r : m_cell.particles.radius_m) r_max = std::max(r_max, r);
+  m_sort_cell_size_m = 2.0 * r_max + m_neighbours.skin_m();
+  m_ghost_reach_m = 2.0 * r_max + m_neighbours.skin_m();
 
   const double area = area_m2();
-  servo.target_force_n = config.loading.normal_stress_pa * area;
+  m_servo.target_force_n = config.loading.normal_stress_pa * area;
   const double modulus = servo_layer_modulus_pa(config.loading);
-  servo.layer_modulus_times_area_n = modulus * area;
-  servo.time_constant_s = config.loading.servo_time_constant_steps * dt_s;
-  servo.max_velocity_m_per_s = config.loading.servo_max_velocity_m_per_s;
+  m_servo.layer_modulus_times_area_n = modulus * area;
+  m_servo.time_constant_s = config.loading.servo_time_constant_steps * m_dt_s;
+  m_servo.max_velocity_m_per_s = config.loading.servo_max_velocity_m_per_s;
 
-  const Vec3 len = cell.box.length();
-  const double min_box = cell.box.periodic[1] ? std::min(len.x, len.y) : len.x;
-  if (min_box < 2.0 * (2.0 * r_max + neighbours.skin_m()))
+  const Vec3 len = m_cell.box.length();
+  const double min_box = m_cell.box.periodic[1] ? std::min(len.x, len.y) : len.x;
+  if (min_box < 2.0 * (2.0 * r_max + m_neighbours.skin_m()))
     throw Error("the periodic box (" + std::to_string(min_box) +
                 " m) must be at least twice the neighbour cutoff: make cell.length_x_diameters "
                 "(and width_y_diameters when periodic) larger");
-  m_top_count = static_cast<std::int64_t>(cell.top_end - cell.top_begin);
-  m_bottom_count = static_cast<std::int64_t>(cell.bottom_end - cell.bottom_begin);
-  m_particle_count = cell.particles.size();
-  m_gouge_count = cell.gouge_count;
+  m_top_count = static_cast<std::int64_t>(m_cell.top_end - m_cell.top_begin);
+  m_bottom_count = static_cast<std::int64_t>(m_cell.bottom_end - m_cell.bottom_begin);
+  m_particle_count = m_cell.particles.size();
+  m_gouge_count = m_cell.gouge_count;
   if (comm.size() > 1) {
     // A brick twice the reach wide keeps a ghost from being sent back to where it came from
     // within a stage and leaves room for the grains to move between builds.
-    m_halo = Halo(choose_brick_grid(comm.size(), cell.box, m_ghost_reach_m), comm);
-    m_halo.keep_own(cell, walls);
-    m_halo.build_ghosts(cell, m_ghost_reach_m);
+    m_halo = Halo(choose_brick_grid(comm.size(), m_cell.box, m_ghost_reach_m), comm);
+    m_halo.keep_own(m_cell, m_walls);
+    m_halo.build_ghosts(m_cell, m_ghost_reach_m);
   }
   refresh_forces();
 }
@@ -122,40 +122,40 @@ SearchLayout Simulation::search_layout() const {
   SearchLayout layout;
   layout.local_count = local_count();
   if (m_halo.decomposed()) layout.bin_positions = &m_halo.bin_positions();
-  for (int k = 0; k < 3; ++k) layout.wrap[k] = cell.box.periodic[k] && m_halo.grid().count(k) == 1;
+  for (int k = 0; k < 3; ++k) layout.wrap[k] = m_cell.box.periodic[k] && m_halo.grid().count(k) == 1;
   return layout;
 }
 
 void Simulation::refresh_forces() {
-  if (m_comm->any(neighbours.needs_rebuild(cell.particles, cell.box, local_count()))) {
-    neighbours.build(cell.particles, cell.box, search_layout(), pairs);
-    apply_spring_records(pairs, cell.particles, spring_records(pairs, cell.particles));
-    index_pairs(pairs, cell.particles, local_count());
+  if (m_comm->any(m_neighbours.needs_rebuild(m_cell.particles, m_cell.box, local_count()))) {
+    m_neighbours.build(m_cell.particles, m_cell.box, search_layout(), m_pairs);
+    apply_spring_records(m_pairs, m_cell.particles, spring_records(m_pairs, m_cell.particles));
+    index_pairs(m_pairs, m_cell.particles, local_count());
   }
   // Evaluate on copies of the springs: a refresh must not advance the contact history.
-  const auto springs = pairs.spring_m;
-  const auto wall_lo = walls.spring_lo_m, wall_hi = walls.spring_hi_m;
+  const auto springs = m_pairs.spring_m;
+  const auto wall_lo = m_walls.spring_lo_m, wall_hi = m_walls.spring_hi_m;
   const ForcePassResult r = compute_forces();
-  pairs.spring_m = springs;
+  m_pairs.spring_m = springs;
   if (!wall_lo.empty()) {
-    walls.spring_lo_m = wall_lo;
-    walls.spring_hi_m = wall_hi;
+    m_walls.spring_lo_m = wall_lo;
+    m_walls.spring_hi_m = wall_hi;
   }
-  last_max_overlap_fraction = r.max_overlap_fraction;
+  m_last_max_overlap_fraction = r.max_overlap_fraction;
   reduce_plates();
 }
 
 void Simulation::reduce_plates(double* max_overlap_fraction) {
-  const auto& ps = cell.particles;
+  const auto& ps = m_cell.particles;
   std::vector<double>* terms = m_plate_terms;
   for (int s = 0; s < 8; ++s) terms[s].clear();
-  for (std::size_t p = cell.top_begin; p < cell.top_end; ++p) {
+  for (std::size_t p = m_cell.top_begin; p < m_cell.top_end; ++p) {
     terms[0].push_back(ps.force_n[p].x);
     terms[1].push_back(ps.force_n[p].y);
     terms[2].push_back(ps.force_n[p].z);
     terms[6].push_back(ps.position_m[p].z);
   }
-  for (std::size_t p = cell.bottom_begin; p < cell.bottom_end; ++p) {
+  for (std::size_t p = m_cell.bottom_begin; p < m_cell.bottom_end; ++p) {
     terms[3].push_back(ps.force_n[p].x);
     terms[4].push_back(ps.force_n[p].y);
     terms[5].push_back(ps.force_n[p].z);
@@ -163,35 +163,35 @@ void Simulation::reduce_plates(double* max_overlap_fraction) {
   }
   // Scales known beforehand (the target force, the box height) make it one message a step;
   // whether a rank's overlap passed the limit goes with it.
-  const int force_exponent = std::ilogb(std::max(servo.target_force_n, 1e-300));
+  const int force_exponent = std::ilogb(std::max(m_servo.target_force_n, 1e-300));
   const int height_exponent =
-      std::ilogb(std::max({std::abs(cell.box.lo.z), std::abs(cell.box.hi.z), 1e-300})) + 1;
+      std::ilogb(std::max({std::abs(m_cell.box.lo.z), std::abs(m_cell.box.hi.z), 1e-300})) + 1;
   const int exponents[8] = {force_exponent, force_exponent, force_exponent, force_exponent,
                             force_exponent, force_exponent, height_exponent, height_exponent};
   // (both flags are summed: > 0 when a rank raised one)
-  std::int64_t flags[2] = {max_overlap_fraction && *max_overlap_fraction > max_overlap_fraction_limit,
-                           neighbours.will_need_rebuild(
-                               integration_data(), ps, cell.box, local_count(),
-                               top_plate_speed_bound_m_per_s(m_motion, servo) * dt_s)};
+  std::int64_t flags[2] = {max_overlap_fraction && *max_overlap_fraction > m_max_overlap_fraction_limit,
+                           m_neighbours.will_need_rebuild(
+                               integration_data(), ps, m_cell.box, local_count(),
+                               top_plate_speed_bound_m_per_s(m_motion, m_servo) * m_dt_s)};
   const std::vector<double> sum = exact_sums_at(*m_comm, std::span(m_plate_terms), exponents, flags);
   if (flags[0] > 0) m_comm->max_in_place({max_overlap_fraction, 1});  // for the message
   m_next_step_rebuilds = flags[1] > 0;
   m_rebuild_decided = true;
-  plate_forces.top_n = {sum[0], sum[1], sum[2]};
-  plate_forces.bottom_n = {sum[3], sum[4], sum[5]};
+  m_plate_forces.top_n = {sum[0], sum[1], sum[2]};
+  m_plate_forces.bottom_n = {sum[3], sum[4], sum[5]};
   const double top = sum[6] / static_cast<double>(std::max<std::int64_t>(1, m_top_count));
   const double bottom = sum[7] / static_cast<double>(std::max<std::int64_t>(1, m_bottom_count));
-  m_thickness_m = top - bottom - cell.plate_diameter_m;
+  m_thickness_m = top - bottom - m_cell.plate_diameter_m;
 }
 
 void Simulation::check_overlap(double worst) const {
-  if (worst <= max_overlap_fraction_limit) return;
+  if (worst <= m_max_overlap_fraction_limit) return;
   std::ostringstream msg;
-  msg << "the run went unstable at step " << step_count << " (t = " << time_s
+  msg << "the run went unstable at step " << m_step_count << " (t = " << m_time_s
       << " s): a contact overlap reached " << worst * 100.0
       << " % of the smaller radius (limit run.max_overlap_fraction = "
-      << max_overlap_fraction_limit * 100.0 << " %). The time step (" << dt_s << " s, "
-      << dt_s / rayleigh_time_s << " x the Rayleigh time of the smallest particle; the default is 0.2 of it, or less for a "
+      << m_max_overlap_fraction_limit * 100.0 << " %). The time step (" << m_dt_s << " s, "
+      << m_dt_s / m_rayleigh_time_s << " x the Rayleigh time of the smallest particle; the default is 0.2 of it, or less for a "
          "stiff linear spring)"
       << " is too large for the stiffness or the plates move too fast: lower "
          "run.timestep_safety (or run.timestep_s), loading.approach_velocity_m_per_s, "
@@ -200,9 +200,9 @@ void Simulation::check_overlap(double worst) const {
 }
 
 IntegrationData Simulation::integration_data() {
-  auto& ps = cell.particles;
+  auto& ps = m_cell.particles;
   IntegrationData d;
-  d.count = cell.gouge_count;
+  d.count = m_cell.gouge_count;
   d.position = reinterpret_cast<double*>(ps.position_m.data());
   d.velocity = reinterpret_cast<double*>(ps.velocity_m_per_s.data());
   d.angular_velocity = reinterpret_cast<double*>(ps.angular_velocity_rad_per_s.data());
@@ -210,40 +210,40 @@ IntegrationData Simulation::integration_data() {
   d.torque = reinterpret_cast<const double*>(ps.torque_n_m.data());
   d.inverse_mass = ps.inverse_mass.data();
   d.inverse_inertia = ps.inverse_inertia.data();
-  d.dt_s = dt_s;
-  const Vec3 g_half = m_body_acceleration_m_per_s2 * (0.5 * dt_s);
+  d.dt_s = m_dt_s;
+  const Vec3 g_half = m_body_acceleration_m_per_s2 * (0.5 * m_dt_s);
   d.half_gravity_kick[0] = g_half.x;
   d.half_gravity_kick[1] = g_half.y;
   d.half_gravity_kick[2] = g_half.z;
-  d.length_x_m = cell.box.length().x;
-  d.length_y_m = cell.box.length().y;
-  d.periodic_y = cell.box.periodic[1];
+  d.length_x_m = m_cell.box.length().x;
+  d.length_y_m = m_cell.box.length().y;
+  d.periodic_y = m_cell.box.periodic[1];
   return d;
 }
 
 void Simulation::integrate_first_half() { integrate(integration_data(), true); }
 
 void Simulation::move_top_plate() {
-  auto& ps = cell.particles;
-  const Vec3 len = cell.box.length();
+  auto& ps = m_cell.particles;
+  const Vec3 len = m_cell.box.length();
   // The velocity is decided from the forces of the previous step (the same on every rank).
   Vec3 vt{m_motion.shear_velocity_m_per_s, 0.0, 0.0};
   switch (m_motion.vertical) {
     case VerticalControl::hold: break;
     case VerticalControl::approach: vt.z = -m_motion.approach_velocity_m_per_s; break;
     case VerticalControl::servo:
-      vt.z = servo_velocity(servo, plate_forces.top_n.z, thickness_m());
+      vt.z = servo_velocity(m_servo, m_plate_forces.top_n.z, thickness_m());
       break;
   }
-  top_plate_velocity_m_per_s = vt;
+  m_top_plate_velocity_m_per_s = vt;
   Vec3* x = ps.position_m.data();
   Vec3* v = ps.velocity_m_per_s.data();
-  for (std::size_t p = cell.top_begin; p < cell.top_end; ++p) {
+  for (std::size_t p = m_cell.top_begin; p < m_cell.top_end; ++p) {
     v[p] = vt;
-    x[p] += vt * dt_s;
+    x[p] += vt * m_dt_s;
     if (x[p].x >= len.x) x[p].x -= len.x; else if (x[p].x < 0.0) x[p].x += len.x;
   }
-  top_plate_displacement_x_m += vt.x * dt_s;
+  m_top_plate_displacement_x_m += vt.x * m_dt_s;
 }
 
 void Simulation::set_motion(const TopPlateMotion& motion) {
@@ -257,7 +257,7 @@ void Simulation::set_body_acceleration(Vec3 acceleration_m_per_s2) {
 }
 
 bool Simulation::next_step_rebuilds() {
-  const bool moved_here = neighbours.needs_rebuild(cell.particles, cell.box, local_count());
+  const bool moved_here = m_neighbours.needs_rebuild(m_cell.particles, m_cell.box, local_count());
   if (!m_rebuild_decided) return m_comm->any(moved_here);
   m_rebuild_decided = false;
   if (moved_here && !m_next_step_rebuilds) {
@@ -273,33 +273,33 @@ bool Simulation::next_step_rebuilds() {
 }
 
 void Simulation::update_neighbours() {
-  auto& ps = cell.particles;
+  auto& ps = m_cell.particles;
   if (!next_step_rebuilds()) {
     if (m_halo.decomposed()) m_halo.forward(ps);
     return;
   }
-  if (!m_halo.decomposed() && neighbours.builds() % kSortEveryBuilds != 0) {
+  if (!m_halo.decomposed() && m_neighbours.builds() % kSortEveryBuilds != 0) {
     // No particle changes its slot: the springs go over by slot (and the old list's buffers
     // serve the next one).
-    std::swap(pairs, m_previous_pairs);
-    neighbours.build(ps, cell.box, search_layout(), pairs);
-    carry_springs_by_slot(m_previous_pairs, pairs, local_count());
-    index_pairs(pairs, ps, local_count());
+    std::swap(m_pairs, m_previous_pairs);
+    m_neighbours.build(ps, m_cell.box, search_layout(), m_pairs);
+    carry_springs_by_slot(m_previous_pairs, m_pairs, local_count());
+    index_pairs(m_pairs, ps, local_count());
     return;
   }
-  auto springs = spring_records(pairs, ps);
+  auto springs = spring_records(m_pairs, ps);
   if (m_halo.decomposed()) {
-    if (balance_bricks) rebalance_bricks();
-    m_halo.migrate(cell, walls, springs);
+    if (m_balance_bricks) rebalance_bricks();
+    m_halo.migrate(m_cell, m_walls, springs);
   }
   const auto build_start = Clock::now();
   // Every so many builds the particles are put back in spatial order (cheap next to the
   // build, and what keeps two threads from fighting over cache lines).
-  if (neighbours.builds() % kSortEveryBuilds == 0) sort_spatially(cell, walls, sort_cell_size_m);
-  if (m_halo.decomposed()) m_halo.build_ghosts(cell, m_ghost_reach_m);
-  neighbours.build(ps, cell.box, search_layout(), pairs);
-  apply_spring_records(pairs, ps, springs);
-  index_pairs(pairs, ps, local_count());
+  if (m_neighbours.builds() % kSortEveryBuilds == 0) sort_spatially(m_cell, m_walls, m_sort_cell_size_m);
+  if (m_halo.decomposed()) m_halo.build_ghosts(m_cell, m_ghost_reach_m);
+  m_neighbours.build(ps, m_cell.box, search_layout(), m_pairs);
+  apply_spring_records(m_pairs, ps, springs);
+  index_pairs(m_pairs, ps, local_count());
   m_busy_s += seconds_since(build_start);
 }
 
@@ -325,7 +325,7 @@ void Simulation::rebalance_bricks() {
 }
 
 ForcePassResult Simulation::compute_forces() {
-  return compute_contact_forces(law, dt_s, cell.box, cell.particles, local_count(), pairs, walls);
+  return compute_contact_forces(m_law, m_dt_s, m_cell.box, m_cell.particles, local_count(), m_pairs, m_walls);
 }
 
 void Simulation::integrate_second_half() { integrate(integration_data(), false); }
@@ -337,32 +337,32 @@ void Simulation::step() {
   m_busy_s += seconds_since(start);
   update_neighbours();
   start = Clock::now();
-  last_max_overlap_fraction = compute_forces().max_overlap_fraction;
+  m_last_max_overlap_fraction = compute_forces().max_overlap_fraction;
   integrate_second_half();
   m_busy_s += seconds_since(start);
-  reduce_plates(&last_max_overlap_fraction);  // (all ranks learn whether one passed the limit)
-  ++step_count;
-  time_s += dt_s;
-  check_overlap(last_max_overlap_fraction);
+  reduce_plates(&m_last_max_overlap_fraction);  // (all ranks learn whether one passed the limit)
+  ++m_step_count;
+  m_time_s += m_dt_s;
+  check_overlap(m_last_max_overlap_fraction);
 }
 
 Measurement Simulation::measure_plates_only() const {
   Measurement m{};
   const double area = area_m2();
-  m.normal_stress_top_pa = plate_forces.top_n.z / area;
-  m.normal_stress_bottom_pa = -plate_forces.bottom_n.z / area;
-  m.shear_stress_top_pa = -plate_forces.top_n.x / area;
-  m.shear_stress_bottom_pa = plate_forces.bottom_n.x / area;
+  m.normal_stress_top_pa = m_plate_forces.top_n.z / area;
+  m.normal_stress_bottom_pa = -m_plate_forces.bottom_n.z / area;
+  m.shear_stress_top_pa = -m_plate_forces.top_n.x / area;
+  m.shear_stress_bottom_pa = m_plate_forces.bottom_n.x / area;
   return m;
 }
 
 Measurement Simulation::measure() const {
   Measurement m = measure_plates_only();
   m.thickness_m = thickness_m();
-  const auto& ps = cell.particles;
-  std::vector<double> energy(cell.gouge_count);
+  const auto& ps = m_cell.particles;
+  std::vector<double> energy(m_cell.gouge_count);
   double vmax2 = 0.0;
-  for (std::size_t p = 0; p < cell.gouge_count; ++p) {
+  for (std::size_t p = 0; p < m_cell.gouge_count; ++p) {
     const double v2 = norm2(ps.velocity_m_per_s[p]);
     energy[p] = 0.5 * ps.mass_kg[p] * v2 +
                 0.5 / ps.inverse_inertia[p] * norm2(ps.angular_velocity_rad_per_s[p]);
@@ -373,11 +373,11 @@ Measurement Simulation::measure() const {
   m.max_speed_m_per_s = std::sqrt(vmax2);
   std::int64_t counts[2] = {0, 0};
   const std::size_t n = local_count();
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
+  for (std::size_t k = 0; k < m_pairs.size(); ++k) {
     // each pair once: by the rank that holds its first particle
-    if (static_cast<std::size_t>(pairs.i[k]) < n && norm2(pairs.force_on_i_n[k]) > 0.0) {
+    if (static_cast<std::size_t>(m_pairs.i[k]) < n && norm2(m_pairs.force_on_i_n[k]) > 0.0) {
       ++counts[0];
-      if (ps.role[pairs.i[k]] == Role::gouge && ps.role[pairs.j[k]] == Role::gouge) ++counts[1];
+      if (ps.role[m_pairs.i[k]] == Role::gouge && ps.role[m_pairs.j[k]] == Role::gouge) ++counts[1];
     }
   }
   m_comm->sum_in_place(counts);
@@ -386,23 +386,24 @@ Measurement Simulation::measure() const {
   return m;
 }
 
-void Simulation::restore(WholeState whole, std::int64_t neighbour_builds) {
+void Simulation::restore(WholeState whole, std::int64_t neighbour_builds, const RunClock& clock,
+                         const std::optional<PlateForces>& stored_plate_forces) {
   // The whole cell, then this rank's brick of it with ghosts reaching far enough for every
   // pair of the stored list (its ends may have moved up to half the skin each since it was built).
   const std::vector<std::int64_t> whole_ids = whole.cell.particles.id;  // slots of the file
   const SlotsById whole_slots(whole_ids);
-  cell = std::move(whole.cell);
-  walls.spring_lo_m = std::move(whole.wall_spring_lo_m);
-  walls.spring_hi_m = std::move(whole.wall_spring_hi_m);
-  walls.force_lo_n = std::move(whole.wall_force_lo_n);
-  walls.force_hi_n = std::move(whole.wall_force_hi_n);
-  m_top_count = static_cast<std::int64_t>(cell.top_end - cell.top_begin);
-  m_bottom_count = static_cast<std::int64_t>(cell.bottom_end - cell.bottom_begin);
+  m_cell = std::move(whole.cell);
+  m_walls.spring_lo_m = std::move(whole.wall_spring_lo_m);
+  m_walls.spring_hi_m = std::move(whole.wall_spring_hi_m);
+  m_walls.force_lo_n = std::move(whole.wall_force_lo_n);
+  m_walls.force_hi_n = std::move(whole.wall_force_hi_n);
+  m_top_count = static_cast<std::int64_t>(m_cell.top_end - m_cell.top_begin);
+  m_bottom_count = static_cast<std::int64_t>(m_cell.bottom_end - m_cell.bottom_begin);
   if (m_halo.decomposed()) {
-    m_halo.keep_own(cell, walls);
-    m_halo.build_ghosts(cell, m_ghost_reach_m + neighbours.skin_m());
+    m_halo.keep_own(m_cell, m_walls);
+    m_halo.build_ghosts(m_cell, m_ghost_reach_m + m_neighbours.skin_m());
   }
-  auto& ps = cell.particles;
+  auto& ps = m_cell.particles;
   const std::size_t n = local_count();
   const SlotsById slots(ps.id);  // the local particles and the ghosts
   PairList restored;
@@ -421,14 +422,20 @@ void Simulation::restore(WholeState whole, std::int64_t neighbour_builds) {
     restored.torque_on_j_n_m.push_back(whole.pairs.torque_on_j_n_m[k]);
   }
   index_pairs(restored, ps, n);
-  pairs = std::move(restored);
+  m_pairs = std::move(restored);
   std::vector<Vec3> reference;
   if (!whole.neighbour_reference_m.empty()) {
     reference.resize(n);
     for (std::size_t p = 0; p < n; ++p) reference[p] = whole.neighbour_reference_m[whole_slots.find(ps.id[p])];
   }
-  neighbours.restore(std::move(reference), neighbour_builds);
+  m_neighbours.restore(std::move(reference), neighbour_builds);
   reduce_plates();
+  // (none of it enters reduce_plates: the decision made ahead there still holds)
+  m_step_count = clock.step_count;
+  m_time_s = clock.time_s;
+  m_top_plate_displacement_x_m = clock.top_plate_displacement_x_m;
+  m_top_plate_velocity_m_per_s = clock.top_plate_velocity_m_per_s;
+  if (stored_plate_forces) m_plate_forces = *stored_plate_forces;
 }
 
 }  // namespace gouge

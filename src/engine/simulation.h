@@ -5,6 +5,7 @@
 // local slots, then the ghosts: engine/halo) and every rank calls every method in the same
 // order; what a method returns is the whole cell's, the same on every rank.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,14 @@ namespace gouge {
 
 struct PlateForces {
   Vec3 top_n, bottom_n;  // summed contact forces on each plate's particles
+};
+
+// Where a run stands in time, as a checkpoint stores it (restored as is, not recomputed).
+struct RunClock {
+  std::int64_t step_count = 0;
+  double time_s = 0.0;
+  double top_plate_displacement_x_m = 0.0;  // total x travel of the top plate
+  Vec3 top_plate_velocity_m_per_s{};        // of the last step
 };
 
 // Measured state at one instant (the time-series row before strain bookkeeping).
@@ -50,33 +59,35 @@ class Simulation {
   // The plate stresses only: cheap enough for every step.
   Measurement measure_plates_only() const;
 
-  // state (public: read by outputs and checkpoints)
-  ShearCell cell;
-  PairList pairs;
-  NeighbourList neighbours;
-  SideWalls walls;
-  ContactLaw law;
-  ServoParams servo;
-  Vec3 top_plate_velocity_m_per_s{};
-  PlateForces plate_forces{};
-  double dt_s = 0.0;
-  double rayleigh_time_s = 0.0;  // of the smallest gouge particle
-  double time_s = 0.0;
-  std::int64_t step_count = 0;
-  double top_plate_displacement_x_m = 0.0;  // total x travel of the top plate
-  double max_overlap_fraction_limit = 0.25;
-  bool balance_bricks = true;  // (run.balance_bricks)
-  double sort_cell_size_m = 0.0;  // grid of the spatial sort (the neighbour cutoff)
-  static constexpr std::int64_t kSortEveryBuilds = 20;
-  double last_max_overlap_fraction = 0.0;  // this rank's (all ranks' when one passed the limit)
+  // The state, read by outputs and checkpoints; it changes only through the methods here.
+  const ShearCell& cell() const { return m_cell; }
+  const PairList& pairs() const { return m_pairs; }
+  const NeighbourList& neighbours() const { return m_neighbours; }
+  const SideWalls& walls() const { return m_walls; }
+  const ContactLaw& law() const { return m_law; }
+  const ServoParams& servo() const { return m_servo; }
+  Vec3 top_plate_velocity_m_per_s() const { return m_top_plate_velocity_m_per_s; }
+  const PlateForces& plate_forces() const { return m_plate_forces; }
+  double dt_s() const { return m_dt_s; }
+  double rayleigh_time_s() const { return m_rayleigh_time_s; }  // of the smallest gouge particle
+  double time_s() const { return m_time_s; }
+  std::int64_t step_count() const { return m_step_count; }
+  double top_plate_displacement_x_m() const { return m_top_plate_displacement_x_m; }  // total x travel
+  double max_overlap_fraction_limit() const { return m_max_overlap_fraction_limit; }
+  bool balance_bricks() const { return m_balance_bricks; }  // (run.balance_bricks)
+  double sort_cell_size_m() const { return m_sort_cell_size_m; }  // grid of the spatial sort
+  // This rank's largest overlap of the last force pass (all ranks' when one passed the limit).
+  double last_max_overlap_fraction() const { return m_last_max_overlap_fraction; }
 
-  double area_m2() const { return cell.box.length().x * cell.box.length().y; }
+  double area_m2() const { return m_cell.box.length().x * m_cell.box.length().y; }
   // Mean top-plate height minus mean bottom-plate height minus a plate diameter, as of the
   // last force pass (the plates do not move in between).
   double thickness_m() const { return m_thickness_m; }
   void refresh_forces();  // recompute forces for the current positions (after set-up or restore)
-  // Replaces the state with a whole one read from a checkpoint (any rank count wrote it).
-  void restore(WholeState whole, std::int64_t neighbour_builds);
+  // Replaces the state with a whole one read from a checkpoint (any rank count wrote it), then
+  // sets the clock; the plate forces, when given, replace the sums of the restored forces.
+  void restore(WholeState whole, std::int64_t neighbour_builds, const RunClock& clock,
+               const std::optional<PlateForces>& stored_plate_forces = std::nullopt);
 
   // How the top plate moves (the run's stages change it between steps).
   const TopPlateMotion& motion() const { return m_motion; }
@@ -87,11 +98,17 @@ class Simulation {
   // Steps whose rebuild the decision of the step before missed (the particles were changed
   // between steps from outside); on one rank they rebuild all the same, on several it is an error.
   std::int64_t unforeseen_rebuilds() const { return m_unforeseen_rebuilds; }
+  // For tests and tools that change the particles between steps on purpose: the next step
+  // then decides afresh (on all ranks) whether to rebuild the Verlet list.
+  ParticleStore& particles_for_editing() {
+    m_rebuild_decided = false;
+    return m_cell.particles;
+  }
 
   Communicator& comm() const { return *m_comm; }
   const BrickGrid& bricks() const { return m_halo.grid(); }
   // This rank's particles: slots [0, local_count()) (gouge, bottom plate, top plate); ghosts after.
-  std::size_t local_count() const { return cell.top_end; }
+  std::size_t local_count() const { return m_cell.top_end; }
   std::size_t particle_count() const { return m_particle_count; }  // on all ranks
   std::size_t gouge_count() const { return m_gouge_count; }        // on all ranks
 
@@ -111,6 +128,26 @@ class Simulation {
   void check_overlap(double max_overlap_fraction) const;
   SearchLayout search_layout() const;
 
+  static constexpr std::int64_t kSortEveryBuilds = 20;  // builds between spatial sorts
+
+  // (m_cell first: the neighbour list and the halo are made from it)
+  ShearCell m_cell;
+  PairList m_pairs;
+  NeighbourList m_neighbours;
+  SideWalls m_walls;
+  ContactLaw m_law;
+  ServoParams m_servo;
+  Vec3 m_top_plate_velocity_m_per_s{};
+  PlateForces m_plate_forces{};
+  double m_dt_s = 0.0;
+  double m_rayleigh_time_s = 0.0;
+  double m_time_s = 0.0;
+  std::int64_t m_step_count = 0;
+  double m_top_plate_displacement_x_m = 0.0;
+  double m_max_overlap_fraction_limit = 0.25;
+  bool m_balance_bricks = true;
+  double m_sort_cell_size_m = 0.0;
+  double m_last_max_overlap_fraction = 0.0;
   Communicator* m_comm;
   Halo m_halo;
   double m_ghost_reach_m = 0.0;

@@ -8,10 +8,10 @@ Snapshot snapshot_of(const Simulation& sim, double shear_strain) {
   const WholeState whole = gather_whole_state(sim);
   Snapshot s;
   if (!sim.comm().is_root()) return s;
-  s.step = sim.step_count;
-  s.time_s = sim.time_s;
+  s.step = sim.step_count();
+  s.time_s = sim.time_s();
   s.shear_strain = shear_strain;
-  s.box = sim.cell.box;
+  s.box = sim.cell().box;
   s.source = "gouge";
   const auto& ps = whole.cell.particles;
   s.particles.id = ps.id;
@@ -40,13 +40,13 @@ Snapshot snapshot_of(const Simulation& sim, double shear_strain) {
     c.branch_m.push_back(branch);
     c.overlap_m.push_back(overlap);
   }
-  if (sim.walls.present && !whole.wall_force_lo_n.empty()) {
+  if (sim.walls().present && !whole.wall_force_lo_n.empty()) {
     for (std::size_t p = 0; p < whole.cell.gouge_count; ++p) {
       for (int side = 0; side < 2; ++side) {
         const Vec3 f = side == 0 ? whole.wall_force_lo_n[p] : whole.wall_force_hi_n[p];
         if (norm2(f) == 0.0) continue;
         const Vec3 x = ps.position_m[p];
-        const double wall_y = side == 0 ? sim.walls.y_lo_m : sim.walls.y_hi_m;
+        const double wall_y = side == 0 ? sim.walls().y_lo_m : sim.walls().y_hi_m;
         const Vec3 point{x.x, wall_y, x.z};
         const Vec3 n{0.0, side == 0 ? 1.0 : -1.0, 0.0};
         c.id_i.push_back(ps.id[p]);

@@ -27,21 +27,21 @@ int role_rank(Role r) { return r == Role::gouge ? 0 : r == Role::bottom ? 1 : 2;
 }  // namespace
 
 WholeState gather_whole_state(const Simulation& sim) {
-  const auto& ps = sim.cell.particles;
+  const auto& ps = sim.cell().particles;
   const std::size_t n = sim.local_count();
-  const auto& reference = sim.neighbours.reference_positions();
+  const auto& reference = sim.neighbours().reference_positions();
   const bool with_reference = reference.size() == n;
   std::vector<ParticleRecord> particles(n);
-  for (std::size_t p = 0; p < n; ++p) particles[p] = record_of(ps, sim.walls, p);
+  for (std::size_t p = 0; p < n; ++p) particles[p] = record_of(ps, sim.walls(), p);
   if (with_reference)
     for (std::size_t p = 0; p < n; ++p) particles[p].bin_position_m = reference[p];
   std::vector<PairRecord> pairs;
-  pairs.reserve(sim.pairs.size());
-  for (std::size_t k = 0; k < sim.pairs.size(); ++k) {
-    const auto a = sim.pairs.i[k], b = sim.pairs.j[k];
+  pairs.reserve(sim.pairs().size());
+  for (std::size_t k = 0; k < sim.pairs().size(); ++k) {
+    const auto a = sim.pairs().i[k], b = sim.pairs().j[k];
     if (static_cast<std::size_t>(a) >= n) continue;  // the rank that holds i gives the pair
-    pairs.push_back({ps.id[a], ps.id[b], sim.pairs.spring_m[k], sim.pairs.force_on_i_n[k],
-                     sim.pairs.torque_on_i_n_m[k], sim.pairs.torque_on_j_n_m[k]});
+    pairs.push_back({ps.id[a], ps.id[b], sim.pairs().spring_m[k], sim.pairs().force_on_i_n[k],
+                     sim.pairs().torque_on_i_n_m[k], sim.pairs().torque_on_j_n_m[k]});
   }
   Bytes message;
   const std::uint64_t counts[3] = {particles.size(), pairs.size(), with_reference ? 1u : 0u};
@@ -70,8 +70,8 @@ WholeState gather_whole_state(const Simulation& sim) {
   // Spatial order within each group (the curve of the spatial sort, ids within a cell): what
   // reads the files walks neighbours that are near in memory, and the order depends only on
   // the positions, not on the ranks.
-  const double h = sim.sort_cell_size_m > 0 ? sim.sort_cell_size_m : std::max(sim.cell.box.length().x, 1e-300);
-  auto cell_key = [&](const Vec3& x) { return spatial_key(x, sim.cell.box, h); };
+  const double h = sim.sort_cell_size_m() > 0 ? sim.sort_cell_size_m() : std::max(sim.cell().box.length().x, 1e-300);
+  auto cell_key = [&](const Vec3& x) { return spatial_key(x, sim.cell().box, h); };
   std::vector<std::tuple<int, std::uint64_t, std::int64_t, std::size_t>> keys(all.size());
   for (std::size_t p = 0; p < all.size(); ++p)
     keys[p] = {role_rank(all[p].role), cell_key(all[p].position_m), all[p].id, p};
@@ -82,12 +82,12 @@ WholeState gather_whole_state(const Simulation& sim) {
     all = std::move(ordered);
   }
   ShearCell& c = whole.cell;
-  c.box = sim.cell.box;
-  c.mean_diameter_m = sim.cell.mean_diameter_m;
-  c.plate_diameter_m = sim.cell.plate_diameter_m;
+  c.box = sim.cell().box;
+  c.mean_diameter_m = sim.cell().mean_diameter_m;
+  c.plate_diameter_m = sim.cell().plate_diameter_m;
   for (const auto& r : all) {
     append_record(c.particles, nullptr, r);
-    if (sim.walls.present) {
+    if (sim.walls().present) {
       whole.wall_spring_lo_m.push_back(r.wall_spring_lo_m);
       whole.wall_spring_hi_m.push_back(r.wall_spring_hi_m);
       whole.wall_force_lo_n.push_back(r.wall_force_lo_n);

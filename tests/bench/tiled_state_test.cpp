@@ -70,17 +70,17 @@ TEST_F(TiledState, HasThreeTimesTheParticlesPairsContactsAndPlateForce) {
   const Simulation &a = original.sim, &b = tiled.sim;
   EXPECT_EQ(b.particle_count(), 3 * a.particle_count());
   EXPECT_EQ(b.gouge_count(), 3 * a.gouge_count());
-  EXPECT_EQ(b.cell.top_end - b.cell.top_begin, 3 * (a.cell.top_end - a.cell.top_begin));
-  EXPECT_EQ(b.pairs.size(), 3 * a.pairs.size());
+  EXPECT_EQ(b.cell().top_end - b.cell().top_begin, 3 * (a.cell().top_end - a.cell().top_begin));
+  EXPECT_EQ(b.pairs().size(), 3 * a.pairs().size());
   ASSERT_GT(a.measure().contacts, 100);
   EXPECT_EQ(b.measure().contacts, 3 * a.measure().contacts);
-  EXPECT_DOUBLE_EQ(b.cell.box.length().x, 3 * a.cell.box.length().x);
-  EXPECT_EQ(b.step_count, a.step_count);
-  EXPECT_EQ(b.top_plate_displacement_x_m, a.top_plate_displacement_x_m);
+  EXPECT_DOUBLE_EQ(b.cell().box.length().x, 3 * a.cell().box.length().x);
+  EXPECT_EQ(b.step_count(), a.step_count());
+  EXPECT_EQ(b.top_plate_displacement_x_m(), a.top_plate_displacement_x_m());
   EXPECT_EQ(tiled.progress.stage, Stage::shear);
   // The plate forces before the first step: sums of three copies of the same forces.
-  EXPECT_LT(relative_difference(b.plate_forces.top_n, 3.0 * a.plate_forces.top_n), 1e-12);
-  EXPECT_LT(relative_difference(b.plate_forces.bottom_n, 3.0 * a.plate_forces.bottom_n), 1e-12);
+  EXPECT_LT(relative_difference(b.plate_forces().top_n, 3.0 * a.plate_forces().top_n), 1e-12);
+  EXPECT_LT(relative_difference(b.plate_forces().bottom_n, 3.0 * a.plate_forces().bottom_n), 1e-12);
   EXPECT_EQ(tiled.config.cell.particles, 3 * original.config.cell.particles);
 }
 
@@ -92,23 +92,23 @@ TEST_F(TiledState, EveryCopyMovesAsTheOriginalForAFewSteps) {
   resume_for(*dir_ / "tiled_run", 5);
   const Restored original(*dir_ / "original_run"), tiled(*dir_ / "tiled_run");
   const Simulation &a = original.sim, &b = tiled.sim;
-  ASSERT_EQ(b.step_count, a.step_count);
+  ASSERT_EQ(b.step_count(), a.step_count());
   // A pair joined to the wrong copy would lose a contact force of a few N on a grain of
   // ~1e-7 kg: micrometres in 5 steps, where rounding gives less than 1e-12 m.
-  const SlotsById slot_in_a(a.cell.particles.id);
-  const double lx = a.cell.box.length().x;
+  const SlotsById slot_in_a(a.cell().particles.id);
+  const double lx = a.cell().box.length().x;
   std::size_t checked = 0;
-  for (std::size_t s = 0; s < b.cell.particles.size(); ++s) {
-    const std::int64_t id = b.cell.particles.id[s];
+  for (std::size_t s = 0; s < b.cell().particles.size(); ++s) {
+    const std::int64_t id = b.cell().particles.id[s];
     const std::int32_t p = slot_in_a.find(id / 3);
     ASSERT_GE(p, 0) << "tiled id " << id << " has no original";
-    const Vec3 expected = a.cell.particles.position_m[p] + Vec3{static_cast<double>(id % 3) * lx, 0.0, 0.0};
-    ASSERT_LT(norm(minimum_image(b.cell.box, expected, b.cell.particles.position_m[s])), 1e-12) << "id " << id;
-    ASSERT_LT(norm(b.cell.particles.velocity_m_per_s[s] - a.cell.particles.velocity_m_per_s[p]), 1e-9) << "id " << id;
+    const Vec3 expected = a.cell().particles.position_m[p] + Vec3{static_cast<double>(id % 3) * lx, 0.0, 0.0};
+    ASSERT_LT(norm(minimum_image(b.cell().box, expected, b.cell().particles.position_m[s])), 1e-12) << "id " << id;
+    ASSERT_LT(norm(b.cell().particles.velocity_m_per_s[s] - a.cell().particles.velocity_m_per_s[p]), 1e-9) << "id " << id;
     ++checked;
   }
   EXPECT_EQ(checked, 3 * a.particle_count());
-  EXPECT_LT(relative_difference(b.plate_forces.top_n, 3.0 * a.plate_forces.top_n), 1e-9);
+  EXPECT_LT(relative_difference(b.plate_forces().top_n, 3.0 * a.plate_forces().top_n), 1e-9);
   EXPECT_NEAR(b.thickness_m(), a.thickness_m(), 1e-12);
 }
 

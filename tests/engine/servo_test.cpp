@@ -52,12 +52,12 @@ std::pair<double, double> relaxation_steps(int grains, double time_constant_step
   TopPlateMotion servo;
   servo.vertical = VerticalControl::servo;
   sim.set_motion(servo);
-  const double start_error = sim.plate_forces.top_n.z - kTargetForce;
+  const double start_error = sim.plate_forces().top_n.z - kTargetForce;
   EXPECT_NEAR(start_error / (0.5 * kTargetForce), 1.0, 1e-6);
   double one = -1, two = -1;
   for (int step = 1; step <= 4 * time_constant_steps && two < 0; ++step) {
     sim.step();
-    const double error = (sim.plate_forces.top_n.z - kTargetForce) / start_error;
+    const double error = (sim.plate_forces().top_n.z - kTargetForce) / start_error;
     if (one < 0 && error < std::exp(-1.0)) one = step;
     if (two < 0 && error < std::exp(-2.0)) two = step;
   }

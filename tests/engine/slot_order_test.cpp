@@ -24,7 +24,7 @@ std::map<std::int64_t, std::pair<Vec3, Vec3>> state_after(ShearCell cell, const 
   sim.set_motion(approach);
   for (int k = 0; k < steps; ++k) sim.step();
   std::map<std::int64_t, std::pair<Vec3, Vec3>> out;
-  const auto& ps = sim.cell.particles;
+  const auto& ps = sim.cell().particles;
   for (std::size_t p = 0; p < ps.size(); ++p)
     out[ps.id[p]] = {ps.position_m[p], ps.angular_velocity_rad_per_s[p]};
   return out;

@@ -31,7 +31,7 @@ std::vector<testing::Sphere> random_gas(int n, double box, std::uint64_t seed) {
 
 Vec3 total_momentum(const Simulation& sim) {
   Vec3 p{};
-  const auto& ps = sim.cell.particles;
+  const auto& ps = sim.cell().particles;
   for (std::size_t k = 0; k < ps.size(); ++k) p += ps.velocity_m_per_s[k] * ps.mass_kg[k];
   return p;
 }
@@ -39,14 +39,14 @@ Vec3 total_momentum(const Simulation& sim) {
 // Kinetic + Hertz elastic energy (8/15 Y* sqrt(R*) delta^(5/2) per contact), computed here
 // from positions, independently of the force pass.
 double total_energy(const Simulation& sim, double ystar) {
-  const auto& ps = sim.cell.particles;
+  const auto& ps = sim.cell().particles;
   double e = 0.0;
   for (std::size_t k = 0; k < ps.size(); ++k)
     e += 0.5 * ps.mass_kg[k] * norm2(ps.velocity_m_per_s[k]) +
          0.5 / ps.inverse_inertia[k] * norm2(ps.angular_velocity_rad_per_s[k]);
   for (std::size_t a = 0; a < ps.size(); ++a)
     for (std::size_t b = a + 1; b < ps.size(); ++b) {
-      const double d = norm(minimum_image(sim.cell.box, ps.position_m[a], ps.position_m[b]));
+      const double d = norm(minimum_image(sim.cell().box, ps.position_m[a], ps.position_m[b]));
       const double overlap = ps.radius_m[a] + ps.radius_m[b] - d;
       if (overlap <= 0) continue;
       const double rstar = ps.radius_m[a] * ps.radius_m[b] / (ps.radius_m[a] + ps.radius_m[b]);
@@ -63,8 +63,8 @@ TEST(Conservation, momentum_is_conserved_without_walls) {
   const Vec3 p0 = total_momentum(sim);
   EXPECT_GT(sim.measure().contacts, 100);
   double scale = 0.0;
-  for (std::size_t k = 0; k < sim.cell.particles.size(); ++k)
-    scale += sim.cell.particles.mass_kg[k] * norm(sim.cell.particles.velocity_m_per_s[k]);
+  for (std::size_t k = 0; k < sim.cell().particles.size(); ++k)
+    scale += sim.cell().particles.mass_kg[k] * norm(sim.cell().particles.velocity_m_per_s[k]);
   for (int i = 0; i < 2000; ++i) sim.step();
   const Vec3 p1 = total_momentum(sim);
   EXPECT_LT(norm(p1 - p0), 1e-12 * scale);
@@ -99,7 +99,7 @@ TEST(PeriodicBoundary, contact_across_the_boundary_gives_the_same_force_as_insid
                                       {r, {x_b, 0.00502, 1e-5}, {-0.1, 0, 0.01}, {0, 5, 0}}};
     Simulation sim = testing::make_simulation(c, s, {lx, 0.01, 0.01});
     for (int i = 0; i < 50; ++i) sim.step();
-    return sim.pairs.force_on_i_n.at(0);
+    return sim.pairs().force_on_i_n.at(0);
   };
   const double gap = 2 * r - 2e-6;
   const Vec3 inside = force_for(0.005, 0.005 + gap);
@@ -115,7 +115,7 @@ TEST(Determinism, same_bits_at_one_and_two_threads) {
     c.run.timestep_s = 2e-8;
     Simulation sim = testing::make_simulation(c, random_gas(343, 7e-3, 11), {7e-3, 7e-3, 7e-3});
     for (int i = 0; i < 500; ++i) sim.step();
-    return sim.cell.particles.position_m;
+    return sim.cell().particles.position_m;
   };
   const auto one = run(1), two = run(2);
   omp_set_num_threads(omp_get_num_procs());

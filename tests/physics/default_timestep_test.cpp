@@ -69,7 +69,7 @@ TEST(DefaultTimestep, default_cell_with_the_linear_law_keeps_the_rayleigh_step) 
   const SimulationConfig linear = parse_config_text("", "<test>", linear_set);
   auto dt_of = [](const SimulationConfig& c) {
     const auto d = sample_diameters(c.psd, c.cell.particles, c.seed);
-    return Simulation(c, build_shear_cell(c, d, psd_mean_diameter(c.psd))).dt_s;
+    return Simulation(c, build_shear_cell(c, d, psd_mean_diameter(c.psd))).dt_s();
   };
   const double dt = dt_of(hertz);
   EXPECT_EQ(dt_of(linear), dt);

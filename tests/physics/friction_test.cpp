@@ -39,15 +39,15 @@ TEST(Friction, sliding_sphere_force_is_capped_at_mu_fn_then_rolls_at_five_sevent
   bool slipping = true;
   for (int i = 0; i < 40000; ++i) {
     sim.step();
-    const Vec3 v = sim.cell.particles.velocity_m_per_s[0];
-    const Vec3 w = sim.cell.particles.angular_velocity_rad_per_s[0];
-    const Vec3 f = sim.pairs.force_on_i_n[0];
+    const Vec3 v = sim.cell().particles.velocity_m_per_s[0];
+    const Vec3 w = sim.cell().particles.angular_velocity_rad_per_s[0];
+    const Vec3 f = sim.pairs().force_on_i_n[0];
     // contact point velocity of the sphere relative to the plate
     const double slip = v.x - w.y * r;  // v + w x (-r z)
     if (slipping && std::abs(slip) < 1e-4 * v0) slipping = false;
     if (slipping && i > 200 && slip > 0.1 * v0) {  // well inside the sliding phase
       ++sliding_samples;
-      const Vec3 d = sim.cell.particles.position_m[0] - sim.cell.particles.position_m[1];
+      const Vec3 d = sim.cell().particles.position_m[0] - sim.cell().particles.position_m[1];
       const Vec3 n = d / norm(d);
       const double fn = std::abs(dot(f, n)), ft = norm(f - n * dot(f, n));
       worst_cap_error = std::max(worst_cap_error, std::abs(ft / (0.5 * fn) - 1.0));
@@ -55,8 +55,8 @@ TEST(Friction, sliding_sphere_force_is_capped_at_mu_fn_then_rolls_at_five_sevent
   }
   EXPECT_GT(sliding_samples, 1000);
   EXPECT_LT(worst_cap_error, 1e-6) << "|F_t| must equal mu F_n while slipping";
-  const Vec3 v = sim.cell.particles.velocity_m_per_s[0];
-  const Vec3 w = sim.cell.particles.angular_velocity_rad_per_s[0];
+  const Vec3 v = sim.cell().particles.velocity_m_per_s[0];
+  const Vec3 w = sim.cell().particles.angular_velocity_rad_per_s[0];
   EXPECT_FALSE(slipping);
   EXPECT_NEAR(v.x / v0, 5.0 / 7.0, 0.01);
   EXPECT_NEAR(w.y * r / v.x, 1.0, 0.01) << "rolling without slip: omega r = v";
@@ -160,11 +160,11 @@ TEST(Friction, oblique_impact_never_has_friction_beyond_mu_times_the_compressive
     double worst_excess = 0.0;
     for (int i = 0; i < 20000; ++i) {
       sim.step();
-      if (sim.pairs.size() == 0) continue;
-      const Vec3 f = sim.pairs.force_on_i_n[0];
+      if (sim.pairs().size() == 0) continue;
+      const Vec3 f = sim.pairs().force_on_i_n[0];
       if (norm(f) == 0.0) continue;
       ++touching_steps;
-      Vec3 d = sim.cell.particles.position_m[sim.pairs.i[0]] - sim.cell.particles.position_m[sim.pairs.j[0]];
+      Vec3 d = sim.cell().particles.position_m[sim.pairs().i[0]] - sim.cell().particles.position_m[sim.pairs().j[0]];
       const Vec3 n = d / norm(d);
       const double fn = dot(f, n), ft = norm(f - n * fn);
       if (fn < 0) ++pulling_steps;

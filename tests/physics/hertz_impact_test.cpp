@@ -82,9 +82,9 @@ TEST(LinearImpact, radius_scaled_springs_of_unequal_spheres_give_the_oscillator_
   double t_start = -1.0, t_end = -1.0, prev = -gap;
   for (int i = 0; i < 2'000'000 && t_end < 0; ++i) {
     sim.step();
-    const auto& x = sim.cell.particles.position_m;
+    const auto& x = sim.cell().particles.position_m;
     const double overlap = r1 + r2 - (x[1].x - x[0].x);
-    const double crossing = sim.time_s - sim.dt_s * overlap / (overlap - prev);
+    const double crossing = sim.time_s() - sim.dt_s() * overlap / (overlap - prev);
     if (t_start < 0 && overlap > 0) t_start = crossing;
     else if (t_start >= 0 && overlap <= 0) t_end = crossing;
     prev = overlap;
@@ -95,7 +95,7 @@ TEST(LinearImpact, radius_scaled_springs_of_unequal_spheres_give_the_oscillator_
   const double mstar = m1 * m2 / (m1 + m2);
   const double k = 55e9 * (r1 + r2) / 4.0;  // 6.1875e6 N/m
   EXPECT_NEAR((t_end - t_start) / (M_PI * std::sqrt(mstar / k)), 1.0, 0.005);
-  const auto& v = sim.cell.particles.velocity_m_per_s;
+  const auto& v = sim.cell().particles.velocity_m_per_s;
   EXPECT_NEAR((v[1].x - v[0].x) / v0, 1.0, 1e-3);
 }
 

@@ -36,9 +36,9 @@ Impact run_impact(const SimulationConfig& config, Target target, double v0) {
   double t_start = 0.0, previous = -gap;
   for (int i = 0; i < 1'000'000; ++i) {
     sim.step();
-    const double overlap = reach - (sim.cell.particles.position_m[0].y - target_y);
+    const double overlap = reach - (sim.cell().particles.position_m[0].y - target_y);
     // contact start and end interpolated within the step
-    const double crossing = sim.time_s - sim.dt_s * overlap / (overlap - previous);
+    const double crossing = sim.time_s() - sim.dt_s() * overlap / (overlap - previous);
     if (!touching && overlap > 0) {
       touching = true;
       t_start = crossing;
@@ -50,7 +50,7 @@ Impact run_impact(const SimulationConfig& config, Target target, double v0) {
     }
     previous = overlap;
   }
-  out.rebound_speed_m_per_s = sim.cell.particles.velocity_m_per_s[0].y;
+  out.rebound_speed_m_per_s = sim.cell().particles.velocity_m_per_s[0].y;
   return out;
 }
 
