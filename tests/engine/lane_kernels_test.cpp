@@ -186,6 +186,25 @@ Box periodic_x_box() {
   return box;
 }
 
+// The integrator's view of these particles in the box of periodic_x_box (10 x 5 mm across).
+IntegrationData integration_data_of(std::vector<Vec3>& x, std::vector<Vec3>& v, std::vector<Vec3>& w,
+                                    const std::vector<Vec3>& f, const std::vector<Vec3>& t,
+                                    const std::vector<double>& im, const std::vector<double>& ii, double dt) {
+  IntegrationData d;
+  d.count = x.size();
+  d.position = reinterpret_cast<double*>(x.data());
+  d.velocity = reinterpret_cast<double*>(v.data());
+  d.angular_velocity = reinterpret_cast<double*>(w.data());
+  d.force = reinterpret_cast<const double*>(f.data());
+  d.torque = reinterpret_cast<const double*>(t.data());
+  d.inverse_mass = im.data();
+  d.inverse_inertia = ii.data();
+  d.dt_s = dt;
+  d.length_x_m = 0.01;
+  d.length_y_m = 0.005;
+  return d;
+}
+
 // The Verlet list's displacement check on every instruction set against the minimum image of
 // core/, particle by particle: with one particle over the limit (anywhere, across the periodic
 // boundary too) the answer is yes, with none it is no.
@@ -250,19 +269,8 @@ TEST(LaneKernels, IntegratorHalfStepsAreVelocityVerletOnEveryInstructionSet) {
     const double dt = 5e-8, lx = 0.01;
     auto run = [&](KernelIsa isa, bool drift) {
       std::vector<Vec3> xs = x, vs = v, ws = w;
-      IntegrationData d;
-      d.count = n;
-      d.position = reinterpret_cast<double*>(xs.data());
-      d.velocity = reinterpret_cast<double*>(vs.data());
-      d.angular_velocity = reinterpret_cast<double*>(ws.data());
-      d.force = reinterpret_cast<const double*>(f.data());
-      d.torque = reinterpret_cast<const double*>(t.data());
-      d.inverse_mass = im.data();
-      d.inverse_inertia = ii.data();
-      d.dt_s = dt;
+      IntegrationData d = integration_data_of(xs, vs, ws, f, t, im, ii, dt);
       d.half_gravity_kick[2] = -9.81 * 0.5 * dt;
-      d.length_x_m = lx;
-      d.length_y_m = 0.005;
       integrate(d, drift, isa);
       return std::vector<std::vector<Vec3>>{xs, vs, ws};
     };
@@ -325,29 +333,14 @@ TEST(LaneKernels, DisplacementCheckAheadAgreesWithTheCheckAfterTheDrift) {
       ref[p] = x[p] + v1 * dt - dir * (here * limit / norm(dir));
       ref[p].x = std::fmod(ref[p].x + 0.02, 0.01);
     }
-    IntegrationData d;
-    d.count = n;
-    d.position = reinterpret_cast<double*>(x.data());
-    d.velocity = reinterpret_cast<double*>(v.data());
-    d.angular_velocity = reinterpret_cast<double*>(w.data());
-    d.force = reinterpret_cast<const double*>(f.data());
-    d.torque = reinterpret_cast<const double*>(t.data());
-    d.inverse_mass = im.data();
-    d.inverse_inertia = ii.data();
-    d.dt_s = dt;
-    d.length_x_m = 0.01;
-    d.length_y_m = 0.005;
+    const IntegrationData d = integration_data_of(x, v, w, f, t, im, ii, dt);
     for (KernelIsa isa : {KernelIsa::scalar, KernelIsa::portable, KernelIsa::avx2, KernelIsa::avx512}) {
       if (!cpu_runs(isa)) continue;
       SCOPED_TRACE(name_of(isa) + ", trial " + std::to_string(trial));
       const double ahead_limit = limit * (1.0 - 1e-9);
       const bool ahead = any_will_move(d, ref, box, ahead_limit * ahead_limit, isa);
       std::vector<Vec3> xs = x, vs = v, ws = w;
-      IntegrationData after = d;
-      after.position = reinterpret_cast<double*>(xs.data());
-      after.velocity = reinterpret_cast<double*>(vs.data());
-      after.angular_velocity = reinterpret_cast<double*>(ws.data());
-      integrate(after, true, isa);
+      integrate(integration_data_of(xs, vs, ws, f, t, im, ii, dt), true, isa);
       const bool moved = any_moved(xs, ref, 0, n, box, limit * limit, isa);
       if (moved) {
         EXPECT_TRUE(ahead);
