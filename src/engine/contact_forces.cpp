@@ -5,10 +5,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <omp.h>
 
 namespace gouge {
 
 namespace {
+
+// Particles per block of the force pass, and how many blocks after its own a particle's sum
+// may wait for its pairs: the spatial sort keeps a pair's two slots a few hundred apart, and
+// the pairs of kSumLag + 1 blocks stay in a core's L2 cache.
+constexpr std::size_t kSumBlock = 64;
+constexpr std::size_t kSumLag = 8;
 
 template <class Law>
 void wall_contact(const Law& law, double dt, double overlap, const Vec3& normal, double radius,
@@ -39,6 +46,7 @@ void wall_contact(const Law& law, double dt, double overlap, const Vec3& normal,
 // half of it when the list was just built) or still holding a wall spring or force.
 void list_wall_candidates(const ParticleStore& particles, std::size_t n, SideWalls& walls) {
   walls.candidates.clear();
+  walls.is_candidate.assign(n, 0);
   for (std::size_t p = 0; p < n; ++p) {
     if (particles.role[p] != Role::gouge) continue;
     const double r = particles.radius_m[p];
@@ -46,31 +54,68 @@ void list_wall_candidates(const ParticleStore& particles, std::size_t n, SideWal
     const double gap = std::min(y - walls.y_lo_m, walls.y_hi_m - y) - r;
     const bool holds = walls.spring_lo_m[p] != Vec3{} || walls.spring_hi_m[p] != Vec3{} ||
                        walls.force_lo_n[p] != Vec3{} || walls.force_hi_n[p] != Vec3{};
-    if (gap < walls.skin_m || holds) walls.candidates.push_back(static_cast<std::int32_t>(p));
+    if (gap < walls.skin_m || holds) {
+      walls.candidates.push_back(static_cast<std::int32_t>(p));
+      walls.is_candidate[p] = 1;
+    }
   }
 }
 
-// The side walls, after the pairs (the same order of sums on every rank). Returns the largest
-// overlap / radius against a wall.
+// Particle p's contacts with both side walls, added to its force and torque (after its pairs:
+// the same order of sums on every rank). Reads the particle as the pair pass packed it (in
+// cache: its pairs were just evaluated). Returns the larger overlap / radius.
 template <class Law>
-double add_wall_contacts(const Law& law, double dt_s, ParticleStore& particles, SideWalls& walls) {
-  double worst = 0.0;
-  const std::size_t count = walls.candidates.size();
-#pragma omp parallel for schedule(static) reduction(max : worst) if (count > kParallelMinimum)
-  for (std::size_t c = 0; c < count; ++c) {
-    const std::size_t p = static_cast<std::size_t>(walls.candidates[c]);
-    const double r = particles.radius_m[p];
-    const double y = particles.position_m[p].y;
-    const double over_lo = r - (y - walls.y_lo_m), over_hi = r - (walls.y_hi_m - y);
-    Vec3& fp = particles.force_n[p];
-    Vec3& tp = particles.torque_n_m[p];
-    wall_contact(law, dt_s, over_lo, Vec3{0, 1, 0}, r, particles.mass_kg[p], particles.velocity_m_per_s[p],
-                 particles.angular_velocity_rad_per_s[p], walls.spring_lo_m[p], fp, tp, walls.force_lo_n[p]);
-    wall_contact(law, dt_s, over_hi, Vec3{0, -1, 0}, r, particles.mass_kg[p], particles.velocity_m_per_s[p],
-                 particles.angular_velocity_rad_per_s[p], walls.spring_hi_m[p], fp, tp, walls.force_hi_n[p]);
-    worst = std::max(worst, std::max(over_lo, over_hi) / r);
+double add_wall_contacts(const Law& law, double dt_s, const double* packed, std::size_t p, SideWalls& walls,
+                         Vec3& force, Vec3& torque) {
+  const double y = packed[1], r = packed[3], mass = packed[11];
+  const Vec3 velocity{packed[4], packed[5], packed[6]}, omega{packed[8], packed[9], packed[10]};
+  const double over_lo = r - (y - walls.y_lo_m), over_hi = r - (walls.y_hi_m - y);
+  wall_contact(law, dt_s, over_lo, Vec3{0, 1, 0}, r, mass, velocity, omega, walls.spring_lo_m[p], force, torque,
+               walls.force_lo_n[p]);
+  wall_contact(law, dt_s, over_hi, Vec3{0, -1, 0}, r, mass, velocity, omega, walls.spring_hi_m[p], force, torque,
+               walls.force_hi_n[p]);
+  return std::max(over_lo, over_hi) / r;
+}
+
+// Where the force pass's blocks of pairs start: block b evaluates the pairs from its first
+// particle's first pair, rounded down to a multiple of 8 pairs (so that every SIMD block of
+// pairs is aligned), to the next block's start; after the last block, the pairs of local first
+// members end (the pairs of ghost first members are evaluated before the blocks).
+std::size_t block_pairs_start(const PairList& pairs, std::size_t n, std::size_t block) {
+  constexpr std::size_t kAlign = 8;
+  const std::size_t first_particle = block * kSumBlock;
+  if (first_particle >= n) return static_cast<std::size_t>(pairs.first_of_i[n]);
+  return static_cast<std::size_t>(pairs.first_of_i[first_particle]) / kAlign * kAlign;
+}
+
+// For each local particle, the first and last block of pairs its sum reads.
+void list_sum_needs(PairList& pairs, std::size_t n) {
+  auto& lo = pairs.sum_needs_first_block;
+  auto& hi = pairs.sum_needs_last_block;
+  lo.resize(n);
+  hi.resize(n);
+  const std::size_t local_pairs = static_cast<std::size_t>(pairs.first_of_i[n]);
+  const auto block_of_pair = [&](std::int32_t k) {
+    // the block of its first particle, or a later one where the rounding moved it (past
+    // blocks with fewer than 8 pairs, such as a run of plate particles)
+    std::size_t block = static_cast<std::size_t>(pairs.i[k]) / kSumBlock;
+    while (static_cast<std::size_t>(k) >= block_pairs_start(pairs, n, block + 1)) ++block;
+    return static_cast<std::int32_t>(block);
+  };
+  for (std::size_t p = 0; p < n; ++p) {
+    std::int32_t first = static_cast<std::int32_t>(p / kSumBlock), last = first;
+    const auto take = [&](std::int32_t k) {
+      if (static_cast<std::size_t>(k) >= local_pairs) return;
+      const std::int32_t block = block_of_pair(k);
+      first = std::min(first, block);
+      last = std::max(last, block);
+    };
+    for (std::int32_t q = pairs.first_of_j[p]; q < pairs.first_of_j[p + 1]; ++q) take(pairs.pairs_of_j[q]);
+    if (pairs.first_of_i[p + 1] > pairs.first_of_i[p]) take(pairs.first_of_i[p + 1] - 1);
+    lo[p] = first;
+    hi[p] = last;
   }
-  return worst;
+  pairs.sum_needs_generation = pairs.generation;
 }
 
 }  // namespace
@@ -78,34 +123,35 @@ double add_wall_contacts(const Law& law, double dt_s, ParticleStore& particles, 
 ForcePassResult compute_contact_forces(const ContactLaw& law, double dt_s, const Box& box,
                                        ParticleStore& particles, std::size_t local_count,
                                        PairList& pairs, SideWalls& walls) {
-  ForcePassResult result{evaluate_pair_forces(law, dt_s, box, particles, pairs), -1};
-
   const std::size_t n = local_count;
-  Vec3* f = particles.force_n.data();
-  Vec3* t = particles.torque_n_m.data();
-  const Vec3* fk = pairs.force_on_i_n.data();
-  const Vec3* tik = pairs.torque_on_i_n_m.data();
-  const Vec3* tjk = pairs.torque_on_j_n_m.data();
   if (walls.present && walls.spring_lo_m.size() != n) {
     walls.spring_lo_m.assign(n, Vec3{});
     walls.spring_hi_m.assign(n, Vec3{});
     walls.force_lo_n.assign(n, Vec3{});
     walls.force_hi_n.assign(n, Vec3{});
   }
-  constexpr std::int32_t kSumPrefetch = 16;
-  const std::int32_t count_j = static_cast<std::int32_t>(pairs.pairs_of_j.size());
-  const bool prefetch = pairs.size() * 3 * sizeof(Vec3) > kPairKernelPrefetchBytes;
-#pragma omp parallel for schedule(static) if (n > kParallelMinimum)
-  for (std::size_t p = 0; p < n; ++p) {
+  if (walls.present && walls.candidates_generation != pairs.generation) {
+    list_wall_candidates(particles, n, walls);
+    walls.candidates_generation = pairs.generation;
+  }
+  if (pairs.sum_needs_generation != pairs.generation) list_sum_needs(pairs, n);
+  const PairPass pass(law, dt_s, box, particles, pairs);
+  const std::size_t local_pairs = static_cast<std::size_t>(pairs.first_of_i[n]);
+  // the pairs of ghost first members first: no block waits for them
+  double worst = pass.evaluate_threaded(local_pairs, pairs.size());
+
+  Vec3* f = particles.force_n.data();
+  Vec3* t = particles.torque_n_m.data();
+  const Vec3* fk = pairs.force_on_i_n.data();
+  const Vec3* tik = pairs.torque_on_i_n_m.data();
+  const Vec3* tjk = pairs.torque_on_j_n_m.data();
+  const std::int32_t* need_lo = pairs.sum_needs_first_block.data();
+  const std::int32_t* need_hi = pairs.sum_needs_last_block.data();
+  const auto sum_particle = [&](std::size_t p) __attribute__((always_inline)) {
     Vec3 fp{}, tp{};
     // partners by id: those with smaller ids (p is their j), then the larger (p is i)
     for (std::int32_t q = pairs.first_of_j[p]; q < pairs.first_of_j[p + 1]; ++q) {
       const std::int32_t k = pairs.pairs_of_j[q];
-      // (these pairs are scattered: fetch those a few particles ahead)
-      if (prefetch && q + kSumPrefetch < count_j) {
-        __builtin_prefetch(fk + pairs.pairs_of_j[q + kSumPrefetch]);
-        __builtin_prefetch(tjk + pairs.pairs_of_j[q + kSumPrefetch]);
-      }
       fp -= fk[k];
       tp += tjk[k];
     }
@@ -115,17 +161,42 @@ ForcePassResult compute_contact_forces(const ContactLaw& law, double dt_s, const
     }
     f[p] = fp;
     t[p] = tp;
-  }
-  double wall_worst = 0.0;
-  if (walls.present) {
-    if (walls.candidates_generation != pairs.generation) {
-      list_wall_candidates(particles, n, walls);
-      walls.candidates_generation = pairs.generation;
+    double wall_worst = 0.0;
+    if (walls.present && walls.is_candidate[p])
+      std::visit([&](const auto& l) { wall_worst = add_wall_contacts(l, dt_s, pass.packed(p), p, walls, f[p], t[p]); },
+                 walls.law);
+    return wall_worst;
+  };
+  const std::size_t blocks = (n + kSumBlock - 1) / kSumBlock;
+  // Each thread evaluates the pairs of its run of blocks in order and sums each particle as
+  // soon as every pair it reads is done, kSumLag blocks later at most, while those pairs are in
+  // cache; a particle whose pairs lie further or on another thread's blocks waits for the end.
+  const int threads = n > kParallelMinimum ? std::max(1, omp_get_max_threads()) : 1;
+#pragma omp parallel num_threads(threads) reduction(max : worst)
+  {
+    const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t me = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t b0 = blocks * me / team, b1 = blocks * (me + 1) / team;
+    thread_local std::vector<std::int32_t> late;
+    late.clear();
+    const auto sum_block = [&](std::size_t b) {
+      const auto last_ready = static_cast<std::int32_t>(std::min(b + kSumLag, b1 - 1));
+      for (std::size_t p = b * kSumBlock, end = std::min(n, (b + 1) * kSumBlock); p < end; ++p) {
+        if (need_lo[p] >= static_cast<std::int32_t>(b0) && need_hi[p] <= last_ready)
+          worst = std::max(worst, sum_particle(p));
+        else
+          late.push_back(static_cast<std::int32_t>(p));
+      }
+    };
+    for (std::size_t b = b0; b < b1; ++b) {
+      worst = std::max(worst, pass.evaluate(block_pairs_start(pairs, n, b), block_pairs_start(pairs, n, b + 1)));
+      if (b >= b0 + kSumLag) sum_block(b - kSumLag);
     }
-    std::visit([&](const auto& l) { wall_worst = add_wall_contacts(l, dt_s, particles, walls); }, walls.law);
+    for (std::size_t b = std::max(b0, b1 >= kSumLag ? b1 - kSumLag : 0); b < b1; ++b) sum_block(b);
+#pragma omp barrier
+    for (const std::int32_t p : late) worst = std::max(worst, sum_particle(static_cast<std::size_t>(p)));
   }
-  if (wall_worst > result.max_overlap_fraction) result = {wall_worst, -1};
-  return result;
+  return {worst, -1};
 }
 
 }  // namespace gouge

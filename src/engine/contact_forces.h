@@ -1,7 +1,9 @@
 #pragma once
 // The force pass: pair-major evaluation of every pair of the Verlet list (stored per pair),
-// then a per-particle sum in the order of the partners' ids plus the side walls. No atomics,
-// and the same bits whatever the number of threads or ranks.
+// and a per-particle sum in the order of the partners' ids plus the side walls. It goes a
+// block of particles at a time: a block's pairs, then the sums of the particles whose pairs
+// are all done, while those pairs are still in cache. No atomics, and the same bits whatever
+// the number of threads or ranks.
 #include <cstdint>
 #include <vector>
 
@@ -23,6 +25,7 @@ struct SideWalls {
   // holding a wall spring. Listed again for every new list (its generation).
   double skin_m = 0.0;
   std::vector<std::int32_t> candidates;
+  std::vector<std::uint8_t> is_candidate;  // per particle: listed in candidates
   std::uint64_t candidates_generation = 0;
 };
 

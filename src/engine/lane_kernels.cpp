@@ -32,7 +32,7 @@ KernelIsa kernel_from_environment() {
   throw Error(std::string("GOUGE_KERNEL=") + asked + ": expected scalar, portable, avx2 or avx512");
 }
 
-// x y z r, vx vy vz 1/r, wx wy wz 0 per particle (reused from step to step)
+// x y z r, vx vy vz 1/r, wx wy wz m per particle (reused from step to step)
 const double* pack_particles(const ParticleStore& particles) {
   constexpr std::size_t width = kPackedDoubles;
   thread_local std::vector<double> packed;
@@ -41,13 +41,13 @@ const double* pack_particles(const ParticleStore& particles) {
   double* out = packed.data();
   const Vec3 *x = particles.position_m.data(), *v = particles.velocity_m_per_s.data(),
              *w = particles.angular_velocity_rad_per_s.data();
-  const double* r = particles.radius_m.data();
+  const double *r = particles.radius_m.data(), *m = particles.mass_kg.data();
 #pragma omp parallel for schedule(static) if (n > kParallelMinimum)
   for (std::size_t p = 0; p < n; ++p) {
     double* o = out + width * p;
     o[0] = x[p].x; o[1] = x[p].y; o[2] = x[p].z; o[3] = r[p];
     o[4] = v[p].x; o[5] = v[p].y; o[6] = v[p].z; o[7] = 1.0 / r[p];
-    o[8] = w[p].x; o[9] = w[p].y; o[10] = w[p].z; o[11] = 0.0;
+    o[8] = w[p].x; o[9] = w[p].y; o[10] = w[p].z; o[11] = m[p];
   }
   return out;
 }
@@ -154,10 +154,10 @@ KernelIsa best_kernel() {
   return chosen;
 }
 
-double evaluate_pair_forces(const ContactLaw& law, double dt_s, const Box& box,
-                            const ParticleStore& particles, PairList& pairs, KernelIsa isa) {
-  PairKernelData d;
-  d.count = pairs.size();
+PairPass::PairPass(const ContactLaw& law, double dt_s, const Box& box, const ParticleStore& particles,
+                   PairList& pairs, KernelIsa isa)
+    : m_law(&law), m_isa(isa) {
+  PairKernelData& d = m_data;
   d.i = pairs.i.data();
   d.j = pairs.j.data();
   d.packed_particles = pack_particles(particles);
@@ -172,7 +172,19 @@ double evaluate_pair_forces(const ContactLaw& law, double dt_s, const Box& box,
   d.length_y_m = box.length().y;
   d.periodic_y = box.periodic[1];
   d.prefetch = particles.size() * kPackedDoubles * sizeof(double) > kPairKernelPrefetchBytes;
-  return std::visit([&](const auto& l) { return run_kernel(kernels_for(isa), d, l.params); }, law);
+}
+
+double PairPass::run(std::size_t first, std::size_t end, bool threads) const {
+  PairKernelData d = m_data;
+  d.first = first;
+  d.end = end;
+  d.threads = threads;
+  return std::visit([&](const auto& l) { return run_kernel(kernels_for(m_isa), d, l.params); }, *m_law);
+}
+
+double evaluate_pair_forces(const ContactLaw& law, double dt_s, const Box& box,
+                            const ParticleStore& particles, PairList& pairs, KernelIsa isa) {
+  return PairPass(law, dt_s, box, particles, pairs, isa).evaluate_threaded(0, pairs.size());
 }
 
 }  // namespace gouge

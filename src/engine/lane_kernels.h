@@ -23,7 +23,8 @@ enum class KernelIsa { scalar, portable, avx2, avx512 };
 
 // Raw views of what the pass reads and writes (Vec3 arrays as 3 doubles each).
 struct PairKernelData {
-  std::size_t count = 0;
+  std::size_t first = 0, end = 0;  // the pairs [first, end) of the arrays below
+  bool threads = true;             // on the OpenMP threads (false: on the calling thread only)
   const std::int32_t *i = nullptr, *j = nullptr;
   // per particle: x y z r, vx vy vz 1/r, wx wy wz - (what a pair reads of its two particles, in
   // one place)
@@ -36,8 +37,9 @@ struct PairKernelData {
   bool prefetch = false;  // the particles do not fit in the caches: fetch ahead
 };
 
-// What the pair pass reads of a particle, packed by evaluate_pair_forces: x y z r, vx vy vz 1/r,
-// wx wy wz and one unused (rows of 4 doubles, transposed into lanes in registers).
+// What the pair pass reads of a particle, packed by PairPass: x y z r, vx vy vz 1/r, wx wy wz
+// and the mass (rows of 4 doubles, transposed into lanes in registers; the pairs do not read
+// the mass, the side walls do).
 inline constexpr std::size_t kPackedDoubles = 12;
 
 // Above this many bytes of packed particles the pair pass prefetches them (below, the caches
@@ -49,6 +51,26 @@ inline constexpr std::size_t kPairKernelPrefetchBytes = std::size_t(2) << 20;
 KernelIsa best_kernel();
 bool cpu_runs(KernelIsa isa);
 std::string name_of(KernelIsa isa);
+
+// The pair pass, prepared once a step (the particles packed), then run on any ranges of pairs:
+// the force pass runs it a block of particles at a time and sums each block while its pairs
+// are still in cache. Springs, forces and torques of pair k are written in place; evaluate
+// returns the largest overlap / smaller radius of the range.
+class PairPass {
+ public:
+  PairPass(const ContactLaw& law, double dt_s, const Box& box, const ParticleStore& particles, PairList& pairs,
+           KernelIsa isa = best_kernel());
+  double evaluate(std::size_t first, std::size_t end) const { return run(first, end, false); }  // this thread
+  double evaluate_threaded(std::size_t first, std::size_t end) const { return run(first, end, true); }
+  // what the pass packed of particle p: x y z r, vx vy vz 1/r, wx wy wz m
+  const double* packed(std::size_t p) const { return m_data.packed_particles + kPackedDoubles * p; }
+
+ private:
+  double run(std::size_t first, std::size_t end, bool threads) const;
+  PairKernelData m_data;
+  const ContactLaw* m_law;
+  KernelIsa m_isa;
+};
 
 // Forces, torques and springs of every pair; returns the largest overlap / smaller radius.
 double evaluate_pair_forces(const ContactLaw& law, double dt_s, const Box& box,

@@ -2,7 +2,9 @@
 // GOUGE_LANE_KERNELS_NS naming its namespace and GOUGE_LANES its lane type (a SIMD type of
 // doubles, or double itself for the scalar reference). Nothing here may be an inline function
 // of external linkage shared with other translation units: they are compiled for other CPUs.
+#include <algorithm>
 #include <cstddef>
+#include <omp.h>
 
 #include "engine/lane_kernels.h"
 #include "engine/lanes.h"
@@ -19,86 +21,106 @@ using M = physics::LaneMath<Real>;
 constexpr std::size_t kLanes = L::count;
 constexpr std::size_t kPrefetchPairs = 4 * kLanes;  // how far ahead the particles are fetched
 
+// One block of up to kLanes pairs from `first`; returns the largest overlap / smaller radius.
+template <class Law>
+[[gnu::always_inline]] inline double evaluate_block(const PairKernelData& d, const Law& law, std::size_t first, std::size_t lanes) {
+  const double hx = 0.5 * d.length_x_m, hy = 0.5 * d.length_y_m;
+  // the last block repeats its last pair in the unused lanes (computed, never stored)
+  L::Index a{}, b{}, k{};
+  if (lanes == kLanes) {
+    for (std::size_t l = 0; l < kLanes; ++l) {  // (contiguous: vectorised)
+      k[l] = static_cast<std::int32_t>(first + l);
+      a[l] = d.i[first + l];
+      b[l] = d.j[first + l];
+    }
+  } else {
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      k[l] = static_cast<std::int32_t>(first + (l < lanes ? l : lanes - 1));
+      a[l] = d.i[k[l]];
+      b[l] = d.j[k[l]];
+    }
+  }
+  // The second particles are scattered over the cell: in a cell too big for the caches, ask
+  // for those of a few blocks ahead now (the first ones come in order, which the hardware
+  // prefetches by itself).
+  for (std::size_t l = 0, ahead = first + kPrefetchPairs; d.prefetch && l < kLanes && ahead + l < d.end; ++l) {
+    const double* row = d.packed_particles + kPackedDoubles * static_cast<std::size_t>(d.j[ahead + l]);
+    __builtin_prefetch(row);
+    __builtin_prefetch(row + kPackedDoubles - 1);
+  }
+  const ParticleLanes<Vec, Real> pa = L::load_particles(d.packed_particles, a);
+  const ParticleLanes<Vec, Real> pb = L::load_particles(d.packed_particles, b);
+  Vec dx = pa.position - pb.position;
+  // positions are kept inside the box, so one shift is the minimum image
+  dx.x = M::select(dx.x > hx, dx.x - d.length_x_m, M::select(dx.x < -hx, dx.x + d.length_x_m, dx.x));
+  if (d.periodic_y)
+    dx.y = M::select(dx.y > hy, dx.y - d.length_y_m, M::select(dx.y < -hy, dx.y + d.length_y_m, dx.y));
+  const Real r2 = norm2(dx);
+  const Real ra = pa.radius, rb = pb.radius;
+  const Real rsum = ra + rb;
+  const auto touching = r2 < rsum * rsum;
+  if (L::none(touching)) {
+    for (std::size_t l = 0; l < lanes; ++l) {
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t o = 3 * (first + l) + c;
+        d.spring[o] = d.force_on_i[o] = d.torque_on_i[o] = d.torque_on_j[o] = 0.0;
+      }
+    }
+    return 0.0;
+  }
+  const Real dist = M::sqrt(r2);
+  physics::BasicContactState<Real, Vec> s;
+  s.normal = dx * (1.0 / dist);
+  s.overlap_m = rsum - dist;
+  s.effective_radius_m = L::load_run(d.effective_radius, first, k);
+  s.radius_sum_m = rsum;
+  s.effective_mass_kg = L::load_run(d.effective_mass, first, k);
+  s.dt_s = d.dt_s;
+  const Real arm_a = ra - 0.5 * s.overlap_m, arm_b = rb - 0.5 * s.overlap_m;
+  // contact-point velocities: v + w x arm, arm_a = -arm_a n, arm_b = +arm_b n
+  s.relative_velocity = pa.velocity - pb.velocity -
+                        cross(pa.angular_velocity * arm_a + pb.angular_velocity * arm_b, s.normal);
+  Vec spring = L::load3_run(d.spring, first, k);
+  const physics::BasicContactForce<Vec> f = law(s, spring);
+  const Vec total = f.normal_n + f.tangential_n;
+  const Vec nxf = cross(s.normal, f.tangential_n);
+  const Vec zero{};
+  // (the stability check only: no division)
+  const Real overlap_fraction =
+      M::select(touching, s.overlap_m * physics::lane_max(pa.inverse_radius, pb.inverse_radius), Real(0.0));
+  L::store3(d.spring, first, lanes, physics::select_vec(touching, spring, zero));
+  L::store3(d.force_on_i, first, lanes, physics::select_vec(touching, total, zero));
+  L::store3(d.torque_on_i, first, lanes, physics::select_vec(touching, nxf * (-arm_a), zero));
+  L::store3(d.torque_on_j, first, lanes, physics::select_vec(touching, nxf * (-arm_b), zero));
+  // (the unused lanes repeat a used one: the largest of all lanes is that of the pairs)
+  return L::largest(overlap_fraction);
+}
+
+// The pairs [first, end) on the calling thread. (The one place the block's code is inlined:
+// a second copy would leave the compiler's inlining budget short for the lane helpers.)
+template <class Law>
+[[gnu::noinline]] double evaluate_range(const PairKernelData& d, const Law& law, std::size_t first,
+                                        std::size_t end) {
+  double worst = 0.0;
+  for (std::size_t at = first; at < end; at += kLanes)
+    worst = std::max(worst, evaluate_block(d, law, at, end - at < kLanes ? end - at : kLanes));
+  return worst;
+}
+
 template <class Law>
 double evaluate_pairs(const PairKernelData& d, const Law& law) {
-  const std::size_t count = d.count;
+  const std::size_t count = d.end > d.first ? d.end - d.first : 0;
+  if (!d.threads || count <= kParallelMinimum) return evaluate_range(d, law, d.first, d.end);
   const std::size_t blocks = (count + kLanes - 1) / kLanes;
-  const double hx = 0.5 * d.length_x_m, hy = 0.5 * d.length_y_m;
   double worst = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : worst) if (count > kParallelMinimum)
-  for (std::size_t block = 0; block < blocks; ++block) {
-    const std::size_t first = block * kLanes;
-    const std::size_t lanes = count - first < kLanes ? count - first : kLanes;
-    // the last block repeats its last pair in the unused lanes (computed, never stored)
-    L::Index a{}, b{}, k{};
-    if (lanes == kLanes) {
-      for (std::size_t l = 0; l < kLanes; ++l) {  // (contiguous: vectorised)
-        k[l] = static_cast<std::int32_t>(first + l);
-        a[l] = d.i[first + l];
-        b[l] = d.j[first + l];
-      }
-    } else {
-      for (std::size_t l = 0; l < kLanes; ++l) {
-        k[l] = static_cast<std::int32_t>(first + (l < lanes ? l : lanes - 1));
-        a[l] = d.i[k[l]];
-        b[l] = d.j[k[l]];
-      }
-    }
-    // The second particles are scattered over the cell: in a cell too big for the caches, ask
-    // for those of a few blocks ahead now (the first ones come in order, which the hardware
-    // prefetches by itself).
-    for (std::size_t l = 0, ahead = first + kPrefetchPairs; d.prefetch && l < kLanes && ahead + l < count; ++l) {
-      const double* row = d.packed_particles + kPackedDoubles * static_cast<std::size_t>(d.j[ahead + l]);
-      __builtin_prefetch(row);
-      __builtin_prefetch(row + kPackedDoubles - 1);
-    }
-    const ParticleLanes<Vec, Real> pa = L::load_particles(d.packed_particles, a);
-    const ParticleLanes<Vec, Real> pb = L::load_particles(d.packed_particles, b);
-    Vec dx = pa.position - pb.position;
-    // positions are kept inside the box, so one shift is the minimum image
-    dx.x = M::select(dx.x > hx, dx.x - d.length_x_m, M::select(dx.x < -hx, dx.x + d.length_x_m, dx.x));
-    if (d.periodic_y)
-      dx.y = M::select(dx.y > hy, dx.y - d.length_y_m, M::select(dx.y < -hy, dx.y + d.length_y_m, dx.y));
-    const Real r2 = norm2(dx);
-    const Real ra = pa.radius, rb = pb.radius;
-    const Real rsum = ra + rb;
-    const auto touching = r2 < rsum * rsum;
-    if (L::none(touching)) {
-      for (std::size_t l = 0; l < lanes; ++l) {
-        for (int c = 0; c < 3; ++c) {
-          const std::size_t o = 3 * (first + l) + c;
-          d.spring[o] = d.force_on_i[o] = d.torque_on_i[o] = d.torque_on_j[o] = 0.0;
-        }
-      }
-      continue;
-    }
-    const Real dist = M::sqrt(r2);
-    physics::BasicContactState<Real, Vec> s;
-    s.normal = dx * (1.0 / dist);
-    s.overlap_m = rsum - dist;
-    s.effective_radius_m = L::load_run(d.effective_radius, first, k);
-    s.radius_sum_m = rsum;
-    s.effective_mass_kg = L::load_run(d.effective_mass, first, k);
-    s.dt_s = d.dt_s;
-    const Real arm_a = ra - 0.5 * s.overlap_m, arm_b = rb - 0.5 * s.overlap_m;
-    // contact-point velocities: v + w x arm, arm_a = -arm_a n, arm_b = +arm_b n
-    s.relative_velocity = pa.velocity - pb.velocity -
-                          cross(pa.angular_velocity * arm_a + pb.angular_velocity * arm_b, s.normal);
-    Vec spring = L::load3_run(d.spring, first, k);
-    const physics::BasicContactForce<Vec> f = law(s, spring);
-    const Vec total = f.normal_n + f.tangential_n;
-    const Vec nxf = cross(s.normal, f.tangential_n);
-    const Vec zero{};
-    // (the stability check only: no division)
-    const Real overlap_fraction =
-        M::select(touching, s.overlap_m * physics::lane_max(pa.inverse_radius, pb.inverse_radius), Real(0.0));
-    L::store3(d.spring, first, lanes, physics::select_vec(touching, spring, zero));
-    L::store3(d.force_on_i, first, lanes, physics::select_vec(touching, total, zero));
-    L::store3(d.torque_on_i, first, lanes, physics::select_vec(touching, nxf * (-arm_a), zero));
-    L::store3(d.torque_on_j, first, lanes, physics::select_vec(touching, nxf * (-arm_b), zero));
-    // (the unused lanes repeat a used one: the largest of all lanes is that of the pairs)
-    const double block_worst = L::largest(overlap_fraction);
-    if (block_worst > worst) worst = block_worst;
+#pragma omp parallel reduction(max : worst)
+  {
+    // each thread a contiguous run of SIMD blocks, as a static schedule would give it
+    const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t me = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t first = d.first + blocks * me / team * kLanes;
+    const std::size_t end = std::min(d.end, d.first + blocks * (me + 1) / team * kLanes);
+    worst = evaluate_range(d, law, first, end);
   }
   return worst;
 }

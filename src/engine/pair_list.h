@@ -25,6 +25,10 @@ struct PairList {
   // A number no other list has had (set by index_pairs): what was derived from the list's
   // particle slots knows whether it is still this list's.
   std::uint64_t generation = 0;
+  // Derived by the force pass for the list of sum_needs_generation: for each local particle,
+  // the first and last block of particles whose pairs its sum reads (contact_forces).
+  std::vector<std::int32_t> sum_needs_first_block, sum_needs_last_block;
+  std::uint64_t sum_needs_generation = 0;
 
   std::size_t size() const { return i.size(); }
 };

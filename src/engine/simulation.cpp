@@ -278,7 +278,10 @@ void Simulation::update_neighbours() {
     if (m_halo.decomposed()) m_halo.forward(ps);
     return;
   }
-  if (!m_halo.decomposed() && m_neighbours.builds() % kSortEveryBuilds != 0) {
+  // (the first build after a resume sorts too: the file may come from another order)
+  const bool sort = m_sort_at_next_build || m_neighbours.builds() % kSortEveryBuilds == 0;
+  m_sort_at_next_build = false;
+  if (!m_halo.decomposed() && !sort) {
     // No particle changes its slot: the springs go over by slot (and the old list's buffers
     // serve the next one).
     std::swap(m_pairs, m_previous_pairs);
@@ -295,7 +298,7 @@ void Simulation::update_neighbours() {
   const auto build_start = Clock::now();
   // Every so many builds the particles are put back in spatial order (cheap next to the
   // build, and what keeps two threads from fighting over cache lines).
-  if (m_neighbours.builds() % kSortEveryBuilds == 0) sort_spatially(m_cell, m_walls, m_sort_cell_size_m);
+  if (sort) sort_spatially(m_cell, m_walls, m_sort_cell_size_m);
   if (m_halo.decomposed()) m_halo.build_ghosts(m_cell, m_ghost_reach_m);
   m_neighbours.build(ps, m_cell.box, search_layout(), m_pairs);
   apply_spring_records(m_pairs, ps, springs);
@@ -429,6 +432,7 @@ void Simulation::restore(WholeState whole, std::int64_t neighbour_builds, const 
     for (std::size_t p = 0; p < n; ++p) reference[p] = whole.neighbour_reference_m[whole_slots.find(ps.id[p])];
   }
   m_neighbours.restore(std::move(reference), neighbour_builds);
+  m_sort_at_next_build = true;
   reduce_plates();
   // (none of it enters reduce_plates: the decision made ahead there still holds)
   m_step_count = clock.step_count;

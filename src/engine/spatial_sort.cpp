@@ -10,35 +10,52 @@ namespace gouge {
 
 namespace {
 
-// The low 21 bits of v, two zero bits between each.
+// The low 11 bits of v, one zero bit between each.
 std::uint64_t spread_bits(std::uint64_t v) {
-  v &= 0x1fffff;
-  v = (v | v << 32) & 0x1f00000000ffffULL;
-  v = (v | v << 16) & 0x1f0000ff0000ffULL;
-  v = (v | v << 8) & 0x100f00f00f00f00fULL;
-  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-  v = (v | v << 2) & 0x1249249249249249ULL;
+  v &= 0x7ff;
+  v = (v | v << 8) & 0x00ff00ffULL;
+  v = (v | v << 4) & 0x0f0f0f0fULL;
+  v = (v | v << 2) & 0x33333333ULL;
+  v = (v | v << 1) & 0x55555555ULL;
   return v;
 }
 
+constexpr int kMaxCells = 0x1fffff;  // per axis (21 bits)
+
 }  // namespace
 
-std::uint64_t spatial_key(const Vec3& position_m, const Box& box, double cell_size_m) {
-  const double h = cell_size_m > 0.0 ? cell_size_m : 1.0;
+SpatialOrder::SpatialOrder(const Box& box, double cell_size_m, std::size_t particles)
+    : m_lo(box.lo), m_cell_size_m(cell_size_m > 0.0 ? cell_size_m : 1.0) {
+  const Vec3 len = box.length();
+  for (int k = 0; k < 3; ++k)
+    m_cells[k] = static_cast<int>(std::clamp(std::ceil(len[k] / m_cell_size_m), 1.0, double(kMaxCells)));
+  // a slab of a pencil: pencil_cells x (cells along z), at the cell's mean density
+  const double per_column = static_cast<double>(std::max<std::size_t>(particles, 1)) /
+                            (static_cast<double>(m_cells[0]) * m_cells[1]);
+  m_pencil_cells = static_cast<int>(std::clamp(std::floor(kSlabParticles / per_column), 1.0, double(m_cells[1])));
+  // (y and z within a pencil go into 11 bits each)
+  m_pencil_cells = std::min(m_pencil_cells, 0x7ff);
+}
+
+std::uint64_t SpatialOrder::key(const Vec3& position_m) const {
   std::uint64_t c[3];
   for (int k = 0; k < 3; ++k) {
-    const double cells = std::floor((position_m[k] - box.lo[k]) / h);
-    c[k] = static_cast<std::uint64_t>(std::clamp(cells, 0.0, double(0x1fffff)));
+    const double cells = std::floor((position_m[k] - m_lo[k]) / m_cell_size_m);
+    c[k] = static_cast<std::uint64_t>(std::clamp(cells, 0.0, double(kMaxCells)));
   }
-  return spread_bits(c[0]) | spread_bits(c[1]) << 1 | spread_bits(c[2]) << 2;
+  const std::uint64_t pencil = c[1] / static_cast<std::uint64_t>(m_pencil_cells);
+  const std::uint64_t y_in_pencil = c[1] % static_cast<std::uint64_t>(m_pencil_cells);
+  // pencil (21 bits), x (21 bits), then y and z on the curve (22 bits)
+  return pencil << 43 | c[0] << 22 | spread_bits(y_in_pencil) | spread_bits(c[2]) << 1;
 }
 
 void sort_spatially(ShearCell& cell, SideWalls& walls, double cell_size_m) {
   auto& ps = cell.particles;
   const std::size_t ng = cell.gouge_count;
   if (ng < 2) return;
+  const SpatialOrder order_of(cell.box, cell_size_m, ng);
   std::vector<std::uint64_t> key(ng);
-  for (std::size_t p = 0; p < ng; ++p) key[p] = spatial_key(ps.position_m[p], cell.box, cell_size_m);
+  for (std::size_t p = 0; p < ng; ++p) key[p] = order_of.key(ps.position_m[p]);
   std::vector<std::size_t> order(ps.size());  // new slot -> old slot; the plates stay
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.begin() + ng,

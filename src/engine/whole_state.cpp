@@ -67,11 +67,12 @@ WholeState gather_whole_state(const Simulation& sim) {
     std::memcpy(all_pairs.data() + k0, at, c[1] * sizeof(PairRecord));
     all_reference = all_reference && c[2] == 1;
   }
-  // Spatial order within each group (the curve of the spatial sort, ids within a cell): what
+  // Spatial order within each group (the order of the spatial sort, ids within a cell): what
   // reads the files walks neighbours that are near in memory, and the order depends only on
   // the positions, not on the ranks.
   const double h = sim.sort_cell_size_m() > 0 ? sim.sort_cell_size_m() : std::max(sim.cell().box.length().x, 1e-300);
-  auto cell_key = [&](const Vec3& x) { return spatial_key(x, sim.cell().box, h); };
+  const SpatialOrder spatial(sim.cell().box, h, all.size());
+  auto cell_key = [&](const Vec3& x) { return spatial.key(x); };
   std::vector<std::tuple<int, std::uint64_t, std::int64_t, std::size_t>> keys(all.size());
   for (std::size_t p = 0; p < all.size(); ++p)
     keys[p] = {role_rank(all[p].role), cell_key(all[p].position_m), all[p].id, p};

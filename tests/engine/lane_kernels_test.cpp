@@ -37,6 +37,7 @@ PairCase random_pairs(std::size_t count, unsigned seed) {
     ps.velocity_m_per_s.push_back({u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5});
     ps.angular_velocity_rad_per_s.push_back({1e3 * (u(rng) - 0.5), 1e3 * (u(rng) - 0.5), 1e3 * (u(rng) - 0.5)});
     ps.radius_m.push_back(2.5e-4 * (0.9 + 0.2 * u(rng)));
+    ps.mass_kg.push_back(1.7e-7 * (0.9 + 0.2 * u(rng)));  // (packed with the particle; the walls read it)
     ps.id.push_back(static_cast<std::int64_t>(p));
   }
   for (std::size_t k = 0; k < count; ++k) {
