@@ -1,6 +1,7 @@
 #include "engine/parallel.h"
 #include "engine/contact_forces.h"
 
+#include "engine/brick_balance.h"
 #include "engine/lane_kernels.h"
 
 #include <algorithm>
@@ -122,7 +123,7 @@ void list_sum_needs(PairList& pairs, std::size_t n) {
 
 ForcePassResult compute_contact_forces(const ContactLaw& law, double dt_s, const Box& box,
                                        ParticleStore& particles, std::size_t local_count,
-                                       PairList& pairs, SideWalls& walls) {
+                                       PairList& pairs, SideWalls& walls, ThreadShares* shares) {
   const std::size_t n = local_count;
   if (walls.present && walls.spring_lo_m.size() != n) {
     walls.spring_lo_m.assign(n, Vec3{});
@@ -172,11 +173,20 @@ ForcePassResult compute_contact_forces(const ContactLaw& law, double dt_s, const
   // soon as every pair it reads is done, kSumLag blocks later at most, while those pairs are in
   // cache; a particle whose pairs lie further or on another thread's blocks waits for the end.
   const int threads = n > kParallelMinimum ? std::max(1, omp_get_max_threads()) : 1;
+  std::vector<double> cuts(static_cast<std::size_t>(threads) + 1);
+  for (int t = 0; t <= threads; ++t) cuts[static_cast<std::size_t>(t)] = static_cast<double>(t) / threads;
+  if (shares && shares->cuts.size() == cuts.size()) cuts = shares->cuts;
+  std::vector<double> busy_s(static_cast<std::size_t>(threads), 0.0);
 #pragma omp parallel num_threads(threads) reduction(max : worst)
   {
+    const double start = omp_get_wtime();
     const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t me = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t b0 = blocks * me / team, b1 = blocks * (me + 1) / team;
+    const auto cut = [&](std::size_t t) {
+      if (team + 1 != cuts.size()) return blocks * t / team;  // (fewer threads than asked)
+      return std::min(blocks, static_cast<std::size_t>(std::llround(cuts[t] * static_cast<double>(blocks))));
+    };
+    const std::size_t b0 = cut(me), b1 = std::max(b0, cut(me + 1));
     thread_local std::vector<std::int32_t> late;
     late.clear();
     const auto sum_block = [&](std::size_t b) {
@@ -193,8 +203,13 @@ ForcePassResult compute_contact_forces(const ContactLaw& law, double dt_s, const
       if (b >= b0 + kSumLag) sum_block(b - kSumLag);
     }
     for (std::size_t b = std::max(b0, b1 >= kSumLag ? b1 - kSumLag : 0); b < b1; ++b) sum_block(b);
+    if (me < busy_s.size()) busy_s[me] = omp_get_wtime() - start;
 #pragma omp barrier
     for (const std::int32_t p : late) worst = std::max(worst, sum_particle(static_cast<std::size_t>(p)));
+  }
+  if (shares) {
+    // (at most a twentieth of the blocks a pass, none of the threads under a tenth of its share)
+    shares->cuts = threads > 1 ? balanced_faces(cuts, busy_s, 0.1 / threads, 0.05) : std::vector<double>{};
   }
   return {worst, -1};
 }

@@ -34,9 +34,18 @@ struct ForcePassResult {
   std::int64_t worst_pair = -1;       // pair index of that maximum (-1: none or a wall)
 };
 
+// How the force pass shares its blocks among the OpenMP threads: `cuts` in [0, 1], one more
+// than the threads, moved after every pass half way towards equal times (engine/brick_balance's
+// rule). The cores of a machine need not be equally fast (those of a shared or virtual machine
+// seldom are); which thread sums which particle changes no bit. Empty: an even split.
+struct ThreadShares {
+  std::vector<double> cuts;
+};
+
 // Forces and torques of the first `local_count` particles (the ghosts after them get none).
+// With `shares`, the threads' split of the blocks is read from it and balanced into it.
 ForcePassResult compute_contact_forces(const ContactLaw& law, double dt_s, const Box& box,
                                        ParticleStore& particles, std::size_t local_count,
-                                       PairList& pairs, SideWalls& walls);
+                                       PairList& pairs, SideWalls& walls, ThreadShares* shares = nullptr);
 
 }  // namespace gouge

@@ -328,7 +328,8 @@ void Simulation::rebalance_bricks() {
 }
 
 ForcePassResult Simulation::compute_forces() {
-  return compute_contact_forces(m_law, m_dt_s, m_cell.box, m_cell.particles, local_count(), m_pairs, m_walls);
+  return compute_contact_forces(m_law, m_dt_s, m_cell.box, m_cell.particles, local_count(), m_pairs, m_walls,
+                                &m_force_thread_shares);
 }
 
 void Simulation::integrate_second_half() { integrate(integration_data(), false); }

@@ -162,6 +162,7 @@ class Simulation {
   // message a step less); invalid once something outside changes how the particles move.
   bool m_rebuild_decided = false, m_next_step_rebuilds = true;
   bool m_sort_at_next_build = false;
+  ThreadShares m_force_thread_shares;  // the force pass's split among threads
   std::int64_t m_unforeseen_rebuilds = 0;
   // Seconds this rank computed (not waited) since the bricks were last balanced.
   double m_busy_s = 0.0;

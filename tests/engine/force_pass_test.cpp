@@ -3,7 +3,8 @@
 // another thread's blocks. Whatever the schedule, every particle must get the sum of exactly its
 // own pairs, in the order of its partners' ids, plus its side walls: checked here bit for bit
 // against the whole pair pass followed by a plain sum written in the test, on 1, 2 and 3
-// threads, with partners near and far in slot order, ghosts, plates and both walls.
+// threads (split evenly, and unevenly as the threads' balance may split them), with partners
+// near and far in slot order, ghosts, plates and both walls.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -140,6 +141,28 @@ Sums plain_sums(const ContactLaw& law, double dt, Cell c) {
   return s;
 }
 
+// One pass on a copy of `start`, checked against the plain sums.
+void check_pass(const ContactLaw& law, double dt, const Cell& start, const Sums& expected, ThreadShares* shares) {
+  Cell c = start;
+  compute_contact_forces(law, dt, c.box, c.particles, kLocal, c.pairs, c.walls, shares);
+  int touching_walls = 0;
+  for (std::size_t p = 0; p < kLocal; ++p) {
+    if (c.walls.force_lo_n[p] + c.walls.force_hi_n[p] != Vec3{}) ++touching_walls;
+    // (the walls after the pairs, low then high)
+    const Vec3 want = expected.force[p] + c.walls.force_lo_n[p] + c.walls.force_hi_n[p];
+    ASSERT_EQ(c.particles.force_n[p], want) << "particle " << p;
+    ASSERT_EQ(c.particles.torque_n_m[p], expected.torque[p]) << "particle " << p;
+  }
+  // a wall pushes only the grains that reach it, away from it
+  for (std::size_t p = 0; p < kGouge; ++p) {
+    const double y = c.particles.position_m[p].y, r = c.particles.radius_m[p];
+    EXPECT_EQ(c.walls.force_lo_n[p].y > 0.0, y < r) << p;
+    EXPECT_EQ(c.walls.force_hi_n[p].y < 0.0, kLy - y < r) << p;
+  }
+  EXPECT_GT(touching_walls, 20);
+  for (std::size_t p = kLocal; p < c.particles.size(); ++p) EXPECT_EQ(c.particles.force_n[p], Vec3{}) << "ghost " << p;
+}
+
 TEST(ForcePass, every_particle_gets_its_own_pairs_in_id_order_on_any_thread_count) {
   const ContactLaw law = hertz(0.5);
   const double dt = 2e-8;
@@ -149,25 +172,19 @@ TEST(ForcePass, every_particle_gets_its_own_pairs_in_id_order_on_any_thread_coun
   for (int threads : {1, 2, 3}) {
     SCOPED_TRACE(threads);
     omp_set_num_threads(threads);
-    Cell c = start;
-    compute_contact_forces(law, dt, c.box, c.particles, kLocal, c.pairs, c.walls);
-    int touching_walls = 0;
-    for (std::size_t p = 0; p < kLocal; ++p) {
-      const Vec3 walls = c.walls.force_lo_n[p] + c.walls.force_hi_n[p];
-      if (walls != Vec3{}) ++touching_walls;
-      // (the walls after the pairs, low then high)
-      const Vec3 want = expected.force[p] + c.walls.force_lo_n[p] + c.walls.force_hi_n[p];
-      ASSERT_EQ(c.particles.force_n[p], want) << "particle " << p;
-      ASSERT_EQ(c.particles.torque_n_m[p], expected.torque[p]) << "particle " << p;
-    }
-    // a wall pushes only the grains that reach it, away from it
-    for (std::size_t p = 0; p < kGouge; ++p) {
-      const double y = c.particles.position_m[p].y, r = c.particles.radius_m[p];
-      EXPECT_EQ(c.walls.force_lo_n[p].y > 0.0, y < r) << p;
-      EXPECT_EQ(c.walls.force_hi_n[p].y < 0.0, kLy - y < r) << p;
-    }
-    EXPECT_GT(touching_walls, 20);
-    for (std::size_t p = kLocal; p < c.particles.size(); ++p) EXPECT_EQ(c.particles.force_n[p], Vec3{}) << "ghost " << p;
+    check_pass(law, dt, start, expected, nullptr);  // the even split
+    if (threads == 1) continue;
+    // the blocks split far towards the first thread, as the threads' balance may split them
+    ThreadShares shares;
+    shares.cuts.assign(static_cast<std::size_t>(threads) + 1, 1.0);
+    shares.cuts[0] = 0.0;
+    for (int t = 1; t < threads; ++t) shares.cuts[static_cast<std::size_t>(t)] = 0.8 + 0.05 * t;
+    check_pass(law, dt, start, expected, &shares);
+    // the pass leaves a split for the next one: the threads' cuts, in order, from 0 to 1
+    ASSERT_EQ(shares.cuts.size(), static_cast<std::size_t>(threads) + 1);
+    EXPECT_EQ(shares.cuts.front(), 0.0);
+    EXPECT_EQ(shares.cuts.back(), 1.0);
+    EXPECT_TRUE(std::is_sorted(shares.cuts.begin(), shares.cuts.end()));
   }
   omp_set_num_threads(threads_before);
 }
