@@ -26,7 +26,7 @@ struct PairKernelData {
   std::size_t first = 0, end = 0;  // the pairs [first, end) of the arrays below
   bool threads = true;             // on the OpenMP threads (false: on the calling thread only)
   const std::int32_t *i = nullptr, *j = nullptr;
-  // per particle: x y z r, vx vy vz 1/r, wx wy wz - (what a pair reads of its two particles, in
+  // per particle: x y z r, vx vy vz 1/r, wx wy wz m (what a pair reads of its two particles, in
   // one place)
   const double* packed_particles = nullptr;
   const double *effective_radius = nullptr, *effective_mass = nullptr;
