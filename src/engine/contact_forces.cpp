@@ -13,8 +13,9 @@ namespace gouge {
 namespace {
 
 // Particles per block of the force pass, and how many blocks after its own a particle's sum
-// may wait for its pairs: the spatial sort keeps a pair's two slots a few hundred apart, and
-// the pairs of kSumLag + 1 blocks stay in a core's L2 cache.
+// may wait for its pairs: the spatial sort keeps a pair's two slots a few hundred apart
+// (about 5 blocks), and the pairs of kSumLag + 1 blocks are about 300 kB, meant to fit a
+// core's L2 cache (lags of 6 to 12 measured alike: bench/RESULTS-engine.md).
 constexpr std::size_t kSumBlock = 64;
 constexpr std::size_t kSumLag = 8;
 
@@ -42,11 +43,10 @@ void wall_contact(const Law& law, double dt, double overlap, const Vec3& normal,
   torque += cross(normal, f.tangential_n) * (-arm);
 }
 
-// The grains that may touch a side wall before the next list build (SideWalls::candidates):
+// The grains that may touch a side wall before the next list build (SideWalls::is_candidate):
 // within the skin of one now (a grain moves at most the skin from here before the next build,
 // half of it when the list was just built) or still holding a wall spring or force.
 void list_wall_candidates(const ParticleStore& particles, std::size_t n, SideWalls& walls) {
-  walls.candidates.clear();
   walls.is_candidate.assign(n, 0);
   for (std::size_t p = 0; p < n; ++p) {
     if (particles.role[p] != Role::gouge) continue;
@@ -55,10 +55,7 @@ void list_wall_candidates(const ParticleStore& particles, std::size_t n, SideWal
     const double gap = std::min(y - walls.y_lo_m, walls.y_hi_m - y) - r;
     const bool holds = walls.spring_lo_m[p] != Vec3{} || walls.spring_hi_m[p] != Vec3{} ||
                        walls.force_lo_n[p] != Vec3{} || walls.force_hi_n[p] != Vec3{};
-    if (gap < walls.skin_m || holds) {
-      walls.candidates.push_back(static_cast<std::int32_t>(p));
-      walls.is_candidate[p] = 1;
-    }
+    if (gap < walls.skin_m || holds) walls.is_candidate[p] = 1;
   }
 }
 

@@ -20,12 +20,11 @@ struct SideWalls {
   ContactLaw law;         // wall contacts: R* = r_i, m* = m_i, Y* and G* of a rigid wall
   // per particle: tangential history and the last force from each wall
   std::vector<Vec3> spring_lo_m, spring_hi_m, force_lo_n, force_hi_n;
-  // The grains that may touch a wall before the next neighbour-list build: within the skin of
-  // one when the list was built (they move less than half of it before the next), or still
-  // holding a wall spring. Listed again for every new list (its generation).
+  // Per particle, whether the grain may touch a wall before the next neighbour-list build:
+  // within the skin of one when the list was built (it moves less than half of it before the
+  // next), or still holding a wall spring. Marked again for every new list (its generation).
   double skin_m = 0.0;
-  std::vector<std::int32_t> candidates;
-  std::vector<std::uint8_t> is_candidate;  // per particle: listed in candidates
+  std::vector<std::uint8_t> is_candidate;
   std::uint64_t candidates_generation = 0;
 };
 

@@ -81,7 +81,6 @@ Cell make_cell(unsigned seed) {
                        : kind < 0.93 ? static_cast<std::int64_t>(rng() % kLocal)
                                      : static_cast<std::int64_t>(kLocal + rng() % kGhosts);
       if (b < 0 || b >= static_cast<std::int64_t>(total) || b == static_cast<std::int64_t>(a)) continue;
-      if (b >= static_cast<std::int64_t>(kRunFirst) && b < static_cast<std::int64_t>(kRunEnd) && kind >= 0.8) continue;
       std::int32_t i = static_cast<std::int32_t>(a), j = static_cast<std::int32_t>(b);
       if (ps.id[i] > ps.id[j]) std::swap(i, j);
       if (!listed.insert({i, j}).second) continue;
