@@ -160,8 +160,11 @@ test('the 3D view has an axis triad and a force scale in newtons', async () => {
   // The scale's F_max line is as wide on the screen as a cylinder at F_max, i.e. the mean gouge
   // particle radius (docs/report.md), at the side view's pixels per metre: the box's length in x
   // as drawn, over the fixture's box length.
-  const line = await page.$eval('#net-scale .scale-line', (el) => el.getBoundingClientRect().height);
+  // (the scale is redrawn by the view's next render, an animation frame after setView: wait
+  // for it, or the line may still be the orbit view's)
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
   const edges = await boxEdgesExtent(page, 150);
+  const line = await page.$eval('#net-scale .scale-line', (el) => el.getBoundingClientRect().height);
   const cssPerMetre = edges.span / (expected.box.hi[0] - expected.box.lo[0]) * edges.cssWidth / edges.canvasWidth;
   const cylinder = cssPerMetre * last.mean_gouge_radius;
   assert.ok(Math.abs(line - cylinder) < 0.03 * cylinder + 1.5, `F_max line ${line} px, cylinder ${cylinder} px`);
