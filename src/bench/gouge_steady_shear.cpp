@@ -163,11 +163,12 @@ ThroughputSample measure_steady_shear(const fs::path& copy_dir, int threads,
   omp_set_num_threads(threads);
   // The configuration stored in the run folder, as gouge run --resume uses it.
   const SimulationConfig config = parse_config_toml(copy_dir / "config.toml");
+  // One call: the warm-up and then the timed steps, so that these start from the warm-up's
+  // list, sort and caches, and the closing checkpoint is not timed (as a peer's "Loop time").
   RunControl control;
   control.progress = false;
-  control.stop_after_steps = warmup_steps;
-  const RunSummary warm = resume_run(config, copy_dir, control);
-  control.stop_after_steps = steps;
+  control.stop_after_steps = warmup_steps + steps;
+  control.untimed_steps = warmup_steps;
   const double cpu0 = process_cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
   const RunSummary timed = resume_run(config, copy_dir, control);
@@ -179,20 +180,21 @@ ThroughputSample measure_steady_shear(const fs::path& copy_dir, int threads,
   ::getrusage(RUSAGE_SELF, &usage);
   double peak_rss_bytes = static_cast<double>(usage.ru_maxrss) * 1024;  // Linux: KiB
   comm.max_in_place({&peak_rss_bytes, 1});
-  if (timed.state != "stopped" || timed.steps != warm.steps + steps)
+  const std::int64_t first_timed_step = timed.steps - timed.timed_steps;
+  if (timed.state != "stopped" || timed.timed_steps != steps)
     throw Error(fmt::format("the timed segment in {} ended early ({} at step {}, expected {})",
-                            copy_dir.string(), timed.state, timed.steps, warm.steps + steps));
+                            copy_dir.string(), timed.state, timed.steps, first_timed_step + steps));
   ThroughputSample sample;
   sample.particles = static_cast<std::int64_t>(timed.particles);
   sample.steps = steps;
-  sample.wall_seconds = timed.wall_seconds;
+  sample.wall_seconds = timed.timed_seconds;
   sample.particle_steps_per_second = timed.particle_steps_per_second;
   sample.cpu_share = 1e-9 * static_cast<double>(cpu_ns) / (call_seconds * omp_get_max_threads() * comm.size());
   sample.peak_rss_bytes = static_cast<std::int64_t>(peak_rss_bytes);
   sample.ranks = comm.size();
   if (comm.is_root()) {  // rank 0 writes the time series
-    sample.mean_contacts = mean_contacts(copy_dir / "timeseries.csv", warm.steps, timed.steps);
-    sample.contacts_per_second = sample.mean_contacts * static_cast<double>(steps) / timed.wall_seconds;
+    sample.mean_contacts = mean_contacts(copy_dir / "timeseries.csv", first_timed_step, timed.steps);
+    sample.contacts_per_second = sample.mean_contacts * static_cast<double>(steps) / timed.timed_seconds;
   }
   return sample;
 }

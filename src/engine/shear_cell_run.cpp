@@ -78,6 +78,8 @@ class Runner {
     m_timeseries = std::move(timeseries);
     const auto t0 = std::chrono::steady_clock::now();
     const std::int64_t first_step = m_sim.step_count();
+    auto timed_from = t0;
+    std::int64_t timed_first_step = m_control.untimed_steps > 0 ? -1 : first_step;  // (-1: not yet)
     std::string state = "finished";
     bool interrupted = false;
     try {
@@ -93,6 +95,10 @@ class Runner {
           state = "stopped";
           break;
         }
+        if (timed_first_step < 0 && m_sim.step_count() - first_step == m_control.untimed_steps) {
+          timed_from = std::chrono::steady_clock::now();
+          timed_first_step = m_sim.step_count();
+        }
         m_sim.step();
         after_step();
       }
@@ -101,6 +107,7 @@ class Runner {
       m_line.finish("");
       throw;
     }
+    const auto timed_to = std::chrono::steady_clock::now();
     write_checkpoint(m_dir / "checkpoint.h5", m_sim, m_progress);
     write_status(m_dir, state, m_sim.step_count(), strain());
     RunSummary s;
@@ -110,9 +117,10 @@ class Runner {
     s.shear_strain = strain();
     s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     s.particles = m_sim.particle_count();
-    if (s.wall_seconds > 0)
-      s.particle_steps_per_second = static_cast<double>(m_sim.step_count() - first_step) *
-                                    s.particles / s.wall_seconds;
+    s.timed_steps = timed_first_step < 0 ? 0 : m_sim.step_count() - timed_first_step;
+    s.timed_seconds = std::chrono::duration<double>(timed_to - timed_from).count();
+    if (s.timed_steps > 0 && s.timed_seconds > 0)
+      s.particle_steps_per_second = static_cast<double>(s.timed_steps) * s.particles / s.timed_seconds;
     m_line.finish(state == "finished"
                       ? fmt::format("finished: shear strain {:.3f} after {} steps", strain(), s.steps)
                       : fmt::format("stopped at step {} (strain {:.3f}): continue with gouge run --resume {}",

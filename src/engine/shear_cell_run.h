@@ -24,6 +24,10 @@ struct RunControl {
   bool progress = true;
   // For tests and benchmarks: stop (with a checkpoint) after this many steps of this call.
   std::int64_t stop_after_steps = -1;
+  // For benchmarks: how many of this call's first steps the stepping rate leaves out (a
+  // warm-up in the same process, so that the timed steps start from a built list and a warm
+  // cache, as a peer's "Loop time" does).
+  std::int64_t untimed_steps = 0;
   // Called where the progress line is updated (every 200 steps, on the thread that runs the
   // steps); returning false stops the run with a checkpoint (state "stopped"), as
   // request_stop() does but for this run only (the Python package's Ctrl-C).
@@ -35,7 +39,11 @@ struct RunSummary {
   bool interrupted = false;   // stopped by request_stop() (Ctrl-C, SIGTERM) on any rank
   std::int64_t steps = 0;     // total steps of the run so far
   double shear_strain = 0.0;
-  double wall_seconds = 0.0;  // of this call
+  double wall_seconds = 0.0;  // of this call, the closing checkpoint included
+  // The stepping rate: the steps after RunControl::untimed_steps over the time they took, the
+  // output they wrote on the way included, the closing checkpoint not.
+  std::int64_t timed_steps = 0;
+  double timed_seconds = 0.0;
   double particle_steps_per_second = 0.0;
   std::size_t particles = 0;
 };

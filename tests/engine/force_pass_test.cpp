@@ -113,13 +113,14 @@ Cell make_cell(unsigned seed) {
 
 struct Sums {
   std::vector<Vec3> force, torque;
+  PairList pairs;  // with the whole pass's results
 };
 
 // The whole pair pass, then each local particle's pairs in the order of its partners' ids.
 Sums plain_sums(const ContactLaw& law, double dt, Cell c) {
   evaluate_pair_forces(law, dt, c.box, c.particles, c.pairs);
   const auto& id = c.particles.id;
-  Sums s{std::vector<Vec3>(kLocal), std::vector<Vec3>(kLocal)};
+  Sums s{std::vector<Vec3>(kLocal), std::vector<Vec3>(kLocal), {}};
   for (std::size_t p = 0; p < kLocal; ++p) {
     std::vector<std::pair<std::int64_t, std::size_t>> partners;  // (partner id, pair)
     for (std::size_t k = 0; k < c.pairs.size(); ++k) {
@@ -137,13 +138,19 @@ Sums plain_sums(const ContactLaw& law, double dt, Cell c) {
       }
     }
   }
+  s.pairs = c.pairs;
   return s;
 }
 
-// One pass on a copy of `start`, checked against the plain sums.
+// One pass on a copy of `start`, checked against the plain sums, and its pairs' results (which
+// the files and the contact count read) against the whole pass's.
 void check_pass(const ContactLaw& law, double dt, const Cell& start, const Sums& expected, ThreadShares* shares) {
   Cell c = start;
   compute_contact_forces(law, dt, c.box, c.particles, kLocal, c.pairs, c.walls, shares);
+  ASSERT_EQ(c.pairs.force_on_i_n, expected.pairs.force_on_i_n);
+  ASSERT_EQ(c.pairs.torque_on_i_n_m, expected.pairs.torque_on_i_n_m);
+  ASSERT_EQ(c.pairs.torque_on_j_n_m, expected.pairs.torque_on_j_n_m);
+  ASSERT_EQ(c.pairs.spring_m, expected.pairs.spring_m);
   int touching_walls = 0;
   for (std::size_t p = 0; p < kLocal; ++p) {
     if (c.walls.force_lo_n[p] + c.walls.force_hi_n[p] != Vec3{}) ++touching_walls;

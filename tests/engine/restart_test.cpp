@@ -44,6 +44,35 @@ TEST(Restart, resumed_run_is_bit_identical_to_the_uninterrupted_run) {
   std::filesystem::remove_all(split);
 }
 
+// The stepping rate of a call leaves out its first untimed_steps (a benchmark's warm-up) and
+// the closing checkpoint; the steps themselves are the same.
+TEST(RunTiming, stepping_rate_counts_the_steps_after_the_untimed_ones) {
+  const SimulationConfig config = testing::small_cell_config(0.03);
+  const auto plain = testing::fresh_folder("rate_plain"), timed = testing::fresh_folder("rate_timed");
+  RunControl control;
+  control.progress = false;
+  control.stop_after_steps = 60;
+  const RunSummary a = start_run(config, plain, control);
+  EXPECT_EQ(a.timed_steps, 60);
+  control.untimed_steps = 20;
+  const RunSummary b = start_run(config, timed, control);
+  ASSERT_EQ(b.state, "stopped");
+  EXPECT_EQ(b.steps, 60);
+  EXPECT_EQ(b.timed_steps, 40);
+  EXPECT_GT(b.timed_seconds, 0.0);
+  EXPECT_LT(b.timed_seconds, b.wall_seconds);  // (the warm-up and the checkpoint are outside)
+  EXPECT_DOUBLE_EQ(b.particle_steps_per_second, 40.0 * static_cast<double>(b.particles) / b.timed_seconds);
+  expect_same_particles(plain / "checkpoint.h5", timed / "checkpoint.h5");
+  // a call that stops within its untimed steps has no rate
+  control.stop_after_steps = 10;
+  const RunSummary c = resume_run(config, timed, control);
+  EXPECT_EQ(c.steps, 70);
+  EXPECT_EQ(c.timed_steps, 0);
+  EXPECT_EQ(c.particle_steps_per_second, 0.0);
+  std::filesystem::remove_all(plain);
+  std::filesystem::remove_all(timed);
+}
+
 TEST(Determinism, whole_run_gives_the_same_bits_at_one_and_two_threads) {
   const SimulationConfig config = testing::small_cell_config(0.01);
   const auto one = testing::fresh_folder("t1"), two = testing::fresh_folder("t2");
