@@ -101,9 +101,13 @@ template <class Law>
 template <class Law>
 [[gnu::noinline]] double evaluate_range(const PairKernelData& d, const Law& law, std::size_t first,
                                         std::size_t end) {
+  // (local copies: the stores through the result pointers cannot alias them, so what the
+  // blocks derive from the law's constants and the box is computed once, not once a block)
+  const PairKernelData data = d;
+  const Law local_law = law;
   double worst = 0.0;
   for (std::size_t at = first; at < end; at += kLanes)
-    worst = std::max(worst, evaluate_block(d, law, at, end - at < kLanes ? end - at : kLanes));
+    worst = std::max(worst, evaluate_block(data, local_law, at, end - at < kLanes ? end - at : kLanes));
   return worst;
 }
 
@@ -131,7 +135,7 @@ namespace {
 
 // Whether one lane's displacement `d` is longer than sqrt(limit2), wrapped once along the
 // periodic axes (positions stay inside the box; period 0: not periodic).
-bool lane_moved(Vec d, const double (&period)[3], double limit2) {
+[[gnu::always_inline]] inline bool lane_moved(Vec d, const double (&period)[3], double limit2) {
   Real* c[3] = {&d.x, &d.y, &d.z};
   for (int a = 0; a < 3; ++a) {
     if (period[a] > 0.0) {
