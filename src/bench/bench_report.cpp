@@ -156,6 +156,12 @@ std::string results_table(const BenchResults& r) {
       r.settings.prepare_strain, r.settings.warmup_steps, r.settings.steps, r.settings.repeats,
       r.machine.system, r.machine.logical_cpus, r.machine.cpu_model, r.machine.load_average_start,
       r.machine.load_average_end, r.machine.gouge_kernels);
+  if (!r.settings.cpus.empty())
+    out = out.substr(0, out.size() - 1) +
+          (r.settings.pinned && r.settings.cpus.size() > 1
+               ? fmt::format("a run on N workers, of every code, kept on the first N of CPUs {} (--no-pin: not)\n\n",
+                             fmt::join(r.settings.cpus, ","))
+               : fmt::format("runs left to the scheduler on CPUs {}\n\n", fmt::join(r.settings.cpus, ",")));
   if (!r.machine.openmp_environment.empty())
     out = out.substr(0, out.size() - 1) + fmt::format("environment: {}\n\n", fmt::join(r.machine.openmp_environment, " "));
   if (!r.sizes.empty()) out += size_table(r.sizes);
@@ -237,7 +243,9 @@ nlohmann::json results_json(const BenchResults& r) {
             {"prepare_shear_strain", st.prepare_strain},
             {"work_dir", st.work_dir.string()},
             {"peers", st.peers},
-            {"sizes", st.sizes}}},
+            {"sizes", st.sizes},
+            {"cpus", st.cpus},
+            {"pinned", st.pinned}}},
           {"throughput_unit", "particle-steps per second: all particles (plates included) x steps / wall seconds"},
           {"series", series},
           {"ratios_of_medians", ratios},

@@ -22,6 +22,8 @@ struct BenchSettings {
   std::filesystem::path work_dir;
   std::vector<std::string> peers;  // as --peers names them (none: empty)
   std::vector<std::int64_t> sizes; // --sizes: grains asked for (empty: the peer comparison)
+  std::vector<int> cpus;           // the CPUs the bench may use
+  bool pinned = true;              // a run on N workers kept on the first N of them (--no-pin: not)
 };
 
 struct MachineInfo {

@@ -63,7 +63,7 @@ std::string version_banner(const fs::path& log) {
 
 PeerRun run_peer_bench(const PeerBench& bench, const std::optional<fs::path>& mpirun, int ranks,
                        std::int64_t warmup_steps, std::int64_t steps, const fs::path& run_dir,
-                       double timeout_s) {
+                       double timeout_s, const std::vector<int>& cpus) {
   fs::remove_all(run_dir);
   fs::create_directories(run_dir);
   ChildCommand command;
@@ -84,6 +84,7 @@ PeerRun run_peer_bench(const PeerBench& bench, const std::optional<fs::path>& mp
   command.working_dir = run_dir;
   command.output_file = run_dir / "screen.txt";
   command.timeout_s = timeout_s;
+  command.cpus = cpus;
   command.die_with_parent = true;  // a killed bench leaves no run behind (mpirun passes it on)
   const ChildResult result = run_child(command);
   const auto loop = last_loop_time(log);

@@ -49,9 +49,10 @@ struct PeerRun {
 // Runs the deck once on `ranks` MPI ranks (mpirun for more than one) in `run_dir`, which it
 // creates; log.bench and screen.txt stay there. Throws Error on failure: a first line that says
 // what went wrong and where the log is ("exit code 1 (log DIR/log.bench)"), then the log's tail.
+// `cpus`: the CPUs the run may use (empty: those of this process).
 PeerRun run_peer_bench(const PeerBench& bench, const std::optional<std::filesystem::path>& mpirun,
                        int ranks, std::int64_t warmup_steps, std::int64_t steps,
-                       const std::filesystem::path& run_dir, double timeout_s);
+                       const std::filesystem::path& run_dir, double timeout_s, const std::vector<int>& cpus = {});
 
 // The LIGGGHTS sheared state (sheared.data: strain 0.53 at 15 MPa), made by the peers'
 // shear.in in `work_dir`/prepare and kept in `work_dir` for as long as shear.in is unchanged.

@@ -54,6 +54,7 @@ struct BenchArgs {
   std::vector<std::int64_t> sizes;
   bool steps_given = false, warmup_given = false;
   double process_timeout_s = 1800.0;
+  bool no_pin = false;
   // The worker: a child `gouge bench` that does one gouge preparation or measurement, so
   // that each has its own process (thread pool, peak memory) and the parent starts no threads.
   // A measurement on ranks is `mpirun -np N gouge bench --worker measure --threads 1`.
@@ -118,6 +119,17 @@ void prepare_gouge_state(const fs::path& dir, int threads, const BenchArgs& a) {
   std::cerr << fmt::format("gouge: sheared state ready ({:.0f} s)\n", r.wall_seconds);
 }
 
+// The CPUs a run on `workers` threads or ranks gets: the first `workers` of ours, so that every
+// code's runs at one count share the same cores (those of a shared or virtual machine are seldom
+// equally fast: a run left to the scheduler lands on either); all of ours with --no-pin or when
+// it needs them all.
+std::vector<int> cpus_for(int workers, const BenchArgs& a) {
+  std::vector<int> cpus = cpus_of_this_process();
+  if (a.no_pin || workers <= 0 || static_cast<std::size_t>(workers) >= cpus.size()) return {};
+  cpus.resize(static_cast<std::size_t>(workers));
+  return cpus;
+}
+
 // One gouge measurement of the prepared run folder `state` (copied first): `workers` threads
 // in one process, or (kind ranks) `workers` ranks of one thread under mpirun.
 ThroughputSample measure_gouge(const fs::path& state, const fs::path& gouge_dir, const std::string& name,
@@ -135,6 +147,7 @@ ThroughputSample measure_gouge(const fs::path& state, const fs::path& gouge_dir,
   for (const std::string& s : {std::string("--worker-result"), result_file.string()}) c.argv.push_back(s);
   c.output_file = logs / (name + ".log");
   c.timeout_s = a.process_timeout_s;
+  c.cpus = cpus_for(workers, a);
   c.die_with_parent = true;  // mpirun passes the SIGTERM on to its ranks
   const ChildResult r = run_child(c);
   fs::remove_all(copy);
@@ -159,6 +172,7 @@ std::string command_line(const BenchArgs& a) {
   else if (a.no_peers) s += " --no-peers";
   else s += " --peers " + a.peers;
   if (!a.liggghts_state.empty()) s += " --liggghts-state " + a.liggghts_state;
+  if (a.no_pin) s += " --no-pin";
   if (!a.json.empty()) s += " --json " + a.json;
   return s;
 }
@@ -347,7 +361,7 @@ void measure_against_peers(const BenchArgs& a, const WorkerCounts& counts, const
     try {
       const fs::path run_dir = e.peer->bench->deck.parent_path() / "runs" / fmt::format("np{}_r{}", s.workers, r);
       PeerRun run = run_peer_bench(*e.peer->bench, launcher.mpirun, s.workers, a.warmup_steps, a.steps, run_dir,
-                                   a.process_timeout_s);
+                                   a.process_timeout_s, cpus_for(s.workers, a));
       s.version = short_version(run.version);
       return run.sample;
     } catch (const Error& err) {
@@ -386,6 +400,8 @@ void execute(const BenchArgs& given) {
   results.settings.steps = a.steps;
   results.settings.prepare_strain = a.prepare_strain;
   results.settings.sizes = a.sizes;
+  results.settings.cpus = cpus_of_this_process();
+  results.settings.pinned = !a.no_pin;
   const fs::path work = a.work.empty() ? fs::temp_directory_path() / "gouge-bench" : fs::path(a.work);
   results.settings.work_dir = fs::absolute(work);
   results.date_utc = now_utc_iso8601();
@@ -460,6 +476,9 @@ void add_bench_command(CLI::App& app) {
                   "use this LIGGGHTS data file as the sheared state instead of making it with shear.in "
                   "(e.g. PEERS/liggghts/out_sigma15e6/sheared.data)");
   cmd->add_option("--process-timeout-s", a->process_timeout_s, "kill any one run after this long")->capture_default_str();
+  cmd->add_flag("--no-pin", a->no_pin,
+                "leave every run to the scheduler (by default a run on N workers, of any code, is kept on the "
+                "first N CPUs this bench may use, when there are more)");
   // internal: the worker processes the bench starts (hidden from --help)
   cmd->add_option("--worker", a->worker)->group("");
   cmd->add_option("--worker-dir", a->worker_dir)->group("");

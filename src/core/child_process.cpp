@@ -1,6 +1,7 @@
 #include "core/child_process.h"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <fmt/format.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -88,7 +89,8 @@ std::vector<char*> pointers_to(std::vector<std::string>& strings) {
 // In the child, after fork: async-signal-safe calls only.
 [[noreturn]] void exec_child(const ChildCommand& c, const char* program, char* const* argv,
                              char* const* envp, int output_fd, int null_fd, int error_fd,
-                             pid_t parent) {
+                             pid_t parent, const cpu_set_t* cpus) {
+  if (cpus && ::sched_setaffinity(0, sizeof(cpu_set_t), cpus) != 0) child_failed(error_fd);
   if (c.die_with_parent) {
     ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (::getppid() != parent) ::_exit(127);  // the parent died before prctl
@@ -103,6 +105,16 @@ std::vector<char*> pointers_to(std::vector<std::string>& strings) {
 }
 
 }  // namespace
+
+std::vector<int> cpus_of_this_process() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  std::vector<int> cpus;
+  if (::sched_getaffinity(0, sizeof set, &set) != 0) return cpus;
+  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu)
+    if (CPU_ISSET(cpu, &set)) cpus.push_back(cpu);
+  return cpus;
+}
 
 ChildProcess::ChildProcess(pid_t pid, double timeout_s)
     : m_pid(pid), m_timeout_s(timeout_s), m_start(std::chrono::steady_clock::now()) {}
@@ -154,13 +166,20 @@ ChildProcess ChildProcess::start(const ChildCommand& command) {
     throw Error(fmt::format("cannot start `{}`: {}", joined(command.argv), std::strerror(errno)));
   Descriptor error_read(error_pipe[0]), error_write(error_pipe[1]);
   const pid_t parent = ::getpid();
+  cpu_set_t cpus;
+  CPU_ZERO(&cpus);
+  for (const int cpu : command.cpus) {
+    if (cpu < 0 || cpu >= CPU_SETSIZE)
+      throw Error(fmt::format("cannot start `{}`: no CPU {}", joined(command.argv), cpu));
+    CPU_SET(cpu, &cpus);
+  }
 
   const pid_t pid = ::fork();
   if (pid < 0)
     throw Error(fmt::format("cannot start `{}`: fork failed: {}", joined(command.argv), std::strerror(errno)));
   if (pid == 0)
     exec_child(command, program_text.c_str(), argv.data(), envp.data(), output.get(),
-               null_input.get(), error_write.get(), parent);
+               null_input.get(), error_write.get(), parent, command.cpus.empty() ? nullptr : &cpus);
   error_write.reset();
   int child_errno = 0;
   ssize_t n = 0;

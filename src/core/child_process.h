@@ -25,7 +25,11 @@ struct ChildCommand {
   std::vector<std::string> environment;  // "NAME=value": set in the child, replacing NAME
   bool die_with_parent = false;          // the child gets SIGTERM when this process dies
   double timeout_s = 0.0;                // killed after this long; 0: no limit
+  std::vector<int> cpus;                 // the CPUs it (and all it starts) may run on; empty: ours
 };
+
+// The CPUs this process may run on (sched_getaffinity), in increasing order.
+std::vector<int> cpus_of_this_process();
 
 struct ChildResult {
   int exit_code = -1;     // -1 when killed by a signal

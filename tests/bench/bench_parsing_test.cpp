@@ -1,6 +1,7 @@
 // gouge bench: reading the peers' logs, medians, and the printed table; the child processes
 // (core/child_process) that bench and campaign start.
 #include <gtest/gtest.h>
+#include <fmt/format.h>
 
 #include <filesystem>
 #include <fstream>
@@ -258,6 +259,40 @@ TEST(ChildProcess, AppendsToItsLogSetsItsEnvironmentAndRunsInItsFolder) {
   EXPECT_EQ(text.rfind("before\nthreads=3\n", 0), 0u) << text;
   EXPECT_NE(text.find(fs::canonical(dir).string()), std::string::npos) << text;
   fs::remove_all(dir);
+}
+
+// The bench keeps a run on N workers on N CPUs: the child, and what it starts, runs on those.
+TEST(ChildProcess, RunsOnTheCpusItIsGiven) {
+  const std::vector<int> ours = cpus_of_this_process();
+  ASSERT_FALSE(ours.empty());
+  const fs::path out = fs::temp_directory_path() / "gouge_bench_test_child_cpus.txt";
+  ChildCommand c;
+  c.argv = {"sh", "-c", "sh -c 'grep Cpus_allowed_list /proc/self/status'"};
+  c.output_file = out;
+  c.cpus = {ours.back()};
+  ASSERT_TRUE(run_child(c).succeeded());
+  EXPECT_NE(tail_of_file(out).find(fmt::format("Cpus_allowed_list:\t{}\n", ours.back())), std::string::npos)
+      << tail_of_file(out);
+  // without: ours
+  c.cpus.clear();
+  ASSERT_TRUE(run_child(c).succeeded());
+  if (ours.size() > 1) {
+    EXPECT_EQ(tail_of_file(out).find(fmt::format("Cpus_allowed_list:\t{}\n", ours.back())), std::string::npos)
+        << tail_of_file(out);
+  }
+  fs::remove(out);
+  c.cpus = {-1};
+  EXPECT_THROW(run_child(c), Error);
+}
+
+TEST(ResultsTable, SaysWhetherTheRunsWereKeptOnTheFirstCpus) {
+  BenchResults r;
+  r.settings.gouge_threads = r.settings.peer_ranks = {1};
+  r.settings.cpus = {0, 1};
+  EXPECT_NE(results_table(r).find("kept on the first N of CPUs 0,1"), std::string::npos) << results_table(r);
+  EXPECT_EQ(results_json(r)["settings"]["pinned"], true);
+  r.settings.pinned = false;
+  EXPECT_NE(results_table(r).find("left to the scheduler on CPUs 0,1"), std::string::npos) << results_table(r);
 }
 
 TEST(ChildProcess, AProgramThatCannotRunIsAnErrorNamingIt) {
