@@ -57,7 +57,7 @@ struct KernelTable {
   double (*hertz)(const PairKernelData&, const physics::HertzMindlinParams&);
   double (*linear)(const PairKernelData&, const physics::LinearSpringDashpotParams&);
   bool (*any_moved)(const double*, const double*, std::size_t, const double (&)[3], double);
-  void (*integrate)(const IntegrationData&, bool);
+  bool (*integrate)(const IntegrationData&, bool);
   bool (*any_will_move)(const IntegrationData&, const double*, const double (&)[3], double);
 };
 
@@ -119,8 +119,8 @@ bool any_will_move(const IntegrationData& d, const std::vector<Vec3>& reference,
                                         periods_of(box).axis, limit2);
 }
 
-void integrate(const IntegrationData& d, bool drift, KernelIsa isa) {
-  kernels_for(isa).integrate(d, drift);
+bool integrate(const IntegrationData& d, bool drift, KernelIsa isa) {
+  return kernels_for(isa).integrate(d, drift);
 }
 
 bool cpu_runs(KernelIsa isa) {

@@ -84,7 +84,11 @@ bool any_moved(const std::vector<Vec3>& position, const std::vector<Vec3>& refer
 
 // Velocity Verlet on the first `count` particles (the gouge): with `drift`, the half kick of
 // v and w then the drift of x, wrapped into the box along x (and y when periodic); without,
-// the second half kick only.
+// the second half kick only. With a `reference`, the Verlet list's displacement check on the
+// way, which integrate returns (false without one): with `drift`, whether a new position is
+// more than sqrt(limit2) from its reference (in the periodic box); without, whether the next
+// drift would take one that far (the half kick and drift of the next step's first half, from
+// the new velocities and these forces: any_will_move's answer, one pass less).
 struct IntegrationData {
   std::size_t count = 0;
   double *position = nullptr, *velocity = nullptr, *angular_velocity = nullptr;
@@ -93,8 +97,10 @@ struct IntegrationData {
   double half_gravity_kick[3] = {0, 0, 0};  // body acceleration x dt / 2
   double length_x_m = 0.0, length_y_m = 0.0;
   bool periodic_y = false;
+  const double* reference = nullptr;  // the list's reference positions (none: no check)
+  double limit2 = 0.0;
 };
-void integrate(const IntegrationData& d, bool drift, KernelIsa isa = best_kernel());
+bool integrate(const IntegrationData& d, bool drift, KernelIsa isa = best_kernel());
 
 // Whether the next drift (the half kick and drift integrate would do now, from the current
 // velocities and forces) takes one of the first `d.count` particles more than sqrt(limit2)
@@ -110,7 +116,7 @@ bool any_will_move(const IntegrationData& d, const std::vector<Vec3>& reference,
   double evaluate(const PairKernelData& d, const physics::LinearSpringDashpotParams& law);    \
   bool any_moved(const double* position, const double* reference, std::size_t count,          \
                  const double (&period)[3], double limit2);                                   \
-  void integrate(const IntegrationData& d, bool drift);                                       \
+  bool integrate(const IntegrationData& d, bool drift);                                       \
   bool any_will_move(const IntegrationData& d, const double* reference, const double (&period)[3], \
                      double limit2);                                                          \
   }

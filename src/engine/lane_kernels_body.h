@@ -187,29 +187,42 @@ bool any_will_move(const IntegrationData& d, const double* reference, const doub
   return moved != 0;
 }
 
-void integrate(const IntegrationData& d, bool drift) {
+bool integrate(const IntegrationData& d, bool drift) {
   const std::size_t count = d.count;
   const std::size_t blocks = (count + kLanes - 1) / kLanes;
   const double half = 0.5 * d.dt_s;
   const Vec g_half{Real(d.half_gravity_kick[0]), Real(d.half_gravity_kick[1]), Real(d.half_gravity_kick[2])};
   const double lx = d.length_x_m, ly = d.length_y_m;
-#pragma omp parallel for schedule(static) if (count > kParallelMinimum)
+  // (positions wrap along x, and along y when periodic: the displacements too)
+  const double period[3] = {lx, d.periodic_y ? ly : 0.0, 0.0};
+  long long moved = 0;
+#pragma omp parallel for schedule(static) reduction(| : moved) if (count > kParallelMinimum)
   for (std::size_t block = 0; block < blocks; ++block) {
     const std::size_t first = block * kLanes;
     const std::size_t lanes = count - first < kLanes ? count - first : kLanes;
     const L::Index k = lane_slots(first, lanes);
     Vec v = L::load3_run(d.velocity, first, k), w = L::load3_run(d.angular_velocity, first, k);
-    v += L::load3_run(d.force, first, k) * (half * L::load_run(d.inverse_mass, first, k)) + g_half;
+    const Vec kick = L::load3_run(d.force, first, k) * (half * L::load_run(d.inverse_mass, first, k)) + g_half;
+    v += kick;
     w += L::load3_run(d.torque, first, k) * (half * L::load_run(d.inverse_inertia, first, k));
     L::store3(d.velocity, first, lanes, v);
     L::store3(d.angular_velocity, first, lanes, w);
-    if (!drift) continue;
+    if (!drift) {
+      // where the next step's half kick (the same forces) and drift would take it, unwrapped
+      if (d.reference &&
+          lane_moved(L::load3_run(d.position, first, k) + (v + kick) * d.dt_s - L::load3_run(d.reference, first, k),
+                     period, d.limit2))
+        moved = 1;
+      continue;
+    }
     Vec x = L::load3_run(d.position, first, k);
     x += v * d.dt_s;
     x.x = M::select(x.x >= lx, x.x - lx, M::select(x.x < 0.0, x.x + lx, x.x));
     if (d.periodic_y) x.y = M::select(x.y >= ly, x.y - ly, M::select(x.y < 0.0, x.y + ly, x.y));
     L::store3(d.position, first, lanes, x);
+    if (d.reference && lane_moved(x - L::load3_run(d.reference, first, k), period, d.limit2)) moved = 1;
   }
+  return moved != 0;
 }
 
 double evaluate(const PairKernelData& d, const physics::HertzMindlinParams& law) {

@@ -110,19 +110,20 @@ void index_pairs(PairList& pairs, const ParticleStore& particles, std::size_t lo
               [&](std::int32_t x, std::int32_t y) { return id[pairs.i[x]] < id[pairs.i[y]]; });
 }
 
-bool NeighbourList::needs_rebuild(const ParticleStore& particles, const Box& box,
-                                  std::size_t n) const {
+bool NeighbourList::needs_rebuild(const ParticleStore& particles, const Box& box, std::size_t n,
+                                  std::optional<bool> gouge_moved, std::size_t gouge_count) const {
   if (m_reference.size() != n) return true;
-  return any_moved(particles.position_m, m_reference, 0, n, box, 0.25 * m_skin * m_skin);
+  if (!gouge_moved) gouge_count = 0;  // (all of them here)
+  return gouge_moved.value_or(false) ||
+         any_moved(particles.position_m, m_reference, gouge_count, n, box, moved_limit2());
 }
 
-bool NeighbourList::will_need_rebuild(const IntegrationData& gouge, const ParticleStore& particles,
-                                      const Box& box, std::size_t n, double plate_step_m) const {
+bool NeighbourList::will_need_rebuild(const IntegrationData& gouge, std::optional<bool> gouge_will_move,
+                                      const ParticleStore& particles, const Box& box, std::size_t n,
+                                      double plate_step_m) const {
   if (m_reference.size() != n) return true;
-  // (the prediction and the step's own arithmetic may differ by a rounding of the box length)
-  const double limit = 0.5 * m_skin * (1.0 - 1e-9);
-  if (any_will_move(gouge, m_reference, box, limit * limit)) return true;
-  const double plate_limit = std::max(0.0, limit - plate_step_m * (1.0 + 1e-9));
+  if (gouge_will_move ? *gouge_will_move : any_will_move(gouge, m_reference, box, ahead_limit2())) return true;
+  const double plate_limit = std::max(0.0, ahead_limit() - plate_step_m * (1.0 + 1e-9));
   return any_moved(particles.position_m, m_reference, gouge.count, n, box, plate_limit * plate_limit);
 }
 

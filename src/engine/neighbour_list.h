@@ -6,6 +6,7 @@
 // local particle (slots below `local_count`); ghosts sit after the local slots.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/snapshot.h"
@@ -37,15 +38,26 @@ class NeighbourList {
              PairList& pairs);
   // One process, no ghosts: rebuilds and keeps the springs of the pairs that stay.
   void build(const ParticleStore& particles, const Box& box, PairList& pairs);
-  // Whether one of the first `local_count` particles moved more than half the skin.
-  bool needs_rebuild(const ParticleStore& particles, const Box& box,
-                     std::size_t local_count) const;
+  // Whether one of the first `local_count` particles moved more than half the skin. The drift
+  // may have made the check for the gouge (the first `gouge_count`) on its way
+  // (`IntegrationData::reference`, with moved_limit2): `gouge_moved` is then its answer.
+  bool needs_rebuild(const ParticleStore& particles, const Box& box, std::size_t local_count,
+                     std::optional<bool> gouge_moved = std::nullopt, std::size_t gouge_count = 0) const;
   // The same check for the next step, made now: whether the next drift of the gouge (the
   // first `gouge.count` slots) or a plate move of at most `plate_step_m` can take one of the
-  // first `local_count` particles past half the skin. Never false when the next step's
-  // needs_rebuild is true (it keeps a margin for rounding); a little early at times.
-  bool will_need_rebuild(const IntegrationData& gouge, const ParticleStore& particles, const Box& box,
-                         std::size_t local_count, double plate_step_m) const;
+  // first `local_count` particles past half the skin. The second half kick may have checked
+  // the gouge's next drift on its way (with ahead_limit2): `gouge_will_move`. Never false when
+  // the next step's needs_rebuild is true (it keeps a margin for rounding); a little early at
+  // times.
+  bool will_need_rebuild(const IntegrationData& gouge, std::optional<bool> gouge_will_move,
+                         const ParticleStore& particles, const Box& box, std::size_t local_count,
+                         double plate_step_m) const;
+  double moved_limit2() const { return 0.25 * m_skin * m_skin; }
+  double ahead_limit2() const {
+    // (the prediction and the step's own arithmetic may differ by a rounding of the box length)
+    const double limit = ahead_limit();
+    return limit * limit;
+  }
 
   double skin_m() const { return m_skin; }
   std::int64_t builds() const { return m_builds; }
@@ -57,6 +69,7 @@ class NeighbourList {
   }
 
  private:
+  double ahead_limit() const { return 0.5 * m_skin * (1.0 - 1e-9); }
   double m_skin;
   std::vector<Vec3> m_reference;
   std::int64_t m_builds = 0;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "core/error.h"
 #include "engine/brick_balance.h"
@@ -171,8 +172,8 @@ void Simulation::reduce_plates(double* max_overlap_fraction) {
   // (both flags are summed: > 0 when a rank raised one)
   std::int64_t flags[2] = {max_overlap_fraction && *max_overlap_fraction > m_max_overlap_fraction_limit,
                            m_neighbours.will_need_rebuild(
-                               integration_data(), ps, m_cell.box, local_count(),
-                               top_plate_speed_bound_m_per_s(m_motion, m_servo) * m_dt_s)};
+                               integration_data(), std::exchange(m_gouge_will_move, std::nullopt), ps,
+                               m_cell.box, local_count(), top_plate_speed_bound_m_per_s(m_motion, m_servo) * m_dt_s)};
   const std::vector<double> sum = exact_sums_at(*m_comm, std::span(m_plate_terms), exponents, flags);
   if (flags[0] > 0) m_comm->max_in_place({max_overlap_fraction, 1});  // for the message
   m_next_step_rebuilds = flags[1] > 0;
@@ -221,7 +222,20 @@ IntegrationData Simulation::integration_data() {
   return d;
 }
 
-void Simulation::integrate_first_half() { integrate(integration_data(), true); }
+// The halves of velocity Verlet, with the Verlet list's displacement checks of the gouge on the
+// way (the drift's for this step, the second kick's for the next one).
+void Simulation::integrate_first_half() {
+  IntegrationData d = integration_data();
+  d.reference = reference_for_checks();
+  d.limit2 = m_neighbours.moved_limit2();
+  m_gouge_moved = integrate(d, true);
+}
+
+const double* Simulation::reference_for_checks() const {
+  const auto& reference = m_neighbours.reference_positions();
+  // (none before the first build: the checks then say rebuild whatever the integrator says)
+  return reference.size() == local_count() ? reinterpret_cast<const double*>(reference.data()) : nullptr;
+}
 
 void Simulation::move_top_plate() {
   auto& ps = m_cell.particles;
@@ -257,7 +271,8 @@ void Simulation::set_body_acceleration(Vec3 acceleration_m_per_s2) {
 }
 
 bool Simulation::next_step_rebuilds() {
-  const bool moved_here = m_neighbours.needs_rebuild(m_cell.particles, m_cell.box, local_count());
+  const bool moved_here = m_neighbours.needs_rebuild(m_cell.particles, m_cell.box, local_count(),
+                                                     std::exchange(m_gouge_moved, std::nullopt), m_cell.gouge_count);
   if (!m_rebuild_decided) return m_comm->any(moved_here);
   m_rebuild_decided = false;
   if (moved_here && !m_next_step_rebuilds) {
@@ -332,7 +347,12 @@ ForcePassResult Simulation::compute_forces() {
                                 &m_force_thread_shares);
 }
 
-void Simulation::integrate_second_half() { integrate(integration_data(), false); }
+void Simulation::integrate_second_half() {
+  IntegrationData d = integration_data();
+  d.reference = reference_for_checks();
+  d.limit2 = m_neighbours.ahead_limit2();
+  m_gouge_will_move = integrate(d, false);
+}
 
 void Simulation::step() {
   auto start = Clock::now();

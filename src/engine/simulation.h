@@ -120,6 +120,7 @@ class Simulation {
   ForcePassResult compute_forces();
   void integrate_second_half();
   IntegrationData integration_data();  // what the integrator's lane kernel works on
+  const double* reference_for_checks() const;  // the list's reference positions, if it has them
   // plate forces and thickness over all ranks, and whether the next step rebuilds the Verlet
   // list; the largest overlap, when given, becomes the largest of all ranks if one of them
   // passed the limit
@@ -161,6 +162,9 @@ class Simulation {
   // Whether the next step rebuilds, decided with the plate sums of the step before (one
   // message a step less); invalid once something outside changes how the particles move.
   bool m_rebuild_decided = false, m_next_step_rebuilds = true;
+  // the integrator's displacement checks of the gouge (this step's drift, the next one's),
+  // each used once by the check it stands for (none: that check reads the particles itself)
+  std::optional<bool> m_gouge_moved, m_gouge_will_move;
   bool m_sort_at_next_build = false;
   ThreadShares m_force_thread_shares;  // the force pass's split among threads
   std::int64_t m_unforeseen_rebuilds = 0;

@@ -359,6 +359,61 @@ TEST(LaneKernels, DisplacementCheckAheadAgreesWithTheCheckAfterTheDrift) {
   EXPECT_GT(said_no, 100);
 }
 
+// The integrator's own displacement checks (a reference given): the drift's answer is
+// any_moved's on the positions it left, the second kick's is any_will_move's on the velocities
+// it left, on every instruction set, and the particles get the same bits as without a check.
+TEST(LaneKernels, IntegratorChecksOnTheWayGiveTheSeparateChecksAnswers) {
+  const Box box = periodic_x_box();
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double limit = 2.5e-5, dt = 5e-8;
+  int said_yes[2] = {0, 0}, said_no[2] = {0, 0};
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::size_t n = 1 + trial % 21;
+    std::vector<Vec3> x(n), v(n), f(n), ref(n), w(n), t(n);
+    std::vector<double> im(n), ii(n, 2.0);
+    for (std::size_t p = 0; p < n; ++p) {
+      x[p] = {u(rng) * 0.01, u(rng) * 0.005, u(rng) * 0.01};
+      if (p % 3 == 0) x[p].x = p % 2 ? 1e-7 : 0.01 - 1e-7;
+      v[p] = {20 * (u(rng) - 0.5), 20 * (u(rng) - 0.5), u(rng) - 0.5};
+      w[p] = {u(rng), u(rng), u(rng)};
+      f[p] = {u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5};
+      t[p] = {u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5};
+      im[p] = 1e7 * (0.5 + u(rng));
+      // the reference from 0 to 1.2 limits from where a step's drift takes x, across x = 0 too
+      Vec3 dir{u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5};
+      ref[p] = x[p] + v[p] * dt - dir * (1.2 * u(rng) * limit / norm(dir));
+      ref[p].x = std::fmod(ref[p].x + 0.02, 0.01);
+    }
+    for (KernelIsa isa : {KernelIsa::scalar, KernelIsa::portable, KernelIsa::avx2, KernelIsa::avx512}) {
+      if (!cpu_runs(isa)) continue;
+      SCOPED_TRACE(name_of(isa) + ", trial " + std::to_string(trial));
+      for (const bool drift : {true, false}) {
+        std::vector<Vec3> xa = x, va = v, wa = w, xb = x, vb = v, wb = w;
+        IntegrationData plain = integration_data_of(xa, va, wa, f, t, im, ii, dt);
+        plain.half_gravity_kick[2] = -9.81 * 0.5 * dt;
+        EXPECT_FALSE(integrate(plain, drift, isa));  // (no reference: no check)
+        IntegrationData checked = integration_data_of(xb, vb, wb, f, t, im, ii, dt);
+        checked.half_gravity_kick[2] = plain.half_gravity_kick[2];
+        checked.reference = reinterpret_cast<const double*>(ref.data());
+        checked.limit2 = limit * limit;
+        const bool answer = integrate(checked, drift, isa);
+        ASSERT_EQ(xa, xb);
+        ASSERT_EQ(va, vb);
+        ASSERT_EQ(wa, wb);
+        const bool separate = drift ? any_moved(xa, ref, 0, n, box, limit * limit, isa)
+                                    : any_will_move(plain, ref, box, limit * limit, isa);
+        EXPECT_EQ(answer, separate);
+        (answer ? said_yes : said_no)[drift]++;
+      }
+    }
+  }
+  for (int drift = 0; drift < 2; ++drift) {
+    EXPECT_GT(said_yes[drift], 100) << drift;
+    EXPECT_GT(said_no[drift], 100) << drift;
+  }
+}
+
 // The check of slots [first, end) looks at those slots only.
 TEST(LaneKernels, DisplacementCheckOfARangeLooksAtThatRangeOnly) {
   Box box;
