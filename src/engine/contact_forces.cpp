@@ -208,7 +208,7 @@ ForcePassResult compute_contact_forces(const ContactLaw& law, double dt_s, const
     // (at most a twentieth of the blocks a pass, none of the threads under a tenth of its share)
     shares->cuts = threads > 1 ? balanced_faces(cuts, busy_s, 0.1 / threads, 0.05) : std::vector<double>{};
   }
-  return {worst, -1};
+  return {worst};
 }
 
 }  // namespace gouge

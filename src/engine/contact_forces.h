@@ -30,7 +30,6 @@ struct SideWalls {
 
 struct ForcePassResult {
   double max_overlap_fraction = 0.0;  // max over contacts of overlap / smaller radius
-  std::int64_t worst_pair = -1;       // pair index of that maximum (-1: none or a wall)
 };
 
 // How the force pass shares its blocks among the OpenMP threads: `cuts` in [0, 1], one more

@@ -27,12 +27,11 @@ constexpr int kMaxCells = 0x1fffff;  // per axis (21 bits)
 SpatialOrder::SpatialOrder(const Box& box, double cell_size_m, std::size_t particles)
     : m_lo(box.lo), m_cell_size_m(cell_size_m > 0.0 ? cell_size_m : 1.0) {
   const Vec3 len = box.length();
-  for (int k = 0; k < 3; ++k)
-    m_cells[k] = static_cast<int>(std::clamp(std::ceil(len[k] / m_cell_size_m), 1.0, double(kMaxCells)));
+  double cells[3];
+  for (int k = 0; k < 3; ++k) cells[k] = std::clamp(std::ceil(len[k] / m_cell_size_m), 1.0, double(kMaxCells));
   // a slab of a pencil: pencil_cells x (cells along z), at the cell's mean density
-  const double per_column = static_cast<double>(std::max<std::size_t>(particles, 1)) /
-                            (static_cast<double>(m_cells[0]) * m_cells[1]);
-  m_pencil_cells = static_cast<int>(std::clamp(std::floor(kSlabParticles / per_column), 1.0, double(m_cells[1])));
+  const double per_column = static_cast<double>(std::max<std::size_t>(particles, 1)) / (cells[0] * cells[1]);
+  m_pencil_cells = static_cast<int>(std::clamp(std::floor(kSlabParticles / per_column), 1.0, cells[1]));
   // (y and z within a pencil go into 11 bits each)
   m_pencil_cells = std::min(m_pencil_cells, 0x7ff);
 }

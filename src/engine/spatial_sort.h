@@ -31,7 +31,6 @@ class SpatialOrder {
  private:
   Vec3 m_lo;
   double m_cell_size_m;
-  int m_cells[3];
   int m_pencil_cells;
 };
 
