@@ -138,31 +138,24 @@ ForcePassResult compute_contact_forces(const ContactLaw& law, double dt_s, const
   // the pairs of ghost first members first: no block waits for them
   double worst = pass.evaluate_threaded(local_pairs, pairs.size());
 
-  Vec3* f = particles.force_n.data();
-  Vec3* t = particles.torque_n_m.data();
-  const Vec3* fk = pairs.force_on_i_n.data();
-  const Vec3* tik = pairs.torque_on_i_n_m.data();
-  const Vec3* tjk = pairs.torque_on_j_n_m.data();
   const std::int32_t* need_lo = pairs.sum_needs_first_block.data();
   const std::int32_t* need_hi = pairs.sum_needs_last_block.data();
-  const auto sum_particle = [&](std::size_t p) __attribute__((always_inline)) {
-    Vec3 fp{}, tp{};
-    // partners by id: those with smaller ids (p is their j), then the larger (p is i)
-    for (std::int32_t q = pairs.first_of_j[p]; q < pairs.first_of_j[p + 1]; ++q) {
-      const std::int32_t k = pairs.pairs_of_j[q];
-      fp -= fk[k];
-      tp += tjk[k];
-    }
-    for (std::int32_t k = pairs.first_of_i[p]; k < pairs.first_of_i[p + 1]; ++k) {
-      fp += fk[k];
-      tp += tik[k];
-    }
-    f[p] = fp;
-    t[p] = tp;
+  // the pairs' sums of these particles, then the side walls (after the pairs: the same order
+  // of sums on every rank); returns the walls' largest overlap / radius
+  const auto sum_particles = [&](const std::int32_t* list, std::size_t count) {
+    pass.sum(list, count, particles);
     double wall_worst = 0.0;
-    if (walls.present && walls.is_candidate[p])
-      std::visit([&](const auto& l) { wall_worst = add_wall_contacts(l, dt_s, pass.packed(p), p, walls, f[p], t[p]); },
-                 walls.law);
+    if (!walls.present) return wall_worst;
+    std::visit(
+        [&](const auto& l) {
+          for (std::size_t q = 0; q < count; ++q) {
+            const auto p = static_cast<std::size_t>(list[q]);
+            if (walls.is_candidate[p])
+              wall_worst = std::max(wall_worst, add_wall_contacts(l, dt_s, pass.packed(p), p, walls,
+                                                                  particles.force_n[p], particles.torque_n_m[p]));
+          }
+        },
+        walls.law);
     return wall_worst;
   };
   const std::size_t blocks = (n + kSumBlock - 1) / kSumBlock;
@@ -188,12 +181,15 @@ ForcePassResult compute_contact_forces(const ContactLaw& law, double dt_s, const
     late.clear();
     const auto sum_block = [&](std::size_t b) {
       const auto last_ready = static_cast<std::int32_t>(std::min(b + kSumLag, b1 - 1));
+      std::int32_t ready[kSumBlock];
+      std::size_t count = 0;
       for (std::size_t p = b * kSumBlock, end = std::min(n, (b + 1) * kSumBlock); p < end; ++p) {
         if (need_lo[p] >= static_cast<std::int32_t>(b0) && need_hi[p] <= last_ready)
-          worst = std::max(worst, sum_particle(p));
+          ready[count++] = static_cast<std::int32_t>(p);
         else
           late.push_back(static_cast<std::int32_t>(p));
       }
+      worst = std::max(worst, sum_particles(ready, count));
     };
     for (std::size_t b = b0; b < b1; ++b) {
       worst = std::max(worst, pass.evaluate(block_pairs_start(pairs, n, b), block_pairs_start(pairs, n, b + 1)));
@@ -202,7 +198,7 @@ ForcePassResult compute_contact_forces(const ContactLaw& law, double dt_s, const
     for (std::size_t b = std::max(b0, b1 >= kSumLag ? b1 - kSumLag : 0); b < b1; ++b) sum_block(b);
     if (me < busy_s.size()) busy_s[me] = omp_get_wtime() - start;
 #pragma omp barrier
-    for (const std::int32_t p : late) worst = std::max(worst, sum_particle(static_cast<std::size_t>(p)));
+    worst = std::max(worst, sum_particles(late.data(), late.size()));
   }
   if (shares) {
     // (at most a twentieth of the blocks a pass, none of the threads under a tenth of its share)

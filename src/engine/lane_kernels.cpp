@@ -59,9 +59,11 @@ struct KernelTable {
   bool (*any_moved)(const double*, const double*, std::size_t, const double (&)[3], double);
   bool (*integrate)(const IntegrationData&, bool);
   bool (*any_will_move)(const IntegrationData&, const double*, const double (&)[3], double);
+  void (*sum_pair_results)(const PairSumData&, const std::int32_t*, std::size_t);
 };
 
-#define GOUGE_KERNEL_TABLE(ns) KernelTable{ns::evaluate, ns::evaluate, ns::any_moved, ns::integrate, ns::any_will_move}
+#define GOUGE_KERNEL_TABLE(ns) \
+  KernelTable{ns::evaluate, ns::evaluate, ns::any_moved, ns::integrate, ns::any_will_move, ns::sum_pair_results}
 
 const KernelTable& kernels_for(KernelIsa isa) {
   static const KernelTable scalar = GOUGE_KERNEL_TABLE(lane_kernels_scalar);
@@ -172,6 +174,19 @@ PairPass::PairPass(const ContactLaw& law, double dt_s, const Box& box, const Par
   d.length_y_m = box.length().y;
   d.periodic_y = box.periodic[1];
   d.prefetch = particles.size() * kPackedDoubles * sizeof(double) > kPairKernelPrefetchBytes;
+  m_sums.first_of_i = pairs.first_of_i.data();
+  m_sums.first_of_j = pairs.first_of_j.data();
+  m_sums.pairs_of_j = pairs.pairs_of_j.data();
+  m_sums.force_on_i = d.force_on_i;
+  m_sums.torque_on_i = d.torque_on_i;
+  m_sums.torque_on_j = d.torque_on_j;
+}
+
+void PairPass::sum(const std::int32_t* particles, std::size_t count, ParticleStore& out) const {
+  PairSumData d = m_sums;
+  d.force = doubles(out.force_n);
+  d.torque = doubles(out.torque_n_m);
+  kernels_for(m_isa).sum_pair_results(d, particles, count);
 }
 
 double PairPass::run(std::size_t first, std::size_t end, bool threads) const {

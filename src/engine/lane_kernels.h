@@ -37,6 +37,14 @@ struct PairKernelData {
   bool prefetch = false;  // the particles do not fit in the caches: fetch ahead
 };
 
+// What the per-particle sums read and write: the force pass's results of every pair and the
+// PairList's index of each particle's pairs (Vec3 arrays as 3 doubles each).
+struct PairSumData {
+  const std::int32_t *first_of_i = nullptr, *first_of_j = nullptr, *pairs_of_j = nullptr;
+  const double *force_on_i = nullptr, *torque_on_i = nullptr, *torque_on_j = nullptr;
+  double *force = nullptr, *torque = nullptr;  // per particle, written (not added to)
+};
+
 // What the pair pass reads of a particle, packed by PairPass: x y z r, vx vy vz 1/r, wx wy wz
 // and the mass (rows of 4 doubles, transposed into lanes in registers; the pairs do not read
 // the mass, the side walls do).
@@ -62,12 +70,17 @@ class PairPass {
            KernelIsa isa = best_kernel());
   double evaluate(std::size_t first, std::size_t end) const { return run(first, end, false); }  // this thread
   double evaluate_threaded(std::size_t first, std::size_t end) const { return run(first, end, true); }
+  // The contact force and torque of each of `count` particles (slots), summed from the pass's
+  // results in the order of the partners' ids (as j, then as i), on the calling thread: the
+  // same bits on every instruction set.
+  void sum(const std::int32_t* particles, std::size_t count, ParticleStore& out) const;
   // what the pass packed of particle p: x y z r, vx vy vz 1/r, wx wy wz m
   const double* packed(std::size_t p) const { return m_data.packed_particles + kPackedDoubles * p; }
 
  private:
   double run(std::size_t first, std::size_t end, bool threads) const;
   PairKernelData m_data;
+  PairSumData m_sums;
   const ContactLaw* m_law;
   KernelIsa m_isa;
 };
@@ -117,6 +130,7 @@ bool any_will_move(const IntegrationData& d, const std::vector<Vec3>& reference,
   bool any_moved(const double* position, const double* reference, std::size_t count,          \
                  const double (&period)[3], double limit2);                                   \
   bool integrate(const IntegrationData& d, bool drift);                                       \
+  void sum_pair_results(const PairSumData& d, const std::int32_t* particles, std::size_t count); \
   bool any_will_move(const IntegrationData& d, const double* reference, const double (&period)[3], \
                      double limit2);                                                          \
   }

@@ -428,5 +428,80 @@ TEST(LaneKernels, DisplacementCheckOfARangeLooksAtThatRangeOnly) {
   }
 }
 
+// Each particle's sum of its pairs' results, in the order of its partners' ids (as j, then as
+// i), written out here as a plain loop: every instruction set must give its bits, for the
+// particles asked for and no other.
+TEST(LaneKernels, PerParticleSumsAreThePairsInPartnerOrderOnEveryInstructionSet) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const std::size_t n = 300;
+  PairCase c = random_pairs(1, 3);  // (a valid box and law data; the pairs are made below)
+  ParticleStore& ps = c.particles;
+  ps = ParticleStore{};
+  for (std::size_t p = 0; p < n; ++p) {
+    ps.id.push_back(static_cast<std::int64_t>(p));
+    ps.position_m.push_back({0.001 * static_cast<double>(p % 10), 0.001, 0.001});
+    ps.velocity_m_per_s.push_back({});
+    ps.angular_velocity_rad_per_s.push_back({});
+    ps.radius_m.push_back(2.5e-4);
+    ps.mass_kg.push_back(1e-7);
+  }
+  // pairs by (i, j), i < j, 0 to 12 partners each (the last particles have none as i)
+  PairList& pl = c.pairs;
+  pl = PairList{};
+  pl.first_of_i.push_back(0);
+  std::vector<std::vector<std::int32_t>> as_j(n);
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t b = a + 1; b < n; ++b) {
+      if (rng() % 100 >= 4) continue;
+      as_j[b].push_back(static_cast<std::int32_t>(pl.i.size()));
+      pl.i.push_back(static_cast<std::int32_t>(a));
+      pl.j.push_back(static_cast<std::int32_t>(b));
+      pl.force_on_i_n.push_back({u(rng), u(rng) * 1e3, u(rng) * 1e-3});
+      pl.torque_on_i_n_m.push_back({u(rng), u(rng), u(rng)});
+      pl.torque_on_j_n_m.push_back({u(rng), u(rng), u(rng)});
+    }
+    pl.first_of_i.push_back(static_cast<std::int32_t>(pl.i.size()));
+  }
+  pl.first_of_j.push_back(0);
+  for (std::size_t p = 0; p < n; ++p) {
+    for (const std::int32_t k : as_j[p]) pl.pairs_of_j.push_back(k);  // (by id of i: made in that order)
+    pl.first_of_j.push_back(static_cast<std::int32_t>(pl.pairs_of_j.size()));
+  }
+  pl.effective_radius_m.assign(pl.size(), 1e-4);
+  pl.effective_mass_kg.assign(pl.size(), 1e-7);
+  pl.spring_m.assign(pl.size(), Vec3{});
+  // every other particle, backwards, and the last one (no pairs as i)
+  std::vector<std::int32_t> asked;
+  for (std::size_t p = n; p-- > 0;)
+    if (p % 2 == 0 || p == n - 1) asked.push_back(static_cast<std::int32_t>(p));
+  std::vector<Vec3> force(n, Vec3{7, 7, 7}), torque(n, Vec3{7, 7, 7});
+  for (const std::int32_t p : asked) {
+    Vec3 f{}, t{};
+    for (const std::int32_t k : as_j[p]) {
+      f -= pl.force_on_i_n[k];
+      t += pl.torque_on_j_n_m[k];
+    }
+    for (std::int32_t k = pl.first_of_i[p]; k < pl.first_of_i[p + 1]; ++k) {
+      f += pl.force_on_i_n[k];
+      t += pl.torque_on_i_n_m[k];
+    }
+    force[p] = f;
+    torque[p] = t;
+  }
+  const ContactLaw law = laws()[0];
+  for (KernelIsa isa : {KernelIsa::scalar, KernelIsa::portable, KernelIsa::avx2, KernelIsa::avx512}) {
+    if (!cpu_runs(isa)) continue;
+    SCOPED_TRACE(name_of(isa));
+    ps.force_n.assign(n, Vec3{7, 7, 7});
+    ps.torque_n_m.assign(n, Vec3{7, 7, 7});
+    const PairPass pass(law, 5e-8, c.box, ps, pl, isa);
+    pass.sum(asked.data(), asked.size(), ps);
+    EXPECT_TRUE(same_bits(ps.force_n, force));
+    EXPECT_TRUE(same_bits(ps.torque_n_m, torque));
+  }
+}
+
+
 }  // namespace
 }  // namespace gouge
