@@ -162,13 +162,12 @@ ForcePassResult compute_contact_forces(const ContactLaw& law, double dt_s, const
   // Each thread evaluates the pairs of its run of blocks in order and sums each particle as
   // soon as every pair it reads is done, kSumLag blocks later at most, while those pairs are in
   // cache; a particle whose pairs lie further or on another thread's blocks waits for the end.
-  const int threads = n > kParallelMinimum ? std::max(1, omp_get_max_threads()) : 1;
+  const int threads = worth_parallel(n) ? std::max(1, omp_get_max_threads()) : 1;
   std::vector<double> cuts(static_cast<std::size_t>(threads) + 1);
   for (int t = 0; t <= threads; ++t) cuts[static_cast<std::size_t>(t)] = static_cast<double>(t) / threads;
   if (shares && shares->cuts.size() == cuts.size()) cuts = shares->cuts;
   std::vector<double> busy_s(static_cast<std::size_t>(threads), 0.0);
-#pragma omp parallel num_threads(threads) reduction(max : worst)
-  {
+  const auto sweep = [&](double& worst) {
     const double start = omp_get_wtime();
     const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t me = static_cast<std::size_t>(omp_get_thread_num());
@@ -199,6 +198,12 @@ ForcePassResult compute_contact_forces(const ContactLaw& law, double dt_s, const
     if (me < busy_s.size()) busy_s[me] = omp_get_wtime() - start;
 #pragma omp barrier
     worst = std::max(worst, sum_particles(late.data(), late.size()));
+  };
+  if (threads == 1) {
+    sweep(worst);  // (no region: see worth_parallel)
+  } else {
+#pragma omp parallel num_threads(threads) reduction(max : worst)
+    sweep(worst);
   }
   if (shares) {
     // (at most a twentieth of the blocks a pass, none of the threads under a tenth of its share)

@@ -114,7 +114,7 @@ template <class Law>
 template <class Law>
 double evaluate_pairs(const PairKernelData& d, const Law& law) {
   const std::size_t count = d.end > d.first ? d.end - d.first : 0;
-  if (!d.threads || count <= kParallelMinimum) return evaluate_range(d, law, d.first, d.end);
+  if (!d.threads || !worth_parallel(count)) return evaluate_range(d, law, d.first, d.end);
   const std::size_t blocks = (count + kLanes - 1) / kLanes;
   double worst = 0.0;
 #pragma omp parallel reduction(max : worst)
@@ -157,14 +157,11 @@ L::Index lane_slots(std::size_t first, std::size_t lanes) {
 bool any_moved(const double* position, const double* reference, std::size_t count, const double (&period)[3],
                double limit2) {
   const std::size_t blocks = (count + kLanes - 1) / kLanes;
-  long long moved = 0;
-#pragma omp parallel for schedule(static) reduction(| : moved) if (count > kParallelMinimum)
-  for (std::size_t block = 0; block < blocks; ++block) {
+  return any_of_blocks(blocks, count, [&](std::size_t block) {
     const std::size_t first = block * kLanes;
     const L::Index k = lane_slots(first, count - first < kLanes ? count - first : kLanes);
-    if (lane_moved(L::load3_run(position, first, k) - L::load3_run(reference, first, k), period, limit2)) moved = 1;
-  }
-  return moved != 0;
+    return lane_moved(L::load3_run(position, first, k) - L::load3_run(reference, first, k), period, limit2);
+  });
 }
 
 bool any_will_move(const IntegrationData& d, const double* reference, const double (&period)[3], double limit2) {
@@ -172,9 +169,7 @@ bool any_will_move(const IntegrationData& d, const double* reference, const doub
   const std::size_t blocks = (count + kLanes - 1) / kLanes;
   const double half = 0.5 * d.dt_s;
   const Vec g_half{Real(d.half_gravity_kick[0]), Real(d.half_gravity_kick[1]), Real(d.half_gravity_kick[2])};
-  long long moved = 0;
-#pragma omp parallel for schedule(static) reduction(| : moved) if (count > kParallelMinimum)
-  for (std::size_t block = 0; block < blocks; ++block) {
+  return any_of_blocks(blocks, count, [&](std::size_t block) {
     const std::size_t first = block * kLanes;
     const L::Index k = lane_slots(first, count - first < kLanes ? count - first : kLanes);
     // the next step's half kick and drift, as integrate does them (not wrapped: the
@@ -182,9 +177,8 @@ bool any_will_move(const IntegrationData& d, const double* reference, const doub
     Vec v = L::load3_run(d.velocity, first, k);
     v += L::load3_run(d.force, first, k) * (half * L::load_run(d.inverse_mass, first, k)) + g_half;
     const Vec x = L::load3_run(d.position, first, k) + v * d.dt_s;
-    if (lane_moved(x - L::load3_run(reference, first, k), period, limit2)) moved = 1;
-  }
-  return moved != 0;
+    return lane_moved(x - L::load3_run(reference, first, k), period, limit2);
+  });
 }
 
 bool integrate(const IntegrationData& d, bool drift) {
@@ -195,9 +189,7 @@ bool integrate(const IntegrationData& d, bool drift) {
   const double lx = d.length_x_m, ly = d.length_y_m;
   // (positions wrap along x, and along y when periodic: the displacements too)
   const double period[3] = {lx, d.periodic_y ? ly : 0.0, 0.0};
-  long long moved = 0;
-#pragma omp parallel for schedule(static) reduction(| : moved) if (count > kParallelMinimum)
-  for (std::size_t block = 0; block < blocks; ++block) {
+  return any_of_blocks(blocks, count, [&](std::size_t block) {
     const std::size_t first = block * kLanes;
     const std::size_t lanes = count - first < kLanes ? count - first : kLanes;
     const L::Index k = lane_slots(first, lanes);
@@ -209,20 +201,17 @@ bool integrate(const IntegrationData& d, bool drift) {
     L::store3(d.angular_velocity, first, lanes, w);
     if (!drift) {
       // where the next step's half kick (the same forces) and drift would take it, unwrapped
-      if (d.reference &&
-          lane_moved(L::load3_run(d.position, first, k) + (v + kick) * d.dt_s - L::load3_run(d.reference, first, k),
-                     period, d.limit2))
-        moved = 1;
-      continue;
+      return d.reference &&
+             lane_moved(L::load3_run(d.position, first, k) + (v + kick) * d.dt_s - L::load3_run(d.reference, first, k),
+                        period, d.limit2);
     }
     Vec x = L::load3_run(d.position, first, k);
     x += v * d.dt_s;
     x.x = M::select(x.x >= lx, x.x - lx, M::select(x.x < 0.0, x.x + lx, x.x));
     if (d.periodic_y) x.y = M::select(x.y >= ly, x.y - ly, M::select(x.y < 0.0, x.y + ly, x.y));
     L::store3(d.position, first, lanes, x);
-    if (d.reference && lane_moved(x - L::load3_run(d.reference, first, k), period, d.limit2)) moved = 1;
-  }
-  return moved != 0;
+    return d.reference && lane_moved(x - L::load3_run(d.reference, first, k), period, d.limit2);
+  });
 }
 
 void sum_pair_results(const PairSumData& d, const std::int32_t* particles, std::size_t count) {
