@@ -2,7 +2,6 @@
 
 #include "engine/parallel.h"
 
-#include <algorithm>
 #include <cstdlib>
 #include <variant>
 
@@ -33,8 +32,7 @@ KernelIsa kernel_from_environment() {
   throw Error(std::string("GOUGE_KERNEL=") + asked + ": expected scalar, portable, avx2 or avx512");
 }
 
-// x y z r, vx vy vz 1/r, wx wy wz m per particle (reused from step to step), in blocks of
-constexpr std::size_t kPackBlock = 256;
+// x y z r, vx vy vz 1/r, wx wy wz m per particle (reused from step to step)
 const double* pack_particles(const ParticleStore& particles) {
   constexpr std::size_t width = kPackedDoubles;
   thread_local std::vector<double> packed;
@@ -44,9 +42,8 @@ const double* pack_particles(const ParticleStore& particles) {
   const Vec3 *x = particles.position_m.data(), *v = particles.velocity_m_per_s.data(),
              *w = particles.angular_velocity_rad_per_s.data();
   const double *r = particles.radius_m.data(), *m = particles.mass_kg.data();
-  const std::size_t blocks = (n + kPackBlock - 1) / kPackBlock;
-  any_of_blocks(blocks, n, [&](std::size_t b) {
-    for (std::size_t p = b * kPackBlock, end = std::min(n, p + kPackBlock); p < end; ++p) {
+  any_of_ranges(n, n, [&](std::size_t first, std::size_t end) {
+    for (std::size_t p = first; p < end; ++p) {
       double* o = out + width * p;
       o[0] = x[p].x; o[1] = x[p].y; o[2] = x[p].z; o[3] = r[p];
       o[4] = v[p].x; o[5] = v[p].y; o[6] = v[p].z; o[7] = 1.0 / r[p];

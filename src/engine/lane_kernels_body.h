@@ -154,22 +154,28 @@ L::Index lane_slots(std::size_t first, std::size_t lanes) {
 
 }  // namespace
 
-bool any_moved(const double* position, const double* reference, std::size_t count, const double (&period)[3],
-               double limit2) {
-  const std::size_t blocks = (count + kLanes - 1) / kLanes;
-  return any_of_blocks(blocks, count, [&](std::size_t block) {
+namespace {
+
+// The loops of the entry points below, over the blocks [b0, b1) of kLanes particles each.
+// (Functions of their own, called once a thread: the lanes' constants stay in registers.)
+[[gnu::noinline]] bool any_moved_range(const double* position, const double* reference, std::size_t count,
+                                       const double (&period)[3], double limit2, std::size_t b0, std::size_t b1) {
+  bool moved = false;
+  for (std::size_t block = b0; block < b1; ++block) {
     const std::size_t first = block * kLanes;
     const L::Index k = lane_slots(first, count - first < kLanes ? count - first : kLanes);
-    return lane_moved(L::load3_run(position, first, k) - L::load3_run(reference, first, k), period, limit2);
-  });
+    if (lane_moved(L::load3_run(position, first, k) - L::load3_run(reference, first, k), period, limit2)) moved = true;
+  }
+  return moved;
 }
 
-bool any_will_move(const IntegrationData& d, const double* reference, const double (&period)[3], double limit2) {
+[[gnu::noinline]] bool any_will_move_range(const IntegrationData& d, const double* reference, const double (&period)[3],
+                                           double limit2, std::size_t b0, std::size_t b1) {
   const std::size_t count = d.count;
-  const std::size_t blocks = (count + kLanes - 1) / kLanes;
   const double half = 0.5 * d.dt_s;
   const Vec g_half{Real(d.half_gravity_kick[0]), Real(d.half_gravity_kick[1]), Real(d.half_gravity_kick[2])};
-  return any_of_blocks(blocks, count, [&](std::size_t block) {
+  bool moved = false;
+  for (std::size_t block = b0; block < b1; ++block) {
     const std::size_t first = block * kLanes;
     const L::Index k = lane_slots(first, count - first < kLanes ? count - first : kLanes);
     // the next step's half kick and drift, as integrate does them (not wrapped: the
@@ -177,19 +183,20 @@ bool any_will_move(const IntegrationData& d, const double* reference, const doub
     Vec v = L::load3_run(d.velocity, first, k);
     v += L::load3_run(d.force, first, k) * (half * L::load_run(d.inverse_mass, first, k)) + g_half;
     const Vec x = L::load3_run(d.position, first, k) + v * d.dt_s;
-    return lane_moved(x - L::load3_run(reference, first, k), period, limit2);
-  });
+    if (lane_moved(x - L::load3_run(reference, first, k), period, limit2)) moved = true;
+  }
+  return moved;
 }
 
-bool integrate(const IntegrationData& d, bool drift) {
+[[gnu::noinline]] bool integrate_range(const IntegrationData& d, bool drift, std::size_t b0, std::size_t b1) {
   const std::size_t count = d.count;
-  const std::size_t blocks = (count + kLanes - 1) / kLanes;
   const double half = 0.5 * d.dt_s;
   const Vec g_half{Real(d.half_gravity_kick[0]), Real(d.half_gravity_kick[1]), Real(d.half_gravity_kick[2])};
   const double lx = d.length_x_m, ly = d.length_y_m;
   // (positions wrap along x, and along y when periodic: the displacements too)
   const double period[3] = {lx, d.periodic_y ? ly : 0.0, 0.0};
-  return any_of_blocks(blocks, count, [&](std::size_t block) {
+  bool moved = false;
+  for (std::size_t block = b0; block < b1; ++block) {
     const std::size_t first = block * kLanes;
     const std::size_t lanes = count - first < kLanes ? count - first : kLanes;
     const L::Index k = lane_slots(first, lanes);
@@ -201,17 +208,42 @@ bool integrate(const IntegrationData& d, bool drift) {
     L::store3(d.angular_velocity, first, lanes, w);
     if (!drift) {
       // where the next step's half kick (the same forces) and drift would take it, unwrapped
-      return d.reference &&
-             lane_moved(L::load3_run(d.position, first, k) + (v + kick) * d.dt_s - L::load3_run(d.reference, first, k),
-                        period, d.limit2);
+      if (d.reference &&
+          lane_moved(L::load3_run(d.position, first, k) + (v + kick) * d.dt_s - L::load3_run(d.reference, first, k),
+                     period, d.limit2))
+        moved = true;
+      continue;
     }
     Vec x = L::load3_run(d.position, first, k);
     x += v * d.dt_s;
     x.x = M::select(x.x >= lx, x.x - lx, M::select(x.x < 0.0, x.x + lx, x.x));
     if (d.periodic_y) x.y = M::select(x.y >= ly, x.y - ly, M::select(x.y < 0.0, x.y + ly, x.y));
     L::store3(d.position, first, lanes, x);
-    return d.reference && lane_moved(x - L::load3_run(d.reference, first, k), period, d.limit2);
+    if (d.reference && lane_moved(x - L::load3_run(d.reference, first, k), period, d.limit2)) moved = true;
+  }
+  return moved;
+}
+
+std::size_t blocks_of(std::size_t count) { return (count + kLanes - 1) / kLanes; }
+
+}  // namespace
+
+bool any_moved(const double* position, const double* reference, std::size_t count, const double (&period)[3],
+               double limit2) {
+  return any_of_ranges(blocks_of(count), count, [&](std::size_t b0, std::size_t b1) {
+    return any_moved_range(position, reference, count, period, limit2, b0, b1);
   });
+}
+
+bool any_will_move(const IntegrationData& d, const double* reference, const double (&period)[3], double limit2) {
+  return any_of_ranges(blocks_of(d.count), d.count, [&](std::size_t b0, std::size_t b1) {
+    return any_will_move_range(d, reference, period, limit2, b0, b1);
+  });
+}
+
+bool integrate(const IntegrationData& d, bool drift) {
+  return any_of_ranges(blocks_of(d.count), d.count,
+                       [&](std::size_t b0, std::size_t b1) { return integrate_range(d, drift, b0, b1); });
 }
 
 void sum_pair_results(const PairSumData& d, const std::int32_t* particles, std::size_t count) {

@@ -13,19 +13,19 @@ inline constexpr std::size_t kParallelMinimum = 2048;
 
 inline bool worth_parallel(std::size_t count) { return count > kParallelMinimum && omp_get_max_threads() > 1; }
 
-// Runs block(b) for every b in [0, blocks) and says whether one of them returned true: on the
-// threads (each a contiguous run, as a static schedule) when worth_parallel(count).
-template <class Block>
-[[gnu::always_inline]] inline bool any_of_blocks(std::size_t blocks, std::size_t count, const Block& block) {
-  if (!worth_parallel(count)) {
-    bool any = false;
-    for (std::size_t b = 0; b < blocks; ++b) any |= block(b);
-    return any;
-  }
+// Calls range(b0, b1) on runs of the blocks [0, blocks) that together cover them once, and
+// says whether one call returned true: one run on each thread (contiguous and about equal, as
+// a static schedule) when worth_parallel(count), else the whole on the calling thread.
+template <class Range>
+bool any_of_ranges(std::size_t blocks, std::size_t count, const Range& range) {
+  if (!worth_parallel(count)) return range(std::size_t{0}, blocks);
   long long any = 0;
-#pragma omp parallel for schedule(static) reduction(| : any)
-  for (std::size_t b = 0; b < blocks; ++b)
-    if (block(b)) any = 1;
+#pragma omp parallel reduction(| : any)
+  {
+    const auto team = static_cast<std::size_t>(omp_get_num_threads());
+    const auto me = static_cast<std::size_t>(omp_get_thread_num());
+    if (range(blocks * me / team, blocks * (me + 1) / team)) any = 1;
+  }
   return any != 0;
 }
 
