@@ -32,28 +32,6 @@ KernelIsa kernel_from_environment() {
   throw Error(std::string("GOUGE_KERNEL=") + asked + ": expected scalar, portable, avx2 or avx512");
 }
 
-// x y z r, vx vy vz 1/r, wx wy wz m per particle (reused from step to step)
-const double* pack_particles(const ParticleStore& particles) {
-  constexpr std::size_t width = kPackedDoubles;
-  thread_local std::vector<double> packed;
-  const std::size_t n = particles.size();
-  resize_large(packed, width * n);  // (huge pages: a big cell's pairs reach all over it)
-  double* out = packed.data();
-  const Vec3 *x = particles.position_m.data(), *v = particles.velocity_m_per_s.data(),
-             *w = particles.angular_velocity_rad_per_s.data();
-  const double *r = particles.radius_m.data(), *m = particles.mass_kg.data();
-  any_of_ranges(n, n, [&](std::size_t first, std::size_t end) {
-    for (std::size_t p = first; p < end; ++p) {
-      double* o = out + width * p;
-      o[0] = x[p].x; o[1] = x[p].y; o[2] = x[p].z; o[3] = r[p];
-      o[4] = v[p].x; o[5] = v[p].y; o[6] = v[p].z; o[7] = 1.0 / r[p];
-      o[8] = w[p].x; o[9] = w[p].y; o[10] = w[p].z; o[11] = m[p];
-    }
-    return false;
-  });
-  return out;
-}
-
 // One instruction set's kernels, as a table, so that each entry point below is one call.
 struct KernelTable {
   double (*hertz)(const PairKernelData&, const physics::HertzMindlinParams&);
@@ -62,10 +40,11 @@ struct KernelTable {
   bool (*integrate)(const IntegrationData&, bool);
   bool (*any_will_move)(const IntegrationData&, const double*, const double (&)[3], double);
   void (*sum_pair_results)(const PairSumData&, const std::int32_t*, std::size_t);
+  void (*pack)(const PackData&);
 };
 
 #define GOUGE_KERNEL_TABLE(ns) \
-  KernelTable{ns::evaluate, ns::evaluate, ns::any_moved, ns::integrate, ns::any_will_move, ns::sum_pair_results}
+  KernelTable{ns::evaluate, ns::evaluate, ns::any_moved, ns::integrate, ns::any_will_move, ns::sum_pair_results, ns::pack}
 
 const KernelTable& kernels_for(KernelIsa isa) {
   static const KernelTable scalar = GOUGE_KERNEL_TABLE(lane_kernels_scalar);
@@ -104,6 +83,23 @@ double run_kernel(const KernelTable& k, const PairKernelData& d, const physics::
 }
 double run_kernel(const KernelTable& k, const PairKernelData& d, const physics::LinearSpringDashpotParams& law) {
   return k.linear(d, law);
+}
+
+// x y z r, vx vy vz 1/r, wx wy wz m per particle (reused from step to step)
+const double* pack_particles(const ParticleStore& particles, KernelIsa isa) {
+  thread_local std::vector<double> packed;
+  const std::size_t n = particles.size();
+  resize_large(packed, kPackedDoubles * n);  // (huge pages: a big cell's pairs reach all over it)
+  PackData d;
+  d.count = n;
+  d.position = reinterpret_cast<const double*>(particles.position_m.data());
+  d.velocity = reinterpret_cast<const double*>(particles.velocity_m_per_s.data());
+  d.angular_velocity = reinterpret_cast<const double*>(particles.angular_velocity_rad_per_s.data());
+  d.radius = particles.radius_m.data();
+  d.mass = particles.mass_kg.data();
+  d.packed = packed.data();
+  kernels_for(isa).pack(d);
+  return packed.data();
 }
 
 }  // namespace
@@ -164,7 +160,7 @@ PairPass::PairPass(const ContactLaw& law, double dt_s, const Box& box, const Par
   PairKernelData& d = m_data;
   d.i = pairs.i.data();
   d.j = pairs.j.data();
-  d.packed_particles = pack_particles(particles);
+  d.packed_particles = pack_particles(particles, isa);
   d.effective_radius = pairs.effective_radius_m.data();
   d.effective_mass = pairs.effective_mass_kg.data();
   d.spring = doubles(pairs.spring_m);

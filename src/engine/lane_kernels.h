@@ -50,6 +50,15 @@ struct PairSumData {
 // the mass, the side walls do).
 inline constexpr std::size_t kPackedDoubles = 12;
 
+// What PairPass packs from (Vec3 arrays as 3 doubles each) and into: `count` rows of
+// kPackedDoubles.
+struct PackData {
+  std::size_t count = 0;
+  const double *position = nullptr, *velocity = nullptr, *angular_velocity = nullptr;
+  const double *radius = nullptr, *mass = nullptr;
+  double* packed = nullptr;
+};
+
 // Above this many bytes of packed particles the pair pass prefetches them (below, the caches
 // hold them and the prefetches only cost instructions).
 inline constexpr std::size_t kPairKernelPrefetchBytes = std::size_t(2) << 20;
@@ -131,6 +140,7 @@ bool any_will_move(const IntegrationData& d, const std::vector<Vec3>& reference,
                  const double (&period)[3], double limit2);                                   \
   bool integrate(const IntegrationData& d, bool drift);                                       \
   void sum_pair_results(const PairSumData& d, const std::int32_t* particles, std::size_t count); \
+  void pack(const PackData& d);                                                               \
   bool any_will_move(const IntegrationData& d, const double* reference, const double (&period)[3], \
                      double limit2);                                                          \
   }

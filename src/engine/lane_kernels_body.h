@@ -226,6 +226,37 @@ namespace {
 
 std::size_t blocks_of(std::size_t count) { return (count + kLanes - 1) / kLanes; }
 
+[[gnu::noinline]] void pack_range(const PackData& d, std::size_t b0, std::size_t b1) {
+  double* out = d.packed;
+  for (std::size_t block = b0; block < b1; ++block) {
+    const std::size_t first = block * kLanes;
+    const std::size_t lanes = d.count - first < kLanes ? d.count - first : kLanes;
+#if defined(__AVX512F__)
+    if constexpr (L::avx512) {
+      if (lanes == kLanes) {  // 8 particles at once, transposed into their rows in registers
+        const L::Index k = lane_slots(first, lanes);
+        const Vec x = L::load3_run(d.position, first, k), v = L::load3_run(d.velocity, first, k),
+                  w = L::load3_run(d.angular_velocity, first, k);
+        const Real r = L::load_run(d.radius, first, k), m = L::load_run(d.mass, first, k);
+        const Real inverse_r = 1.0 / r;
+        double* rows = out + kPackedDoubles * first;
+        L::store_rows(rows, kPackedDoubles, 0, x.x, x.y, x.z, r);
+        L::store_rows(rows, kPackedDoubles, 4, v.x, v.y, v.z, inverse_r);
+        L::store_rows(rows, kPackedDoubles, 8, w.x, w.y, w.z, m);
+        continue;
+      }
+    }
+#endif
+    for (std::size_t p = first; p < first + lanes; ++p) {
+      const double *x = d.position + 3 * p, *v = d.velocity + 3 * p, *w = d.angular_velocity + 3 * p;
+      double* o = out + kPackedDoubles * p;
+      o[0] = x[0]; o[1] = x[1]; o[2] = x[2]; o[3] = d.radius[p];
+      o[4] = v[0]; o[5] = v[1]; o[6] = v[2]; o[7] = 1.0 / d.radius[p];
+      o[8] = w[0]; o[9] = w[1]; o[10] = w[2]; o[11] = d.mass[p];
+    }
+  }
+}
+
 }  // namespace
 
 bool any_moved(const double* position, const double* reference, std::size_t count, const double (&period)[3],
@@ -238,6 +269,13 @@ bool any_moved(const double* position, const double* reference, std::size_t coun
 bool any_will_move(const IntegrationData& d, const double* reference, const double (&period)[3], double limit2) {
   return any_of_ranges(blocks_of(d.count), d.count, [&](std::size_t b0, std::size_t b1) {
     return any_will_move_range(d, reference, period, limit2, b0, b1);
+  });
+}
+
+void pack(const PackData& d) {
+  any_of_ranges(blocks_of(d.count), d.count, [&](std::size_t b0, std::size_t b1) {
+    pack_range(d, b0, b1);
+    return false;
   });
 }
 

@@ -188,6 +188,29 @@ struct Lanes<std::experimental::simd<double, Abi>> {
     c[2] = mix(u0, u2, 2, 3, 10, 11, 6, 7, 14, 15);
     c[3] = mix(u1, u3, 2, 3, 10, 11, 6, 7, 14, 15);
   }
+  // The inverse of transpose8x4: row l of `rows` (at rows + l stride + offset) gets lane l
+  // of c0 c1 c2 c3.
+  static void store_rows(double* rows, std::size_t stride, std::size_t offset, const Real& c0, const Real& c1,
+                         const Real& c2, const Real& c3) {
+    const __m512d a = static_cast<__m512d>(c0), b = static_cast<__m512d>(c1), c = static_cast<__m512d>(c2),
+                  d = static_cast<__m512d>(c3);
+    // (a_l b_l) and (c_l d_l) pairs: even lanes in lo, odd lanes in hi
+    const __m512d ab_even = _mm512_unpacklo_pd(a, b), ab_odd = _mm512_unpackhi_pd(a, b);
+    const __m512d cd_even = _mm512_unpacklo_pd(c, d), cd_odd = _mm512_unpackhi_pd(c, d);
+    const __m512d rows02 = mix(ab_even, cd_even, 0, 1, 8, 9, 2, 3, 10, 11);
+    const __m512d rows46 = mix(ab_even, cd_even, 4, 5, 12, 13, 6, 7, 14, 15);
+    const __m512d rows13 = mix(ab_odd, cd_odd, 0, 1, 8, 9, 2, 3, 10, 11);
+    const __m512d rows57 = mix(ab_odd, cd_odd, 4, 5, 12, 13, 6, 7, 14, 15);
+    double* at = rows + offset;
+    _mm256_storeu_pd(at, _mm512_castpd512_pd256(rows02));
+    _mm256_storeu_pd(at + 2 * stride, _mm512_extractf64x4_pd(rows02, 1));
+    _mm256_storeu_pd(at + 4 * stride, _mm512_castpd512_pd256(rows46));
+    _mm256_storeu_pd(at + 6 * stride, _mm512_extractf64x4_pd(rows46, 1));
+    _mm256_storeu_pd(at + stride, _mm512_castpd512_pd256(rows13));
+    _mm256_storeu_pd(at + 3 * stride, _mm512_extractf64x4_pd(rows13, 1));
+    _mm256_storeu_pd(at + 5 * stride, _mm512_castpd512_pd256(rows57));
+    _mm256_storeu_pd(at + 7 * stride, _mm512_extractf64x4_pd(rows57, 1));
+  }
   // x0 y0 z0 x1 y1 z1 ... x7 y7 z7 to and from p[0 .. 24)
   static void interleave8(double* p, const Vec& v) {
     const __m512d x = static_cast<__m512d>(v.x), y = static_cast<__m512d>(v.y), z = static_cast<__m512d>(v.z);
