@@ -189,6 +189,12 @@ void NeighbourList::build(const ParticleStore& particles, const Box& box,
     for (std::size_t p = 0; p < n; ++p) m_cell_particles[fill[cell_of[p]]++] = static_cast<std::int32_t>(p);
   }
 
+  m_cell_entries.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::int32_t q = m_cell_particles[k];
+    m_cell_entries[k] = {x[q].x, x[q].y, x[q].z, r[q], id[q], q, particles.role[q] != Role::gouge};
+  }
+  const CellEntry* entry = m_cell_entries.data();
   const int threads = omp_get_max_threads();
   m_thread_i.resize(threads);
   m_thread_j.resize(threads);
@@ -257,15 +263,15 @@ void NeighbourList::build(const ParticleStore& particles, const Box& box,
       const bool plate_p = role[p] != Role::gouge;
       for (int c = 0; c < count; ++c) {
         for (std::int32_t k = m_cell_start[cells[c]]; k < m_cell_start[cells[c] + 1]; ++k) {
-          const std::int32_t q = m_cell_particles[k];
+          const CellEntry& q = entry[k];
           // a local pair once (from its smaller id), a pair with a ghost from the local end;
           // branch-free (each test is a coin toss for the branch predictor)
-          const bool local_q = static_cast<std::size_t>(q) < n_local;
-          const bool other_end = local_q ? id[q] > id_p : id[q] != id_p;
-          const bool both_plates = plate_p & (role[q] != Role::gouge);  // (both move rigidly)
-          const double reach = reach_p + r[q];
-          const bool near = distance2(x_p, x[q]) < reach * reach;
-          candidates[found] = {id[q], q};
+          const bool local_q = static_cast<std::size_t>(q.slot) < n_local;
+          const bool other_end = local_q ? q.id > id_p : q.id != id_p;
+          const bool both_plates = plate_p & (q.plate != 0);  // (both move rigidly)
+          const double reach = reach_p + q.radius;
+          const bool near = distance2(x_p, Vec3{q.x, q.y, q.z}) < reach * reach;
+          candidates[found] = {q.id, q.slot};
           found += other_end & !both_plates & near;
         }
       }

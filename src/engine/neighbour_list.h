@@ -75,6 +75,15 @@ class NeighbourList {
   std::int64_t m_builds = 0;
   // scratch, kept to avoid reallocating
   std::vector<std::int32_t> m_cell_start, m_cell_particles;
+  // the particles in cell order, with what the search reads of each side by side (one
+  // stream through a cell instead of five lookups a candidate)
+  struct CellEntry {
+    double x, y, z, radius;
+    std::int64_t id;
+    std::int32_t slot;
+    std::int32_t plate;  // not a gouge grain (two plate particles make no pair)
+  };
+  std::vector<CellEntry> m_cell_entries;
   std::vector<std::vector<std::int32_t>> m_thread_i, m_thread_j;
 };
 
