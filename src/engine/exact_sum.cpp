@@ -14,15 +14,22 @@ constexpr double kCut = 1099511627776.0, kInverseCut = 1.0 / kCut;  // 2^40
 // This rank's terms of one sum in units of 2^(exponent - 80), as an exact integer.
 int128 quantized_total(const std::vector<double>& terms, int exponent) {
   const double scale = std::ldexp(1.0, kQuantumBits - exponent);  // (a power of two: exact)
-  int128 total = 0;
-  for (double v : terms) {
-    // |v scale| < 2^100: cut at 2^40 into two parts that convert exactly to 64 bits
-    const double scaled = v * scale;
-    const double high = std::trunc(scaled * kInverseCut);
-    total += (static_cast<int128>(static_cast<std::int64_t>(high)) << 40) +
-             static_cast<std::int64_t>(scaled - high * kCut);
+  // The high parts and the low parts summed apart (integers: the same total): the low parts
+  // are under 2^40 each, so 2^22 of them fit 64 bits; longer lists in runs of that many.
+  constexpr std::size_t kLowRun = std::size_t(1) << 22;
+  int128 high_total = 0, low_total = 0;
+  for (std::size_t first = 0; first < terms.size(); first += kLowRun) {
+    std::int64_t low = 0;
+    for (std::size_t k = first, end = std::min(terms.size(), first + kLowRun); k < end; ++k) {
+      // |v scale| < 2^100: cut at 2^40 into two parts that convert exactly to 64 bits
+      const double scaled = terms[k] * scale;
+      const double high = std::trunc(scaled * kInverseCut);
+      high_total += static_cast<std::int64_t>(high);
+      low += static_cast<std::int64_t>(scaled - high * kCut);
+    }
+    low_total += low;
   }
-  return total;
+  return (high_total << 40) + low_total;
 }
 
 void to_limbs(int128 total, std::int64_t* limbs) {
