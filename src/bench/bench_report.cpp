@@ -92,7 +92,30 @@ struct PeerRatio {
   WorkerKind gouge_kind;
   int workers;
   double gouge_over_peer;
+  // The median over the repeats of gouge's k-th run over the peer's k-th (0: not the same
+  // number of runs). The runs of one round are a minute or two apart, so a slow or a fast spell
+  // of a shared host falls on both; the medians of each code may come from different spells.
+  double round_by_round = 0.0;
 };
+
+double round_by_round(const ThroughputSeries& gouge, const ThroughputSeries& peer) {
+  if (gouge.samples.empty() || gouge.samples.size() != peer.samples.size()) return 0.0;
+  std::vector<double> ratios;
+  for (std::size_t k = 0; k < gouge.samples.size(); ++k)
+    ratios.push_back(gouge.samples[k].particle_steps_per_second / peer.samples[k].particle_steps_per_second);
+  return median(std::move(ratios));
+}
+
+PeerRatio ratio_of(const ThroughputSeries& gouge, const ThroughputSeries& peer, WorkerKind kind, int workers) {
+  return {peer.code, kind, workers, gouge.median_particle_steps_per_second() / peer.median_particle_steps_per_second(),
+          round_by_round(gouge, peer)};
+}
+
+// ": 2.02 (round by round 1.98)"
+std::string ratio_text(const PeerRatio& q) {
+  return q.round_by_round > 0 ? fmt::format(": {:.2f} (round by round {:.2f})", q.gouge_over_peer, q.round_by_round)
+                              : fmt::format(": {:.2f}", q.gouge_over_peer);
+}
 
 std::vector<PeerRatio> peer_ratios(const BenchResults& r) {
   std::vector<PeerRatio> out;
@@ -101,8 +124,7 @@ std::vector<PeerRatio> peer_ratios(const BenchResults& r) {
       for (int w : kind == WorkerKind::threads ? r.settings.gouge_threads : r.settings.gouge_ranks) {
         const auto* g = find_series(r, "gouge", kind, w);
         const auto* p = find_series(r, peer, WorkerKind::ranks, w);
-        if (g && p)
-          out.push_back({peer, kind, w, g->median_particle_steps_per_second() / p->median_particle_steps_per_second()});
+        if (g && p) out.push_back(ratio_of(*g, *p, kind, w));
       }
   return out;
 }
@@ -118,9 +140,7 @@ std::vector<PeerRatio> fastest_peer_ratios(const BenchResults& r) {
         if (const auto* p = find_series(r, peer, WorkerKind::ranks, w);
             p && (!fastest || p->median_particle_steps_per_second() > fastest->median_particle_steps_per_second()))
           fastest = p;
-      if (g && fastest)
-        out.push_back({fastest->code, kind, w,
-                       g->median_particle_steps_per_second() / fastest->median_particle_steps_per_second()});
+      if (g && fastest) out.push_back(ratio_of(*g, *fastest, kind, w));
     }
   return out;
 }
@@ -182,12 +202,14 @@ std::string results_table(const BenchResults& r) {
   }
   std::string ratios;
   for (const auto& q : peer_ratios(r))
-    ratios += fmt::format("  gouge {} / {} {}: {:.2f}\n", count_label(q.workers, q.gouge_kind), q.peer,
-                          count_label(q.workers, WorkerKind::ranks), q.gouge_over_peer);
+    ratios += fmt::format("  gouge {} / {} {}{}\n", count_label(q.workers, q.gouge_kind), q.peer,
+                          count_label(q.workers, WorkerKind::ranks), ratio_text(q));
   for (const auto& q : fastest_peer_ratios(r))
-    ratios += fmt::format("  gouge {} / fastest peer at {} ({}): {:.2f}\n", count_label(q.workers, q.gouge_kind),
-                          count_label(q.workers, WorkerKind::ranks), q.peer, q.gouge_over_peer);
-  if (!ratios.empty()) out += "\nratio of the medians (particle-steps/s):\n" + ratios;
+    ratios += fmt::format("  gouge {} / fastest peer at {} ({}){}\n", count_label(q.workers, q.gouge_kind),
+                          count_label(q.workers, WorkerKind::ranks), q.peer, ratio_text(q));
+  if (!ratios.empty())
+    out += "\nratio of the medians (particle-steps/s; round by round: the median of the ratios of the runs of each "
+           "round):\n" + ratios;
   std::string speedups;
   for (const auto& u : speed_ups(r))
     speedups += fmt::format("  gouge {} / gouge {}: {:.2f}\n", count_label(u.workers, u.kind),
@@ -209,13 +231,15 @@ nlohmann::json results_json(const BenchResults& r) {
     ratios.push_back({{"peer", q.peer},
                       {"workers", q.workers},
                       {"gouge_workers_are", kind_name(q.gouge_kind)},
-                      {"gouge_over_peer", q.gouge_over_peer}});
+                      {"gouge_over_peer", q.gouge_over_peer},
+                      {"round_by_round", q.round_by_round}});
   nlohmann::json fastest = nlohmann::json::array();
   for (const auto& q : fastest_peer_ratios(r))
     fastest.push_back({{"fastest_peer", q.peer},
                        {"workers", q.workers},
                        {"gouge_workers_are", kind_name(q.gouge_kind)},
-                       {"gouge_over_fastest_peer", q.gouge_over_peer}});
+                       {"gouge_over_fastest_peer", q.gouge_over_peer},
+                       {"round_by_round", q.round_by_round}});
   nlohmann::json speedups = nlohmann::json::array();
   for (const auto& u : speed_ups(r))
     speedups.push_back({{"workers", u.workers}, {"workers_are", kind_name(u.kind)}, {"over_one", u.over_one}});

@@ -167,6 +167,7 @@ ForcePassResult compute_contact_forces(const ContactLaw& law, double dt_s, const
   for (int t = 0; t <= threads; ++t) cuts[static_cast<std::size_t>(t)] = static_cast<double>(t) / threads;
   if (shares && shares->cuts.size() == cuts.size()) cuts = shares->cuts;
   std::vector<double> busy_s(static_cast<std::size_t>(threads), 0.0);
+  // (on each thread, with its own `worst`: the region reduces them)
   const auto sweep = [&](double& worst) {
     const double start = omp_get_wtime();
     const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());

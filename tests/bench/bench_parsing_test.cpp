@@ -191,6 +191,30 @@ TEST(PeerTable, AMissingPeerHasARowSayingWhyAndTheRatiosGoToEachAndTheFastest) {
   EXPECT_EQ(json["ratios_of_medians"].size(), 4u);  // 2 peers measured x 2 counts
 }
 
+// The runs of one round come minutes apart: the ratio round by round pairs gouge's k-th run
+// with the peer's k-th, where the ratio of the medians may take them from different spells.
+TEST(PeerTable, RatiosRoundByRoundPairTheRunsOfEachRound) {
+  BenchResults r;
+  r.settings.gouge_threads = r.settings.peer_ranks = {1, 2};
+  // round 1 in a slow spell for gouge, round 2 in a slow one for the peer: medians 15 / 8
+  r.series.push_back({"gouge", "0.1.0", 1, {sample_at(10e6), sample_at(15e6), sample_at(16e6)}, "", WorkerKind::threads});
+  r.series.push_back(peer("LAMMPS (gran/hertz/history)", 1, {sample_at(8e6), sample_at(5e6), sample_at(8e6)}));
+  // a peer run that failed: no pairing of unequal series
+  r.series.push_back({"gouge", "0.1.0", 2, {sample_at(20e6), sample_at(22e6)}, "", WorkerKind::threads});
+  r.series.push_back(peer("LAMMPS (gran/hertz/history)", 2, {sample_at(10e6)}, "failed: exit status 1"));
+  const std::string table = results_table(r);
+  // 10/8 = 1.25, 15/5 = 3, 16/8 = 2: median 2; the medians give 15/8 = 1.875
+  EXPECT_NE(table.find("gouge 1 thread / LAMMPS (gran/hertz/history) 1 rank: 1.88 (round by round 2.00)"),
+            std::string::npos) << table;
+  EXPECT_NE(table.find("gouge 1 thread / fastest peer at 1 rank (LAMMPS (gran/hertz/history)): 1.88 (round by round 2.00)"),
+            std::string::npos) << table;
+  EXPECT_NE(table.find("gouge 2 threads / LAMMPS (gran/hertz/history) 2 ranks: 2.10\n"), std::string::npos) << table;
+  const auto json = results_json(r);
+  EXPECT_DOUBLE_EQ(json["ratios_of_medians"][0]["round_by_round"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(json["ratios_to_the_fastest_peer"][0]["round_by_round"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(json["ratios_of_medians"][1]["round_by_round"].get<double>(), 0.0);
+}
+
 TEST(WorkerCounts, RanksAloneMeasureRanksOnly) {
   const WorkerCounts c = worker_counts({1, 2}, false, {2, 1});
   EXPECT_TRUE(c.gouge_threads.empty());
