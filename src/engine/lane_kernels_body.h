@@ -285,54 +285,45 @@ bool integrate(const IntegrationData& d, bool drift) {
 }
 
 void sum_pair_results(const PairSumData& d, const std::int32_t* particles, std::size_t count) {
+#if defined(__AVX2__)
+  // (x y z of a pair's force or torque in one register, the fourth lane zero: the same adds
+  // as the scalar code's, a third of the instructions)
+  using Xyz = __m256d;
+  const auto add = [](Xyz a, Xyz b) { return _mm256_add_pd(a, b); };
+  const auto sub = [](Xyz a, Xyz b) { return _mm256_sub_pd(a, b); };
+#if defined(__AVX512VL__)
+  const auto load3 = [](const double* at) { return _mm256_maskz_loadu_pd(0x7, at); };
+  const auto store3 = [](double* at, Xyz v) { _mm256_mask_storeu_pd(at, 0x7, v); };
+#else
+  const __m256i xyz = _mm256_setr_epi64x(-1, -1, -1, 0);
+  const auto load3 = [&](const double* at) { return _mm256_maskload_pd(at, xyz); };
+  const auto store3 = [&](double* at, Xyz v) { _mm256_maskstore_pd(at, xyz, v); };
+#endif
+  const Xyz zero = _mm256_setzero_pd();
+#else
+  using Xyz = Vec3;
+  const auto add = [](const Xyz& a, const Xyz& b) { return a + b; };
+  const auto sub = [](const Xyz& a, const Xyz& b) { return a - b; };
+  const auto load3 = [](const double* at) { return Xyz{at[0], at[1], at[2]}; };
+  const auto store3 = [](double* at, const Xyz& v) { at[0] = v.x; at[1] = v.y; at[2] = v.z; };
+  const Xyz zero{};
+#endif
   for (std::size_t n = 0; n < count; ++n) {
     const std::size_t p = static_cast<std::size_t>(particles[n]);
-#if defined(__AVX2__)
-    // (x y z of a pair's force or torque in one register, the fourth lane zero: the same adds
-    // as the scalar code's, a third of the instructions)
-#if defined(__AVX512VL__)
-    const auto load3 = [](const double* at) { return _mm256_maskz_loadu_pd(0x7, at); };
-    const auto store3 = [](double* at, __m256d v) { _mm256_mask_storeu_pd(at, 0x7, v); };
-#else
-    const __m256i xyz = _mm256_setr_epi64x(-1, -1, -1, 0);
-    const auto load3 = [&](const double* at) { return _mm256_maskload_pd(at, xyz); };
-    const auto store3 = [&](double* at, __m256d v) { _mm256_maskstore_pd(at, xyz, v); };
-#endif
-    __m256d force = _mm256_setzero_pd(), torque = _mm256_setzero_pd();
+    // partners by id: those with smaller ids (p is their j), then the larger (p is i)
+    Xyz force = zero, torque = zero;
     for (std::int32_t q = d.first_of_j[p]; q < d.first_of_j[p + 1]; ++q) {
       const std::size_t k = 3 * static_cast<std::size_t>(d.pairs_of_j[q]);
-      force = _mm256_sub_pd(force, load3(d.force_on_i + k));
-      torque = _mm256_add_pd(torque, load3(d.torque_on_j + k));
+      force = sub(force, load3(d.force_on_i + k));
+      torque = add(torque, load3(d.torque_on_j + k));
     }
     for (std::size_t k = 3 * static_cast<std::size_t>(d.first_of_i[p]), end = 3 * static_cast<std::size_t>(d.first_of_i[p + 1]);
          k < end; k += 3) {
-      force = _mm256_add_pd(force, load3(d.force_on_i + k));
-      torque = _mm256_add_pd(torque, load3(d.torque_on_i + k));
+      force = add(force, load3(d.force_on_i + k));
+      torque = add(torque, load3(d.torque_on_i + k));
     }
     store3(d.force + 3 * p, force);
     store3(d.torque + 3 * p, torque);
-#else
-    // partners by id: those with smaller ids (p is their j), then the larger (p is i)
-    double force[3] = {0, 0, 0}, torque[3] = {0, 0, 0};
-    for (std::int32_t q = d.first_of_j[p]; q < d.first_of_j[p + 1]; ++q) {
-      const std::size_t k = 3 * static_cast<std::size_t>(d.pairs_of_j[q]);
-      for (int c = 0; c < 3; ++c) {
-        force[c] -= d.force_on_i[k + c];
-        torque[c] += d.torque_on_j[k + c];
-      }
-    }
-    for (std::size_t k = 3 * static_cast<std::size_t>(d.first_of_i[p]), end = 3 * static_cast<std::size_t>(d.first_of_i[p + 1]);
-         k < end; k += 3) {
-      for (int c = 0; c < 3; ++c) {
-        force[c] += d.force_on_i[k + c];
-        torque[c] += d.torque_on_i[k + c];
-      }
-    }
-    for (int c = 0; c < 3; ++c) {
-      d.force[3 * p + c] = force[c];
-      d.torque[3 * p + c] = torque[c];
-    }
-#endif
   }
 }
 
