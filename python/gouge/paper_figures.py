@@ -314,8 +314,15 @@ def _window(text):
     return lo, hi
 
 
+class _OneLineErrors(argparse.ArgumentParser):
+    """A usage error as gouge prints one: one line, where --help is, exit status 2."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message}; see '{self.prog} --help'\n")
+
+
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog="gouge figures", description=__doc__.split("\n")[0])
+    parser = _OneLineErrors(prog="gouge figures", description=__doc__.split("\n")[0])
     parser.add_argument("run_dir")
     parser.add_argument("--format", default="png", choices=["png", "svg", "pdf"])
     parser.add_argument("-o", "--output")

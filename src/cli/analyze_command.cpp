@@ -46,7 +46,7 @@ struct AnalyzeArgs {
 
 std::vector<int> parse_lags(const std::string& text) {
   const auto fail = [&]() -> std::vector<int> {
-    throw Error("--lags '" + text + "': expected a range such as -3:3 or a list such as -2,0,2");
+    throw UsageError("--lags '" + text + "': expected a range such as -3:3 or a list such as -2,0,2");
   };
   std::vector<int> out;
   try {
@@ -185,9 +185,9 @@ std::string run_name_of(const ForeignInput& in, const std::optional<fs::path>& o
 // `gouge convert` would write is written as well, and its analysis/.
 void analyze_foreign(const AnalyzeArgs& args, const AnalysisOptions& analysis) {
   if (!args.paths.empty())
-    throw Error(fmt::format("'{}': with --format the files come from --contacts and --particles; "
-                            "give no run folder or snapshot path", args.paths.front()));
-  const ForeignInput in = to_foreign_input(args.foreign);
+    throw UsageError(fmt::format("'{}': with --format the files come from --contacts and --particles; "
+                                 "give no run folder or snapshot path", args.paths.front()));
+  const ForeignInput in = foreign_input_of_command_line(args.foreign);
   RunOptions options = run_options(args, analysis);
   bool progress_shown = false;  // the progress line is ended before the summary or an error
   if (options.progress)
@@ -316,7 +316,13 @@ void add_analyze_command(CLI::App& app) {
     options.force = args->force == "normal" ? ForceMeasure::normal : ForceMeasure::total;
     if (!args->thresholds.empty()) {
       std::vector<ThresholdSpec> specs;
-      for (const auto& t : args->thresholds) specs.push_back(parse_threshold(t));
+      for (const auto& t : args->thresholds) {
+        try {
+          specs.push_back(parse_threshold(t));
+        } catch (const Error& e) {
+          throw UsageError(std::string("--threshold: ") + e.what());
+        }
+      }
       options.thresholds = with_F_c_first(specs);
     }
     if (foreign.format->count() > 0) {
@@ -325,20 +331,22 @@ void add_analyze_command(CLI::App& app) {
     }
     for (const CLI::Option* o : foreign.all)
       if (o->count() > 0)
-        throw Error(fmt::format("{}: only with --format (which code wrote the files: {}); without "
-                                "--format gouge analyze reads a gouge run folder or snapshot files",
-                                o->get_name(), foreign_format_names()));
+        throw UsageError(fmt::format("{}: only with --format (which code wrote the files: {}); without "
+                                     "--format gouge analyze reads a gouge run folder or snapshot files",
+                                     o->get_name(), foreign_format_names()));
     if (!args->output_dir.empty())
-      throw Error("-o: only with --format; a run folder's analysis goes to RUN_DIR/analysis/");
+      throw UsageError("-o: only with --format; a run folder's analysis goes to RUN_DIR/analysis/");
     if (args->paths.empty())
-      throw Error("gouge analyze: give a run folder, snapshot files (.h5), or another code's dumps "
-                  "with --format FORMAT --contacts FILES --particles FILES (see --help)");
+      throw UsageError("give a run folder, snapshot files (.h5), or another code's dumps with --format "
+                       "FORMAT --contacts FILES --particles FILES");
+    for (const auto& p : args->paths)  // (here, not a CLI11 check: the options' mistakes come first)
+      if (!fs::exists(p)) throw UsageError(p + ": no such run folder or snapshot file");
     if (args->paths.size() == 1 && fs::is_directory(args->paths.front())) {
       analyze_run_folder(*args, options);
     } else {
       for (const auto& p : args->paths)
         if (fs::is_directory(p))
-          throw Error(p + ": a run folder must be the only path given to gouge analyze");
+          throw UsageError(p + ": a run folder must be the only path given to gouge analyze");
       parse_lags(args->lags);
       analyze_files(*args, options);
     }

@@ -185,12 +185,12 @@ struct PeerPlan {
 };
 
 void validate(const BenchArgs& a) {
-  if (a.repeats < 1) throw Error("--repeats must be at least 1");
-  if (a.steps < 1) throw Error("--steps must be at least 1");
-  if (a.warmup_steps < 0) throw Error("--warmup-steps must be >= 0");
-  if (!(a.prepare_strain > 0.0)) throw Error("--prepare-strain must be > 0");
+  if (a.repeats < 1) throw UsageError("--repeats must be at least 1");
+  if (a.steps < 1) throw UsageError("--steps must be at least 1");
+  if (a.warmup_steps < 0) throw UsageError("--warmup-steps must be >= 0");
+  if (!(a.prepare_strain > 0.0)) throw UsageError("--prepare-strain must be > 0");
   if (!a.sizes.empty() && !a.ranks.empty())
-    throw Error("--sizes measures gouge on OpenMP threads only: give --threads, not --ranks");
+    throw UsageError("--sizes measures gouge on OpenMP threads only: give --threads, not --ranks");
 }
 
 // The peers asked for, each with its program and deck, or the reason it cannot run.

@@ -75,7 +75,8 @@ void add_campaign_command(CLI::App& app) {
       "the tables once all have; --status OUT shows where each run stands. "
       "Exit status: 0 all finished (slurm: or submitted, or still queued), 1 some run failed or "
       "is unfinished, 130 interrupted.");
-  cmd->add_option("file", args->file, "campaign file (see docs/campaign.md, examples/campaign.toml)");
+  cmd->add_option("file", args->file, "campaign file (see docs/campaign.md, examples/campaign.toml)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args->output, "campaign folder (default: campaign.output of the file, else its name)");
   cmd->add_option("-j,--jobs", args->jobs, "runs at the same time (default: campaign.jobs, else 1)")
       ->check(CLI::NonNegativeNumber);

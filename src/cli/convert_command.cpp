@@ -24,7 +24,7 @@ struct ConvertOptions {
 };
 
 void run_convert(const ConvertOptions& o) {
-  const ForeignInput in = to_foreign_input(o.input);
+  const ForeignInput in = foreign_input_of_command_line(o.input);
   const std::filesystem::path run = o.run_dir;
   const std::filesystem::path snapshots = run / "snapshots";
   std::filesystem::create_directories(snapshots);

@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "core/error.h"
 #include "engine/shear_cell_run.h"
+#include "io/config_schema.h"
 #include "io/config_toml.h"
 #include "report/run_report.h"
 
@@ -22,6 +23,7 @@ struct DemoArgs {
   std::string config;
   std::string output = "gouge_demo";
   std::vector<std::string> overrides;
+  std::vector<std::string> allow_implausible;
   bool quiet = false;
 };
 
@@ -37,7 +39,9 @@ void execute(const DemoArgs& a) {
     std::cerr << "gouge demo: continuing the run in " << dir.string() << "\n";
     summary = resume_run(parse_config_toml(dir / "config.toml"), dir, control);
   } else {
-    const SimulationConfig config = load_config(a.config, a.overrides);
+    std::vector<std::string> overrides = a.overrides;
+    for (const auto& key : a.allow_implausible) overrides.push_back(fmt::format("{}={}", kAllowImplausibleKey, key));
+    const SimulationConfig config = load_config(a.config, overrides);
     std::cerr << fmt::format(
         "gouge demo: 1/3 simulating {} grains at {:.3g} MPa to shear strain {} in {}\n",
         config.cell.particles, config.loading.normal_stress_pa * 1e-6, config.run.shear_strain,
@@ -72,9 +76,13 @@ void add_demo_command(CLI::App& app) {
       "d = 500 +- 44 um, 15 MPa, mu 0.5, I = 1e-3, to shear strain 0.5), analyse its force "
       "networks (gouge analyze) and write the report (gouge report); prints the page to open. "
       "Run again on the same folder to continue an interrupted demo.");
-  cmd->add_option("config", args->config, "a TOML configuration instead of the built-in default");
+  cmd->add_option("config", args->config, "a TOML configuration instead of the built-in default")
+      ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args->output, "the run folder")->capture_default_str();
   cmd->add_option("--set", args->overrides, "override a configuration key (repeatable)");
+  cmd->add_option("--allow-implausible", args->allow_implausible,
+                  "accept this key's value outside its plausible range (as gouge run; repeatable)")
+      ->allow_extra_args(false);  // one KEY each: `--allow-implausible KEY CONFIG` keeps CONFIG
   cmd->add_flag("-q,--quiet", args->quiet, "no progress line");
   cmd->callback([args] { execute(*args); });
 }

@@ -96,20 +96,21 @@ void add_export_vtk_command(CLI::App& app) {
         const std::string f = e.path().filename().string();
         if (std::regex_match(f, m, name)) files[std::stoll(m[1])] = e.path();
       }
-    if (files.empty()) throw Error((run / "snapshots").string() + ": no snapshot_<step>.h5 files");
-    std::set<std::int64_t> wanted;
+    std::set<std::int64_t> wanted;  // (read before the run folder: a mistake of the command line first)
     if (!args->steps.empty()) {
       std::stringstream in(args->steps);
       std::string item;
       while (std::getline(in, item, ',')) {
         std::int64_t step = 0;
-        try { step = std::stoll(item); } catch (const std::exception&) {
-          throw Error("--steps: '" + item + "' is not a step number");
-        }
-        if (!files.count(step)) throw Error(fmt::format("--steps: no snapshot at step {} in {}", step, run.string()));
+        std::size_t used = 0;
+        try { step = std::stoll(item, &used); } catch (const std::exception&) {}
+        if (used == 0 || used != item.size()) throw UsageError("--steps: '" + item + "' is not a step number");
         wanted.insert(step);
       }
     }
+    if (files.empty()) throw Error((run / "snapshots").string() + ": no snapshot_<step>.h5 files");
+    for (const std::int64_t step : wanted)
+      if (!files.count(step)) throw Error(fmt::format("--steps: no snapshot at step {} in {}", step, run.string()));
     vtk::SeriesWriter writer(out, vtk::parse_time_axis(args->time), !args->no_contacts);
     std::size_t index = 0, written = 0;
     for (const auto& [step, path] : files) {

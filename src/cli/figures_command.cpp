@@ -43,6 +43,7 @@ void add_figures_command(CLI::App& app) {
   cmd->add_option("--strain-window", args->window,
                   "FROM:TO, the shear strain window of Fig. 5 (the paper's 0.66:0.8); default: all snapshots");
   cmd->callback([args] {
+    if (!args->window.empty()) parse_strain_window(args->window);  // the mistake said here, in one line
     const fs::path package = python_package_root();
     if (!fs::exists(package / "gouge" / "paper_figures.py"))
       throw Error(package.string() + "/gouge: the Python package was not built (it needs pybind11-dev and "

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <set>
 
+#include "cli/commands.h"
 #include "core/error.h"
 #include "io/readers/boundary_spec.h"
 #include "io/readers/esys_wall_series.h"
@@ -109,11 +110,13 @@ ForeignInputOptionSet add_foreign_input_options(CLI::App* cmd, ForeignInputOptio
                     "--bottom-wall) instead of gouge's wall ids -1 bottom, -2 top"));
   add(cmd->add_option("--plate-forces", o.plate_forces,
                       "a plate-force series (LIGGGHTS/LAMMPS fix print with a '# step time ...' title): "
-                      "timeseries.csv, the shear strain of each snapshot and the friction"));
+                      "timeseries.csv, the shear strain of each snapshot and the friction")
+          ->check(CLI::ExistingFile));
   add(cmd->add_option("--plate-positions", o.plate_positions,
                       "ESyS-Particle: the walls' Position series (RAW_SERIES of a WallVectorFieldSaver, "
                       "e.g. wall_Position.dat); with it --plate-forces is the walls' Force series and "
-                      "gives the friction of each wall, the positions the shear strain"));
+                      "gives the friction of each wall, the positions the shear strain")
+          ->check(CLI::ExistingFile));
   add(cmd->add_option("--plate-force-steps", o.plate_force_steps,
                       "ESyS-Particle wall series: the step of line i is FIRST + i * INTERVAL, given as "
                       "FIRST:INTERVAL (the saver's beginTimeStep and timeStepIncr)"));
@@ -174,6 +177,14 @@ ForeignInput to_foreign_input(const ForeignInputOptions& o) {
                 "--top-wall/--bottom-wall); without them no force chain can span the layer");
   }
   return in;
+}
+
+ForeignInput foreign_input_of_command_line(const ForeignInputOptions& o) {
+  try {
+    return to_foreign_input(o);
+  } catch (const Error& e) {
+    throw UsageError(e.what());
+  }
 }
 
 std::vector<TimeseriesRow> read_plate_forces(const ForeignInputOptions& o) {

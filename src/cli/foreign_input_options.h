@@ -45,6 +45,10 @@ ForeignInputOptionSet add_foreign_input_options(CLI::App* cmd, ForeignInputOptio
 
 // Checks the options and expands the file patterns. Throws gouge::Error naming the option.
 ForeignInput to_foreign_input(const ForeignInputOptions& options);
+// The same for `gouge convert` and `gouge analyze --format`: every mistake it finds is in the
+// command line (an option missing or malformed, a pattern that matches no file), so it throws
+// cli::UsageError (exit status 2).
+ForeignInput foreign_input_of_command_line(const ForeignInputOptions& options);
 
 // The --plate-forces series as timeseries.csv rows (none without --plate-forces).
 std::vector<TimeseriesRow> read_plate_forces(const ForeignInputOptions& options);

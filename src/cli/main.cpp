@@ -1,12 +1,16 @@
 // The `gouge` command: one binary, one subcommand per pipeline stage.
-// Every error is printed as "gouge <subcommand>: error: <what>" on stderr. Exit status
-// (README.md, "Exit status"): 0 done, 1 an input or runtime error, 2 a usage error (the
-// command line), 3 an internal error (a bug), 130 interrupted (a run stopped by Ctrl-C or
-// SIGTERM, with a checkpoint).
+// Every error is printed as one line "gouge <subcommand>: error: <what>" on stderr; a usage
+// error ends with where --help is, and a misspelt command or option with the closest one
+// (io/closest_name, as for the configuration keys). Exit status (README.md, "Exit status"):
+// 0 done, 1 an input or runtime error, 2 a usage error (the command line: CLI11's own checks
+// and the subcommands' cli::UsageError), 3 an internal error (a bug), 130 interrupted (a run
+// stopped by Ctrl-C or SIGTERM, with a checkpoint).
+#include <cctype>
 #include <chrono>
 #include <iostream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "cli/commands.h"
 #include "core/error.h"
@@ -14,6 +18,7 @@
 #include "engine/communicator.h"
 #include "engine/lane_kernels.h"
 #include "engine/mpi_session.h"
+#include "io/closest_name.h"
 
 namespace {
 
@@ -29,6 +34,63 @@ std::string command_name(const CLI::App& app) {
     name += " " + sub->get_name();
   }
   return name;
+}
+
+// The deepest subcommand named on the command line (the app itself when none was).
+const CLI::App* innermost(const CLI::App& app) {
+  const CLI::App* sub = &app;
+  while (!sub->get_subcommands().empty()) sub = sub->get_subcommands().front();
+  return sub;
+}
+
+std::vector<std::string> command_names(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    names.push_back(sub->get_name());
+  return names;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const auto& name : names) text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
+
+// CLI11's message, made one line, or the misspelt command or option with the closest one:
+// "'anaylze' is not a gouge command (did you mean analyze?)", "unknown option --thresold (did
+// you mean --threshold?)".
+std::string usage_message(const CLI::App& app, const CLI::ParseError& error, int argc, char** argv) {
+  std::string message = error.what();
+  for (char& c : message)
+    if (c == '\n') c = ' ';
+  const CLI::App* sub = innermost(app);
+  if (sub == &app) {  // no command recognised: the first word is the one misspelt, if any
+    for (int i = 1; i < argc; ++i) {
+      const std::string word = argv[i];
+      if (word.empty() || word[0] == '-') continue;
+      const auto commands = command_names(app);
+      const auto guess = gouge::closest_name(word, commands);
+      return "'" + word + "' is not a gouge command " +
+             (guess ? "(did you mean " + *guess + "?)" : "(the commands: " + joined(commands) + ")");
+    }
+  }
+  // An unknown option before whatever CLI11 stopped at: its value may have been taken for a
+  // positional argument ("run --threds 2": "2" is no CONFIG file), a consequence of it.
+  std::vector<std::string> options;
+  for (const CLI::App* a = sub; a; a = a->get_parent())
+    for (const CLI::Option* o : a->get_options()) {
+      for (const auto& name : o->get_lnames()) options.push_back("--" + name);
+      for (const auto& name : o->get_snames()) options.push_back("-" + name);
+    }
+  for (const std::string& extra : app.remaining(true)) {
+    if (extra.size() < 2 || extra[0] != '-' || std::isdigit(static_cast<unsigned char>(extra[1]))) continue;
+    const std::string typed = extra.substr(0, extra.find('='));  // --thresold=0.9Fc
+    const auto guess = gouge::closest_name(typed, options);
+    return "unknown option " + typed + (guess ? " (did you mean " + *guess + "?)" : "");
+  }
+  if (sub == &app && dynamic_cast<const CLI::RequiredError*>(&error))
+    return "a command is required: " + joined(command_names(app));
+  return message;
 }
 
 // An error on one rank of an MPI run: the others may be waiting for it in a collective, so the
@@ -75,8 +137,8 @@ int main(int argc, char** argv) {
     return e.get_exit_code();  // a subcommand's own exit status (campaign: 1, 130)
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);  // --help, --version
-    std::cerr << command_name(app) << ": error: " << e.what() << "\n"
-              << "Run '" << command_name(app) << " --help' for the options.\n";
+    std::cerr << command_name(app) << ": error: " << usage_message(app, e, argc, argv) << "; see '"
+              << command_name(app) << " --help'\n";
     return kExitUsageError;
   } catch (const gouge::Error& e) {
     return end_job(command_name(app) + ": error: " + e.what() + "\n", kExitInputError);

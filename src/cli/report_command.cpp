@@ -1,5 +1,6 @@
 // `gouge report RUN_DIR`: the self-contained HTML report of a run (docs/report.md).
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -10,6 +11,28 @@
 #include "report/run_report.h"
 
 namespace gouge::cli {
+
+std::pair<double, double> parse_strain_window(const std::string& text) {
+  const auto fail = [&](const std::string& why) {
+    throw UsageError("--strain-window '" + text + "': " + why);
+  };
+  const auto number = [&](const std::string& part) {
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+      value = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != part.size() || !std::isfinite(value)) fail("expected FROM:TO, e.g. 0.66:0.8");
+    return value;
+  };
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) fail("expected FROM:TO, e.g. 0.66:0.8");
+  const std::pair<double, double> window{number(text.substr(0, colon)), number(text.substr(colon + 1))};
+  if (window.first > window.second) fail("FROM must not exceed TO");
+  return window;
+}
 
 void add_report_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -73,21 +96,11 @@ void add_report_command(CLI::App& app) {
           o.network_steps.push_back(std::stoll(item, &used));
           if (used != item.size()) throw std::invalid_argument(item);
         } catch (const std::exception&) {
-          throw Error("--network-steps: '" + item + "' is not a step number (expected e.g. 1000,5000)");
+          throw UsageError("--network-steps: '" + item + "' is not a step number (expected e.g. 1000,5000)");
         }
       }
     }
-    if (!args->window.empty()) {
-      const auto colon = args->window.find(':');
-      try {
-        if (colon == std::string::npos) throw std::invalid_argument(args->window);
-        o.strain_window = {std::stod(args->window.substr(0, colon)), std::stod(args->window.substr(colon + 1))};
-      } catch (const std::exception&) {
-        throw Error("--strain-window: '" + args->window + "' is not FROM:TO (e.g. 0.66:0.8)");
-      }
-      if (o.strain_window->first > o.strain_window->second)
-        throw Error("--strain-window: FROM must not exceed TO in '" + args->window + "'");
-    }
+    if (!args->window.empty()) o.strain_window = parse_strain_window(args->window);
     const auto t0 = std::chrono::steady_clock::now();
     const auto out = write_report(args->run_dir, o);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "engine/communicator.h"
 #include "engine/shear_cell_run.h"
+#include "io/config_schema.h"
 #include "io/config_toml.h"
 
 namespace gouge::cli {
@@ -25,6 +26,7 @@ struct RunArgs {
   std::string output;
   std::string resume;
   std::vector<std::string> overrides;
+  std::vector<std::string> allow_implausible;  // --allow-implausible KEY
   int threads = 0;
   std::int64_t stop_after_steps = -1;
   bool quiet = false;
@@ -55,7 +57,9 @@ void set_threads(int from_command_line, const SimulationConfig& config) {
 
 void execute(const RunArgs& a) {
   if (a.print_reference) { std::cout << config_reference_markdown(); return; }
-  if (a.print_default) { std::cout << config_to_toml(parse_config_text("", "<default>", a.overrides)); return; }
+  std::vector<std::string> overrides = a.overrides;
+  for (const auto& key : a.allow_implausible) overrides.push_back(fmt::format("{}={}", kAllowImplausibleKey, key));
+  if (a.print_default) { std::cout << config_to_toml(parse_config_text("", "<default>", overrides)); return; }
   stop_on_interrupt_signals();
   RunControl control;
   control.progress = !a.quiet;
@@ -64,14 +68,14 @@ void execute(const RunArgs& a) {
   fs::path dir;
   if (!a.resume.empty()) {
     dir = a.resume;
-    if (!a.config.empty() || !a.overrides.empty())
-      throw Error("--resume continues with the configuration stored in " + dir.string() +
-                  "/config.toml: give no CONFIG or --set with it");
+    if (!a.config.empty() || !overrides.empty())
+      throw UsageError("--resume continues with the configuration stored in " + dir.string() +
+                       "/config.toml: give no CONFIG, --set or --allow-implausible with it");
     const SimulationConfig config = parse_config_toml(dir / "config.toml", {});
     set_threads(a.threads, config);
     summary = resume_run(config, dir, control);
   } else {
-    const SimulationConfig config = load_config(a.config, a.overrides);
+    const SimulationConfig config = load_config(a.config, overrides);
     dir = a.output.empty() ? free_default_folder() : fs::path(a.output);
     {  // on several ranks, rank 0's choice (the others would see its folder and pick the next)
       const std::string chosen = dir.string();
@@ -103,10 +107,17 @@ void add_run_command(CLI::App& app) {
       "built-in default (the paper's om015 cell: gaussian d = 500 +- 44 um, 15 MPa, I = 1e-3). "
       "Exit status: 0 finished or stopped by --stop-after-steps, 1 error, 2 usage error, "
       "130 stopped by Ctrl-C / SIGTERM (resumable).");
-  cmd->add_option("config", args->config, "TOML configuration file (keys: gouge run --print-config-reference)");
+  cmd->add_option("config", args->config, "TOML configuration file (keys: gouge run --print-config-reference)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args->output, "run folder to create (default: ./gouge_run, or the next free gouge_run_N)");
   cmd->add_option("--set", args->overrides, "override a key: --set loading.normal_stress_pa=30e6 (repeatable)");
-  cmd->add_option("--resume", args->resume, "continue the stopped or killed run in this folder from its checkpoint");
+  cmd->add_option("--allow-implausible", args->allow_implausible,
+                  "accept this key's value outside its plausible range (a value far from any real one, "
+                  "e.g. loading.normal_stress_pa=15, is refused as a likely unit slip); the same as "
+                  "--set checks.allow_implausible=KEY (repeatable)")
+      ->allow_extra_args(false);  // one KEY each: `--allow-implausible KEY CONFIG` keeps CONFIG
+  cmd->add_option("--resume", args->resume, "continue the stopped or killed run in this folder from its checkpoint")
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--threads", args->threads, "OpenMP threads (default: run.threads, else all cores); results are the same bits for any count")
       ->check(CLI::Range(0, 65536));
   cmd->add_flag("-q,--quiet", args->quiet, "no progress line");

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <charconv>
 #include <limits>
+#include <type_traits>
 #include <utility>
+#include <variant>
 
 #include "core/error.h"
 
@@ -22,6 +24,25 @@ NumericRange interval(double low, bool low_inclusive, double high, bool high_inc
   return {low, low_inclusive, high, high_inclusive};
 }
 
+// Plausible ranges (PlausibleRange), named as they read in the table below. Each key's range
+// is what a geoscientist running a DEM shear cell could mean: wide enough for every real
+// material, grain size, stress and rate of rock and soil mechanics (and the scaled values DEM
+// codes use), narrow enough that a value typed in another unit (15 for 15 MPa, 500 for 500 um,
+// 2.65 for 2.65 g/cm^3, 50 for 50 %) falls outside. The comment above each says why.
+PlausibleRange between(double low, double high) { return {low, high, false, false}; }
+PlausibleRange from(double low) { return {low, std::nullopt, false, false}; }
+PlausibleRange up_to(double high) { return {std::nullopt, high, false, false}; }
+// 0 is "derive it" or "off", always plausible.
+PlausibleRange auto_or(PlausibleRange range) {
+  range.zero_means_auto = true;
+  return range;
+}
+// A dimensionless fraction: 50 is suggested as 0.5 (50 %).
+PlausibleRange fraction(PlausibleRange range) {
+  range.percent = true;
+  return range;
+}
+
 // Key name = field name, by construction. `auto&` so that one accessor serves const and not.
 #define GOUGE_FIELD(section, field) \
   #section, #field, [](auto& config) -> auto& { return config.section.field; }
@@ -31,7 +52,8 @@ ConfigKey real_key(std::string_view table, std::string_view name, Access access,
                    std::string_view unit, NumericRange range, std::string_view doc) {
   return {table, name, ConfigValueType::real, unit, range, {}, doc,
           [access](const SimulationConfig& c) -> ConfigValue { return access(c); },
-          [access](SimulationConfig& c, const ConfigValue& v) { access(c) = std::get<double>(v); }};
+          [access](SimulationConfig& c, const ConfigValue& v) { access(c) = std::get<double>(v); },
+          {}};
 }
 
 template <class Access>
@@ -44,7 +66,8 @@ ConfigKey integer_key(std::string_view table, std::string_view name, Access acce
           [access](SimulationConfig& c, const ConfigValue& v) {
             using Field = std::remove_reference_t<decltype(access(c))>;
             access(c) = static_cast<Field>(std::get<std::int64_t>(v));
-          }};
+          },
+          {}};
 }
 
 template <class Access>
@@ -52,7 +75,8 @@ ConfigKey boolean_key(std::string_view table, std::string_view name, Access acce
                       std::string_view doc) {
   return {table, name, ConfigValueType::boolean, "", any(), {}, doc,
           [access](const SimulationConfig& c) -> ConfigValue { return access(c); },
-          [access](SimulationConfig& c, const ConfigValue& v) { access(c) = std::get<bool>(v); }};
+          [access](SimulationConfig& c, const ConfigValue& v) { access(c) = std::get<bool>(v); },
+          {}};
 }
 
 template <class Access>
@@ -62,7 +86,8 @@ ConfigKey text_key(std::string_view table, std::string_view name, Access access,
           [access](const SimulationConfig& c) -> ConfigValue { return access(c); },
           [access](SimulationConfig& c, const ConfigValue& v) {
             access(c) = std::get<std::string>(v);
-          }};
+          },
+          {}};
 }
 
 template <class Enum, class Access>
@@ -79,7 +104,8 @@ ConfigKey choice_key(std::string_view table, std::string_view name, Access acces
           [access, names](SimulationConfig& c, const ConfigValue& v) {
             for (const auto& [text, value] : names)
               if (text == std::get<std::string>(v)) access(c) = value;
-          }};
+          },
+          {}};
 }
 
 // As a person writes it: "2.2e10", "4.4e-5": the fewest digits that read back exactly.
@@ -114,20 +140,37 @@ std::vector<ConfigKey> make_keys() {
        },
        [](SimulationConfig& c, const ConfigValue& v) {
          c.seed = static_cast<std::uint64_t>(std::get<std::int64_t>(v));
-       }});
+       },
+       {}});
 
   keys.push_back(real_key(GOUGE_FIELD(material, density_kg_m3), "kg/m^3", above(0),
                           "particle density (grains and plate particles)"));
+  // Plausible: pumice and ice (300 to 900) to native metals and osmium (22 600); 2.65 is
+  // g/cm^3.
+  keys.back().plausible = between(100, 3e4);
   keys.push_back(real_key(GOUGE_FIELD(material, shear_modulus_pa), "Pa", above(0),
                           "particle shear modulus G (the paper: 22 GPa)"));
+  // Plausible: soft rubber or hydrogel beads (0.1 MPa) and the reduced moduli DEM codes use
+  // (1e7) to diamond (0.5 TPa); 22 is GPa.
+  keys.back().plausible = between(1e5, 1e12);
   keys.push_back(real_key(GOUGE_FIELD(material, poisson_ratio), "", interval(-1, false, 0.5, false),
                           "particle Poisson ratio (the paper: 0.25)"));
+  // Plausible: a negative Poisson ratio is an auxetic foam, not a grain.
+  keys.back().plausible = from(0);
   keys.push_back(real_key(GOUGE_FIELD(material, friction), "", at_least(0),
                           "Coulomb friction coefficient, particle-particle and particle-plate"));
+  // Plausible: measured grain friction is 0.1 to 1; 10 still covers the "no sliding" trick; 50
+  // is a percentage.
+  keys.back().plausible = fraction(up_to(10));
   keys.push_back(real_key(GOUGE_FIELD(material, wall_friction), "", at_least(0),
                           "friction against the side walls at y = 0 and y = Ly (0: frictionless)"));
+  // Plausible: as material.friction.
+  keys.back().plausible = fraction(up_to(10));
   keys.push_back(real_key(GOUGE_FIELD(material, restitution), "", interval(0, false, 1, true),
                           "coefficient of restitution of a normal two-particle impact"));
+  // Plausible: below 1e-3 a contact is more damped than any impact measured; 50 is a
+  // percentage.
+  keys.back().plausible = fraction(from(1e-3));
 
   keys.push_back(choice_key<ContactModel>(
       GOUGE_FIELD(contact, model),
@@ -142,14 +185,22 @@ std::vector<ConfigKey> make_keys() {
   keys.push_back(real_key(GOUGE_FIELD(contact, normal_stiffness_n_per_m), "N/m", at_least(0),
                           "linear model only: normal spring stiffness; 0 = the Hertz stiffness "
                           "of two mean particles at 1 % overlap"));
+  // Plausible: k_n ~ E d: soft 1 MPa grains of 1 mm (1e3) to stiff 1 m blocks (1e11), a decade
+  // more either side; 7 is MN/m.
+  keys.back().plausible = auto_or(between(1, 1e12));
   keys.push_back(real_key(GOUGE_FIELD(contact, tangential_to_normal_stiffness), "", above(0),
                           "linear model only: tangential / normal stiffness"));
+  // Plausible: codes use 2/7 to 1 (Mindlin: 2 (1 - nu) / (2 - nu), 0.67 to 1); outside 0.01 ..
+  // 10 the tangential spring is rigid or absent.
+  keys.back().plausible = between(1e-2, 10);
   keys.push_back(real_key(GOUGE_FIELD(contact, normal_stiffness_modulus_pa), "Pa", at_least(0),
                           "linear model only: > 0 gives every pair its own springs, k_n = this x "
                           "(r_i + r_j) / 4 (a side wall: x r_i / 2) and k_t = "
                           "tangential_to_normal_stiffness x k_n, as ESyS-Particle's frictional "
                           "interaction with scaling (normalK = this); normal_stiffness_n_per_m is "
                           "then unused; 0 = one stiffness for all pairs"));
+  // Plausible: a modulus, as material.shear_modulus_pa (ESyS-Particle normalK: 1e9 to 1e11).
+  keys.back().plausible = auto_or(between(1e5, 1e12));
 
   keys.push_back(choice_key<PsdKind>(
       GOUGE_FIELD(psd, kind),
@@ -159,18 +210,32 @@ std::vector<ConfigKey> make_keys() {
       "file (file); the keys of the other kinds are ignored"));
   keys.push_back(real_key(GOUGE_FIELD(psd, mean_diameter_m), "m", above(0),
                           "gaussian: mean diameter (the paper: 254e-6 and 500e-6)"));
+  // Plausible: grains from 1 um (clay, fine gouge) to 1 m (blocks, boulders); 500 is um.
+  keys.back().plausible = between(1e-6, 1);
   keys.push_back(real_key(GOUGE_FIELD(psd, std_diameter_m), "m", at_least(0),
                           "gaussian: standard deviation before truncation; must be < "
                           "mean_diameter_m / truncation_sigmas (0: all equal)"));
+  // Plausible: at most the largest plausible diameter; 44 is um.
+  keys.back().plausible = up_to(1);
   keys.push_back(real_key(GOUGE_FIELD(psd, truncation_sigmas), "", interval(0, false, 10, true),
                           "gaussian: diameters outside mean +- truncation_sigmas x std are "
                           "redrawn"));
+  // Plausible: a gaussian cut within half a standard deviation is a uniform distribution: a
+  // file says so.
+  keys.back().plausible = from(0.5);
   keys.push_back(real_key(GOUGE_FIELD(psd, min_diameter_m), "m", above(0),
                           "power_law: smallest diameter; must be < max_diameter_m"));
+  // Plausible: as psd.mean_diameter_m.
+  keys.back().plausible = between(1e-6, 1);
   keys.push_back(real_key(GOUGE_FIELD(psd, max_diameter_m), "m", above(0),
                           "power_law: largest diameter"));
+  // Plausible: as psd.mean_diameter_m.
+  keys.back().plausible = between(1e-6, 1);
   keys.push_back(real_key(GOUGE_FIELD(psd, fractal_dimension), "", above(0),
                           "power_law: D in N(>d) ~ d^-D (the paper: 2.6)"));
+  // Plausible: gouges and crushed rock measure D = 1.6 to 3.8 (Sammis et al. 1987; An & Sammis
+  // 1994).
+  keys.back().plausible = between(1, 4);
   keys.push_back(text_key(GOUGE_FIELD(psd, file),
                           "file: path of a list of diameters, one in metres per line, # comments; "
                           "relative to the config file's folder (to the working directory in "
@@ -180,17 +245,26 @@ std::vector<ConfigKey> make_keys() {
                              "number of gouge particles"));
   keys.push_back(real_key(GOUGE_FIELD(cell, length_x_diameters), "mean diameters", above(0),
                           "cell length Lx along the shear direction x (periodic)"));
+  // Plausible: in mean diameters, not metres: below 2 a grain meets its own periodic image; 1e5
+  // x 1e5 diameters is 1e10 grains a layer.
+  keys.back().plausible = between(2, 1e5);
   keys.push_back(real_key(GOUGE_FIELD(cell, width_y_diameters), "mean diameters", above(0),
                           "cell width Ly across the shear direction"));
+  // Plausible: in mean diameters, not metres: one diameter is a monolayer between the walls.
+  keys.back().plausible = between(1, 1e5);
   keys.push_back(boolean_key(GOUGE_FIELD(cell, periodic_y),
                              "true: periodic in y; false: walls at y = 0 and y = Ly"));
   keys.push_back(real_key(GOUGE_FIELD(cell, initial_solid_fraction), "",
                           interval(0, false, 0.74, true),
                           "solid fraction of the loose random packing before compaction"));
+  // Plausible: below 0.05 the approach is a long fall through a gas; 30 is a percentage.
+  keys.back().plausible = fraction(from(0.05));
 
   keys.push_back(real_key(GOUGE_FIELD(plates, particle_diameter_m), "m", at_least(0),
                           "diameter of the particles glued to the plates; 0 = the mean gouge "
                           "diameter"));
+  // Plausible: as psd.mean_diameter_m.
+  keys.back().plausible = auto_or(between(1e-6, 1));
   keys.push_back(real_key(GOUGE_FIELD(plates, jitter_xy_fraction), "plate-particle diameters",
                           interval(0, true, 1, false),
                           "random in-plane offsets of the plate particles (roughness)"));
@@ -200,25 +274,46 @@ std::vector<ConfigKey> make_keys() {
 
   keys.push_back(real_key(GOUGE_FIELD(loading, normal_stress_pa), "Pa", above(0),
                           "normal stress held on the plates (the paper: 5e6, 15e6, 30e6)"));
+  // Plausible: 1 kPa (a few cm of sediment, low-stress shear tests) to 10 GPa (diamond anvils,
+  // the deep lithosphere); 15 is MPa.
+  keys.back().plausible = between(1e3, 1e10);
   keys.push_back(real_key(GOUGE_FIELD(loading, inertial_number), "", above(0),
                           "target inertial number I = shear rate x d_mean x sqrt(rho / sigma); "
                           "sets the shear velocity unless shear_velocity_m_per_s is given"));
+  // Plausible: creep far slower than DEM can reach (1e-8) to the collisional limit (about 1, a
+  // granular gas); quasi-static shear is below 1e-3.
+  keys.back().plausible = between(1e-8, 1);
   keys.push_back(real_key(GOUGE_FIELD(loading, shear_velocity_m_per_s), "m/s", at_least(0),
                           "top-plate velocity along x; 0 = from inertial_number and the compacted "
                           "thickness"));
+  // Plausible: tectonic creep (3 mm a year, 1e-10) to 1 km/s, ten times the fastest landslides
+  // and seismic slip (DEM cells in scaled time shear at up to about 100 m/s).
+  keys.back().plausible = auto_or(between(1e-10, 1e3));
   keys.push_back(real_key(GOUGE_FIELD(loading, approach_velocity_m_per_s), "m/s", above(0),
                           "top-plate speed while it closes the gap to the loose packing"));
+  // Plausible: a plate speed of the DEM cell: below 1 um/s the gap never closes; 5000 is mm/s.
+  keys.back().plausible = between(1e-6, 1e3);
   keys.push_back(real_key(GOUGE_FIELD(loading, servo_layer_modulus_pa), "Pa", at_least(0),
                           "layer modulus the normal-stress servo assumes; 0 = 2 GPa x (sigma / "
                           "15 MPa)^(1/3)"));
+  // Plausible: a modulus, as material.shear_modulus_pa.
+  keys.back().plausible = auto_or(between(1e5, 1e12));
   keys.push_back(real_key(GOUGE_FIELD(loading, servo_time_constant_steps), "steps", above(0),
                           "relaxation time of the normal-stress servo"));
+  // Plausible: in steps, not seconds: below 1 step the servo is unstable, over 1e7 it never
+  // settles.
+  keys.back().plausible = between(1, 1e7);
   keys.push_back(real_key(GOUGE_FIELD(loading, servo_max_velocity_m_per_s), "m/s", above(0),
                           "the servo never moves the top plate faster than this"));
+  // Plausible: as loading.approach_velocity_m_per_s.
+  keys.back().plausible = between(1e-6, 1e3);
   keys.push_back(real_key(GOUGE_FIELD(loading, compaction_tolerance), "",
                           interval(0, false, 1, false),
                           "compaction ends when top and bottom stresses are within this "
                           "fraction of the target"));
+  // Plausible: grains never settle to within 1e-6; within 50 % is no compaction; 2 is a
+  // percentage.
+  keys.back().plausible = fraction(between(1e-6, 0.5));
   keys.push_back(integer_key(GOUGE_FIELD(loading, compaction_chunk_steps), "steps", at_least(1),
                              "steps between checks of the compaction criterion"));
   keys.push_back(integer_key(GOUGE_FIELD(loading, compaction_max_steps), "steps", at_least(1),
@@ -228,20 +323,34 @@ std::vector<ConfigKey> make_keys() {
   keys.push_back(real_key(GOUGE_FIELD(run, shear_strain), "", at_least(0),
                           "the run stops at this engineering shear strain (0: after "
                           "compaction)"));
+  // Plausible: ring-shear experiments reach tens to hundreds; 1e3 at 1e5 steps per unit strain
+  // is 1e8 steps.
+  keys.back().plausible = up_to(1e3);
   keys.push_back(real_key(GOUGE_FIELD(run, timestep_s), "s", at_least(0),
                           "time step; 0 = timestep_safety x the Rayleigh time of the smallest "
                           "particle, for the linear model at most timestep_safety x sqrt(m_min / "
                           "k_n) (m_min the smallest particle's mass)"));
+  // Plausible: the Rayleigh time of 1 um stiff grains (1e-11) to that of 1 m soft blocks
+  // (1e-3); 2 is not 2e-8.
+  keys.back().plausible = auto_or(between(1e-12, 1e-2));
   keys.push_back(real_key(GOUGE_FIELD(run, timestep_safety), "", interval(0, false, 1, true),
                           "fraction of the Rayleigh time (linear model: also of sqrt(m_min / k_n), "
                           "the smaller wins) used as time step when timestep_s = 0"));
+  // Plausible: below 1e-3 of the Rayleigh time nothing is gained but steps; 20 is a percentage.
+  keys.back().plausible = fraction(from(1e-3));
   keys.push_back(real_key(GOUGE_FIELD(run, neighbour_skin_diameters), "mean diameters", above(0),
                           "Verlet-list skin"));
+  // Plausible: in mean diameters: a skin of 1e-3 rebuilds the list at every step, one of 10
+  // holds thousands of neighbours per grain.
+  keys.back().plausible = between(1e-3, 10);
   keys.push_back(integer_key(GOUGE_FIELD(run, threads), "", interval(0, true, 65536, true),
                              "OpenMP threads; 0 = the OpenMP default (OMP_NUM_THREADS)"));
   keys.push_back(real_key(GOUGE_FIELD(run, max_overlap_fraction), "", interval(0, false, 1, true),
                           "the run stops as unstable if an overlap exceeds this fraction of the "
                           "smaller radius"));
+  // Plausible: Hertz overlaps are about 1e-6 of the radius at 1 kPa on stiff grains, 6e-3 at 15
+  // MPa on quartz; a limit below 1e-4 stops every run; 25 is a percentage.
+  keys.back().plausible = fraction(from(1e-4));
   keys.push_back(boolean_key(GOUGE_FIELD(run, balance_bricks),
                              "on several MPI ranks: move the cuts between the bricks at every neighbour-list "
                              "build so that every rank computes for the same time (slower cores get smaller "
@@ -257,8 +366,12 @@ std::vector<ConfigKey> make_keys() {
                           "strain (multiples counted from the start of shear; none before "
                           "snapshot_from_strain); > 0: replaces snapshot_every_steps, whose "
                           "meaning changes with the time step; 0 = off"));
+  // Plausible: as run.shear_strain; one every 1e-6 is a million snapshots per unit strain.
+  keys.back().plausible = auto_or(between(1e-6, 1e3));
   keys.push_back(real_key(GOUGE_FIELD(output, snapshot_from_strain), "", at_least(0),
                           "no snapshots before this shear strain"));
+  // Plausible: as run.shear_strain.
+  keys.back().plausible = up_to(1e3);
   keys.push_back(boolean_key(GOUGE_FIELD(output, snapshot_after_compaction),
                              "write a snapshot when compaction ends"));
   keys.push_back(boolean_key(GOUGE_FIELD(output, vtk),
@@ -268,6 +381,22 @@ std::vector<ConfigKey> make_keys() {
                              "one checkpoint every this many steps; 0 = only at the end"));
   keys.push_back(boolean_key(GOUGE_FIELD(output, progress),
                              "print progress (strain, friction, steps per second, time left)"));
+
+  // Not a field: the parser keeps what was given (every setting adds to the list); what is
+  // written is the keys whose values are outside their plausible range, so that a resolved
+  // configuration (whose derived values may be too) reads back.
+  keys.push_back(
+      {"checks", "allow_implausible", ConfigValueType::text, "", any(), {},
+       "keys whose values outside their plausible range are meant (comma-separated, e.g. "
+       "\"loading.normal_stress_pa, psd.mean_diameter_m\"); a value outside its allowed range "
+       "is an error even so",
+       [](const SimulationConfig& c) -> ConfigValue {
+         std::string list;
+         for (const auto& name : implausible_keys(c)) list += (list.empty() ? "" : ", ") + name;
+         return list;
+       },
+       [](SimulationConfig&, const ConfigValue&) {},
+       {}});
   return keys;
 }
 
@@ -302,6 +431,117 @@ std::string NumericRange::describe() const {
   return "any";
 }
 
+bool PlausibleRange::contains(double value) const {
+  if (std::isnan(value)) return false;
+  if (zero_means_auto && value == 0.0) return true;
+  return !(low && value < *low) && !(high && value > *high);
+}
+
+std::vector<std::string> implausible_keys(const SimulationConfig& config) {
+  std::vector<std::string> names;
+  for (const auto& key : config_keys()) {
+    if (!key.plausible.active()) continue;
+    const ConfigValue value = key.get(config);
+    const double number = std::holds_alternative<double>(value)
+                              ? std::get<double>(value)
+                              : static_cast<double>(std::get<std::int64_t>(value));
+    if (!key.plausible.contains(number)) names.push_back(key.full_name());
+  }
+  return names;
+}
+
+std::string human_number(double value) {
+  const double magnitude = std::abs(value);
+  if (magnitude == 0.0 || (magnitude >= 1e-3 && magnitude < 1e6)) return fmt::format("{}", value);
+  return shortest_scientific(value);
+}
+
+namespace {
+
+// A range's end: "1e3", "1e-6", "0.05", "10".
+std::string bound_text(double value) {
+  const double magnitude = std::abs(value);
+  if (magnitude == 0.0 || (magnitude >= 1e-2 && magnitude < 1e3)) return fmt::format("{}", value);
+  return shortest_scientific(value);
+}
+
+// The unit prefixes a number of this unit is likely to have been typed in: the factor that
+// makes it SI, as a power of ten, and the unit as the user thought it.
+struct UnitSlip {
+  int exponent;
+  std::string_view unit;
+};
+
+std::vector<UnitSlip> unit_slips(const ConfigKey& key) {
+  const std::string_view unit = key.unit;
+  if (unit == "Pa") return {{3, "kPa"}, {6, "MPa"}, {9, "GPa"}};
+  if (unit == "m") return {{-6, "um"}, {-3, "mm"}, {-2, "cm"}};
+  if (unit == "m/s") return {{-3, "mm/s"}, {-6, "um/s"}, {-2, "cm/s"}};
+  if (unit == "s") return {{-3, "ms"}, {-6, "us"}, {-9, "ns"}};
+  if (unit == "kg/m^3") return {{3, "g/cm^3"}};
+  if (unit == "N/m") return {{3, "kN/m"}, {6, "MN/m"}};
+  if (key.plausible.percent) return {{-2, "%"}};
+  return {};
+}
+
+bool read_double(const std::string& text, double& value) {
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return error == std::errc() && end == text.data() + text.size();
+}
+
+}  // namespace
+
+std::string describe_plausible(const ConfigKey& key, bool with_unit) {
+  const auto low = key.plausible.low ? key.plausible.low : key.range.low;
+  const auto high = key.plausible.high ? key.plausible.high : key.range.high;
+  std::string text;
+  if (low && high) text = fmt::format("{} .. {}", bound_text(*low), bound_text(*high));
+  else if (low) text = fmt::format(">= {}", bound_text(*low));
+  else if (high) text = fmt::format("<= {}", bound_text(*high));
+  else text = "any";
+  if (with_unit && !key.unit.empty()) text += fmt::format(" {}", key.unit);
+  if (key.plausible.zero_means_auto) text += " (or 0)";
+  return text;
+}
+
+std::string plausible_guess(const ConfigKey& key, double value) {
+  // The key's default is what such a value usually is: the guess nearest to it (on a log
+  // scale) wins; when it is 0 ("auto"), the guess one prefix away.
+  const double typical = std::abs(std::visit(
+      [](const auto& v) -> double {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, double>) return v;
+        else if constexpr (std::is_same_v<T, std::int64_t>) return static_cast<double>(v);
+        else return 0.0;
+      },
+      key.get(SimulationConfig{})));
+  std::string best;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (const UnitSlip& slip : unit_slips(key)) {
+    // A percentage is a number above 1 (1.01 for a fraction is a slip of the finger, not of
+    // the unit).
+    if (slip.unit == "%" && !(std::abs(value) >= 2 && std::abs(value) <= 100)) continue;
+    // "15" and MPa -> "15e6", read as the TOML reader would (no rounding of 15 x 1e6).
+    const std::string written = human_number(value);
+    std::string meant = written.find_first_of("eE") == std::string::npos
+                            ? fmt::format("{}e{}", written, slip.exponent)
+                            : shortest_scientific(value * std::pow(10.0, slip.exponent));
+    double meant_value = 0.0;
+    if (!read_double(meant, meant_value)) continue;
+    if (!key.range.contains(meant_value) || !key.plausible.contains(meant_value) || meant_value == 0.0)
+      continue;
+    const double magnitude = std::abs(meant_value);
+    if (magnitude >= 1e-2 && magnitude < 1e5) meant = fmt::format("{}", meant_value);  // "0.5", "2650"
+    const double distance =
+        typical > 0 ? std::abs(std::log10(magnitude / typical)) : static_cast<double>(std::abs(slip.exponent));
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = fmt::format("did you mean {} ({} {})?", meant, written, slip.unit);
+    }
+  }
+  return best;
+}
+
 std::string ConfigKey::full_name() const {
   return table.empty() ? std::string(name) : fmt::format("{}.{}", table, name);
 }
@@ -316,6 +556,7 @@ const std::vector<ConfigTable>& config_tables() {
       {"loading", "compaction to the normal stress, then shear at constant velocity"},
       {"run", "time stepping and stopping"},
       {"output", "what is written to the run folder, and how often"},
+      {"checks", "values outside their plausible range that are meant"},
   };
   return tables;
 }

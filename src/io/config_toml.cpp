@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "core/error.h"
@@ -192,9 +193,60 @@ class ConfigBuilder {
     }
   }
 
+  // Every value given outside its key's plausible range is refused unless the key is named in
+  // checks.allow_implausible; run before the consistency checks, since a unit slip (std 44 for
+  // 44 um) usually makes values inconsistent too.
+  void check_plausibility() const {
+    for (const auto& key : config_keys()) {
+      if (!key.plausible.active() || allowed_implausible_.count(key.full_name())) continue;
+      const auto where = where_set_.find(key.full_name());
+      if (where == where_set_.end()) continue;  // a default: plausible by construction
+      const ConfigValue value = key.get(config_);
+      const double number = std::holds_alternative<double>(value)
+                                ? std::get<double>(value)
+                                : static_cast<double>(std::get<std::int64_t>(value));
+      if (key.plausible.contains(number)) continue;
+      const bool below = key.plausible.low && number < *key.plausible.low;
+      const std::string guess = plausible_guess(key, number);
+      throw Error(fmt::format(
+          "{}: {} = {}: {} the plausible range {}{} To insist, name the key in {} (gouge run "
+          "--allow-implausible {})",
+          where->second, key.full_name(), human_number(number), below ? "below" : "above",
+          describe_plausible(key), guess.empty() ? "." : "; " + guess, kAllowImplausibleKey,
+          key.full_name()));
+    }
+  }
+
   const SimulationConfig& config() const { return config_; }
 
  private:
+  // checks.allow_implausible: "a, b" or "a b"; every name must be a key with a plausible range.
+  void allow_implausible(const ConfigKey& key, const std::string& list, const std::string& where) {
+    std::vector<std::string> ranged;
+    for (const auto& k : config_keys())
+      if (k.plausible.active()) ranged.push_back(k.full_name());
+    std::string name;
+    const auto add = [&] {
+      if (name.empty()) return;
+      const ConfigKey* named = find_config_key(name);
+      if (!named) {
+        const auto guess = closest_name(name, ranged);
+        wrong_value(where, key, fmt::format("unknown key {}{}", name,
+                                            guess ? fmt::format(" (did you mean {}?)", *guess) : ""));
+      }
+      if (!named->plausible.active())
+        wrong_value(where, key, fmt::format("{} has no plausible range to go outside (only its allowed "
+                                            "range, which holds even so)", name));
+      allowed_implausible_.insert(name);
+      name.clear();
+    };
+    for (const char c : list) {
+      if (c == ',' || std::isspace(static_cast<unsigned char>(c))) add();
+      else name += c;
+    }
+    add();
+  }
+
   std::string location(const toml::source_region& region) const {
     if (region.begin.line == 0) return source_name_;
     return fmt::format("{}:{}:{}", source_name_, region.begin.line, region.begin.column);
@@ -220,8 +272,10 @@ class ConfigBuilder {
     const auto check_range = [&](double number, const std::string& as_written) {
       if (key.range.contains(number)) return;
       const bool interval = key.range.low && key.range.high;
-      wrong_value(where, key, fmt::format("must be {}{}, got {}", interval ? "in " : "",
-                                          key.range.describe(), as_written));
+      const std::string guess = plausible_guess(key, number);
+      wrong_value(where, key, fmt::format("must be {}{}, got {}{}", interval ? "in " : "",
+                                          key.range.describe(), as_written,
+                                          guess.empty() ? "" : "; " + guess));
     };
     ConfigValue value;
     switch (key.type) {
@@ -256,6 +310,7 @@ class ConfigBuilder {
         std::string resolved = text->get();
         if (key.full_name() == "psd.file" && !resolved.empty())
           resolved = std::filesystem::absolute(base_folder / resolved).lexically_normal().string();
+        if (key.full_name() == kAllowImplausibleKey) allow_implausible(key, resolved, where);
         value = resolved;
         break;
       }
@@ -281,6 +336,7 @@ class ConfigBuilder {
   std::string source_name_;
   SimulationConfig config_;
   std::map<std::string, std::string, std::less<>> where_set_;
+  std::set<std::string, std::less<>> allowed_implausible_;  // every setting adds to it
 };
 
 constexpr std::string_view kExample = R"(# A wide (power-law) gouge at 30 MPa, sheared to a strain of 1.
@@ -334,14 +390,15 @@ std::string allowed_text(const ConfigKey& key) {
 
 std::string markdown_key_table(std::string_view table) {
   std::string out =
-      "| key | type | default | unit | allowed | meaning |\n"
-      "|---|---|---|---|---|---|\n";
+      "| key | type | default | unit | allowed | plausible | meaning |\n"
+      "|---|---|---|---|---|---|---|\n";
   const SimulationConfig defaults;
   for (const auto& key : config_keys()) {
     if (key.table != table) continue;
-    out += fmt::format("| `{}` | {} | `{}` | {} | {} | {} |\n", key.name, config_type_name(key.type),
+    out += fmt::format("| `{}` | {} | `{}` | {} | {} | {} | {} |\n", key.name, config_type_name(key.type),
                        markdown_cell(format_toml_value(key.get(defaults))),
                        key.unit.empty() ? "-" : markdown_cell(key.unit), allowed_text(key),
+                       key.plausible.active() ? describe_plausible(key, false) : "-",
                        markdown_cell(key.doc));
   }
   return out;
@@ -362,6 +419,7 @@ SimulationConfig parse_config_text(std::string_view toml_text, std::string_view 
   }
   builder.apply_document(root, std::filesystem::path(source_name).parent_path());
   for (const auto& override_text : overrides) builder.apply_override(override_text);
+  builder.check_plausibility();
   builder.check_consistency();
   return builder.config();
 }
@@ -440,6 +498,16 @@ comments. It is itself a valid configuration, so a run can be repeated from it.
 - Units are SI, and the unit is in the key's name (`normal_stress_pa`, `mean_diameter_m`).
 - A key that is not given keeps its default. An unknown table or key is an error (with the
   closest known key), and so is a value of the wrong type or outside its allowed range.
+- Every physical key also has a plausible range (the "plausible" column): a value outside it
+  is far more likely a unit slip than meant, and is refused with what was probably meant,
+  e.g. `loading.normal_stress_pa = 15: below the plausible range 1e3 .. 1e10 Pa; did you mean
+  15e6 (15 MPa)?`. For the rare value that is meant, name its key in
+  `checks.allow_implausible` (`[checks]` `allow_implausible = "loading.normal_stress_pa"`, or
+  `--set checks.allow_implausible=loading.normal_stress_pa`, or `gouge run
+  --allow-implausible loading.normal_stress_pa`; every setting adds to the list). The allowed
+  range still holds: a negative diameter is an error even so. The resolved `config.toml`
+  lists the keys of the run that are outside their plausible range, derived values included,
+  so that it reads back.
 - Float keys accept integers (`normal_stress_pa = 15000000`). Integer keys accept floats only
   when the value is a whole number (`particles = 1e4`); `particles = 1.5` is an error.
 - Choices are strings: `kind = "power_law"`.

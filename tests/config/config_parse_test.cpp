@@ -140,7 +140,8 @@ TEST(ConfigSchema, EveryKeyNameIsUniqueAndRangesHoldTheirDefaults) {
       EXPECT_TRUE(key.range.contains(static_cast<double>(*integer))) << key.full_name();
     }
   }
-  EXPECT_EQ(names.size(), 53u) << "a field was added: add it to the schema and to same_config.h";
+  // 53 fields and checks.allow_implausible (not a field: config_plausible_test.cpp).
+  EXPECT_EQ(names.size(), 54u) << "a field was added: add it to the schema and to same_config.h";
 }
 
 TEST(ConfigSchema, RangesDescribeThemselvesAsWritten) {

@@ -56,7 +56,7 @@ TEST_F(BadConfig, friction_as_a_string_is_a_type_error) {
 
 TEST_F(BadConfig, missing_config_and_missing_psd_file_are_named) {
   auto r = run_gouge("run -q " + (dir / "nope.toml").string() + " -o " + (dir / "out").string());
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.exit_code, 2);  // a path on the command line that is not there: a usage error
   EXPECT_NE(r.output.find("nope.toml"), std::string::npos) << r.output;
   r = run_with("[psd]\nkind = \"file\"\nfile = \"diameters.txt\"\n");
   EXPECT_EQ(r.exit_code, 1);
