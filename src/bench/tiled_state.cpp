@@ -61,26 +61,14 @@ WholeState tile_along_x(const WholeState& whole, int copies) {
   t.plate_diameter_m = c.plate_diameter_m;
   const ParticleStore& ps = c.particles;
   ParticleStore& ts = t.particles;
-  ts.role = tiled(ps.role, source_of);
-  ts.radius_m = tiled(ps.radius_m, source_of);
-  ts.mass_kg = tiled(ps.mass_kg, source_of);
-  ts.inverse_mass = tiled(ps.inverse_mass, source_of);
-  ts.inverse_inertia = tiled(ps.inverse_inertia, source_of);
-  ts.velocity_m_per_s = tiled(ps.velocity_m_per_s, source_of);
-  ts.angular_velocity_rad_per_s = tiled(ps.angular_velocity_rad_per_s, source_of);
-  ts.force_n = tiled(ps.force_n, source_of);
-  ts.torque_n_m = tiled(ps.torque_n_m, source_of);
-  ts.id.resize(n * k);
-  ts.position_m.resize(n * k);
+  // every field copied, then the ids and positions of the copies set
+  for_each_field([&](const char*, auto& to, const auto& from) { to = tiled(from, source_of); }, ts, ps);
   for (std::size_t s = 0; s < n * k; ++s) {
     const std::size_t p = source_of[s];
     ts.id[s] = ps.id[p] * copies + static_cast<std::int64_t>(copy_of[s]);
     ts.position_m[s] = ps.position_m[p] + Vec3{static_cast<double>(copy_of[s]) * lx, 0.0, 0.0};
   }
-  out.wall_spring_lo_m = tiled(whole.wall_spring_lo_m, source_of);
-  out.wall_spring_hi_m = tiled(whole.wall_spring_hi_m, source_of);
-  out.wall_force_lo_n = tiled(whole.wall_force_lo_n, source_of);
-  out.wall_force_hi_n = tiled(whole.wall_force_hi_n, source_of);
+  for_each_field([&](const char*, auto& to, const auto& from) { to = tiled(from, source_of); }, out.walls, whole.walls);
   if (!whole.neighbour_reference_m.empty()) {
     // Beside the particle's new position, as it was beside the old one (a particle that
     // crossed the boundary since the last build has its reference on the other side).
@@ -103,10 +91,7 @@ WholeState tile_along_x(const WholeState& whole, int copies) {
           ((static_cast<std::int64_t>(copy) - shift) % copies + copies) % copies);
       tp.i.push_back(static_cast<std::int32_t>(slot_of[copy * n + a]));
       tp.j.push_back(static_cast<std::int32_t>(slot_of[copy_b * n + b]));
-      tp.spring_m.push_back(pairs.spring_m[q]);
-      tp.force_on_i_n.push_back(pairs.force_on_i_n[q]);
-      tp.torque_on_i_n_m.push_back(pairs.torque_on_i_n_m[q]);
-      tp.torque_on_j_n_m.push_back(pairs.torque_on_j_n_m[q]);
+      for_each_field([q](const char*, auto& to, const auto& from) { to.push_back(from[q]); }, tp, pairs);
     }
   return out;
 }

@@ -26,10 +26,32 @@ constexpr std::int64_t checkpoint_version = 2;
 std::vector<std::int64_t> widen(const std::vector<std::int32_t>& v) { return {v.begin(), v.end()}; }
 std::vector<std::int32_t> narrow(const std::vector<std::int64_t>& v) { return {v.begin(), v.end()}; }
 
-std::vector<std::uint8_t> roles_to_bytes(const std::vector<Role>& roles) {
+// One array of a for_each_field list as a dataset, by its element type.
+template <class T>
+void write_field(const h5::Location& group, const char* name, const std::vector<T>& v) {
+  group.write(name, v);
+}
+void write_field(const h5::Location& group, const char* name, const std::vector<Role>& roles) {
   std::vector<std::uint8_t> out(roles.size());
   for (std::size_t k = 0; k < roles.size(); ++k) out[k] = static_cast<std::uint8_t>(roles[k]);
-  return out;
+  group.write(name, out);
+}
+void read_field(const h5::Location& group, const char* name, std::vector<double>& v) { v = group.read_doubles(name); }
+void read_field(const h5::Location& group, const char* name, std::vector<std::int64_t>& v) { v = group.read_int64s(name); }
+void read_field(const h5::Location& group, const char* name, std::vector<Vec3>& v) { v = group.read_vec3s(name); }
+void read_field(const h5::Location& group, const char* name, std::vector<Role>& v) {
+  v.clear();
+  for (auto b : group.read_uint8s(name)) v.push_back(static_cast<Role>(b));
+}
+
+// Writes (reads) every array of `fields` (a store with a for_each_field list) into `group`.
+template <class Fields>
+void write_fields(const h5::Location& group, const Fields& fields) {
+  for_each_field([&](const char* name, const auto& v) { write_field(group, name, v); }, fields);
+}
+template <class Fields>
+void read_fields(const h5::Location& group, Fields& fields) {
+  for_each_field([&](const char* name, auto& v) { read_field(group, name, v); }, fields);
 }
 
 }  // namespace
@@ -38,8 +60,7 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim,
                       const RunProgress& pr) {
   const WholeState whole = gather_whole_state(sim);
   if (!sim.comm().is_root()) return;
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
-    h5::Location f = h5::create_file(tmp);
+  h5::write_file(path, [&](const h5::Location& f) {
     f.set_attribute("format", std::string("gouge-checkpoint"));
     f.set_attribute("format_version", checkpoint_version);
     const auto& c = whole.cell;
@@ -55,30 +76,13 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim,
     cell.set_attribute("mean_diameter_m", c.mean_diameter_m);
     cell.set_attribute("plate_diameter_m", c.plate_diameter_m);
     auto p = f.create_group("particles");
-    p.write("id", ps.id);
-    p.write("role", roles_to_bytes(ps.role));
-    p.write("radius", ps.radius_m);
-    p.write("mass", ps.mass_kg);
-    p.write("inverse_mass", ps.inverse_mass);
-    p.write("inverse_inertia", ps.inverse_inertia);
-    p.write("position", ps.position_m);
-    p.write("velocity", ps.velocity_m_per_s);
-    p.write("angular_velocity", ps.angular_velocity_rad_per_s);
-    p.write("force", ps.force_n);
-    p.write("torque", ps.torque_n_m);
+    write_fields(p, ps);
     p.write("neighbour_reference_position", whole.neighbour_reference_m);
     auto pairs = f.create_group("pairs");
     pairs.write("i", widen(whole.pairs.i));
     pairs.write("j", widen(whole.pairs.j));
-    pairs.write("spring", whole.pairs.spring_m);
-    pairs.write("force_on_i", whole.pairs.force_on_i_n);
-    pairs.write("torque_on_i", whole.pairs.torque_on_i_n_m);
-    pairs.write("torque_on_j", whole.pairs.torque_on_j_n_m);
-    auto walls = f.create_group("walls");
-    walls.write("spring_lo", whole.wall_spring_lo_m);
-    walls.write("spring_hi", whole.wall_spring_hi_m);
-    walls.write("force_lo", whole.wall_force_lo_n);
-    walls.write("force_hi", whole.wall_force_hi_n);
+    write_fields(pairs, whole.pairs);
+    write_fields(f.create_group("walls"), whole.walls);
     auto s = f.create_group("state");
     s.set_attribute("step", sim.step_count());
     s.set_attribute("time_s", sim.time_s());
@@ -129,17 +133,7 @@ ShearCell read_checkpoint_cell(const std::filesystem::path& path) {
   c.plate_diameter_m = cell.double_attribute("plate_diameter_m");
   auto p = f.open_group("particles");
   auto& ps = c.particles;
-  ps.id = p.read_int64s("id");
-  for (auto b : p.read_uint8s("role")) ps.role.push_back(static_cast<Role>(b));
-  ps.radius_m = p.read_doubles("radius");
-  ps.mass_kg = p.read_doubles("mass");
-  ps.inverse_mass = p.read_doubles("inverse_mass");
-  ps.inverse_inertia = p.read_doubles("inverse_inertia");
-  ps.position_m = p.read_vec3s("position");
-  ps.velocity_m_per_s = p.read_vec3s("velocity");
-  ps.angular_velocity_rad_per_s = p.read_vec3s("angular_velocity");
-  ps.force_n = p.read_vec3s("force");
-  ps.torque_n_m = p.read_vec3s("torque");
+  read_fields(p, ps);
   return c;
 }
 
@@ -153,15 +147,8 @@ void read_checkpoint(const std::filesystem::path& path, Simulation& sim, RunProg
   auto pairs = f.open_group("pairs");
   whole.pairs.i = narrow(pairs.read_int64s("i"));
   whole.pairs.j = narrow(pairs.read_int64s("j"));
-  whole.pairs.spring_m = pairs.read_vec3s("spring");
-  whole.pairs.force_on_i_n = pairs.read_vec3s("force_on_i");
-  whole.pairs.torque_on_i_n_m = pairs.read_vec3s("torque_on_i");
-  whole.pairs.torque_on_j_n_m = pairs.read_vec3s("torque_on_j");
-  auto walls = f.open_group("walls");
-  whole.wall_spring_lo_m = walls.read_vec3s("spring_lo");
-  whole.wall_spring_hi_m = walls.read_vec3s("spring_hi");
-  whole.wall_force_lo_n = walls.read_vec3s("force_lo");
-  whole.wall_force_hi_n = walls.read_vec3s("force_hi");
+  read_fields(pairs, whole.pairs);
+  read_fields(f.open_group("walls"), whole.walls);
   // (the motion first: restoring decides whether the next step rebuilds, which its plate speed is part of)
   TopPlateMotion motion;
   motion.vertical = static_cast<VerticalControl>(s.int64_attribute("vertical_control"));

@@ -19,62 +19,6 @@ namespace {
 constexpr std::size_t kSumBlock = 64;
 constexpr std::size_t kSumLag = 8;
 
-template <class Law>
-void wall_contact(const Law& law, double dt, double overlap, const Vec3& normal, double radius,
-                  double mass, const Vec3& vel, const Vec3& omega, Vec3& spring, Vec3& force,
-                  Vec3& torque, Vec3& wall_force) {
-  if (overlap <= 0.0) {
-    spring = Vec3{};
-    wall_force = Vec3{};
-    return;
-  }
-  physics::ContactState s;
-  s.normal = normal;  // from the wall to the particle
-  s.overlap_m = overlap;
-  s.effective_radius_m = radius;
-  s.radius_sum_m = 2.0 * radius;
-  s.effective_mass_kg = mass;
-  s.dt_s = dt;
-  const double arm = radius - overlap;
-  s.relative_velocity = vel - cross(omega * arm, normal);
-  const physics::ContactForce f = law(s, spring);
-  wall_force = f.normal_n + f.tangential_n;
-  force += wall_force;
-  torque += cross(normal, f.tangential_n) * (-arm);
-}
-
-// The grains that may touch a side wall before the next list build (SideWalls::is_candidate):
-// within the skin of one now (a grain moves at most the skin from here before the next build,
-// half of it when the list was just built) or still holding a wall spring or force.
-void list_wall_candidates(const ParticleStore& particles, std::size_t n, SideWalls& walls) {
-  walls.is_candidate.assign(n, 0);
-  for (std::size_t p = 0; p < n; ++p) {
-    if (particles.role[p] != Role::gouge) continue;
-    const double r = particles.radius_m[p];
-    const double y = particles.position_m[p].y;
-    const double gap = std::min(y - walls.y_lo_m, walls.y_hi_m - y) - r;
-    const bool holds = walls.spring_lo_m[p] != Vec3{} || walls.spring_hi_m[p] != Vec3{} ||
-                       walls.force_lo_n[p] != Vec3{} || walls.force_hi_n[p] != Vec3{};
-    if (gap < walls.skin_m || holds) walls.is_candidate[p] = 1;
-  }
-}
-
-// Particle p's contacts with both side walls, added to its force and torque (after its pairs:
-// the same order of sums on every rank). Reads the particle as the pair pass packed it (in
-// cache: its pairs were just evaluated). Returns the larger overlap / radius.
-template <class Law>
-double add_wall_contacts(const Law& law, double dt_s, const double* packed, std::size_t p, SideWalls& walls,
-                         Vec3& force, Vec3& torque) {
-  const double y = packed[1], r = packed[3], mass = packed[11];
-  const Vec3 velocity{packed[4], packed[5], packed[6]}, omega{packed[8], packed[9], packed[10]};
-  const double over_lo = r - (y - walls.y_lo_m), over_hi = r - (walls.y_hi_m - y);
-  wall_contact(law, dt_s, over_lo, Vec3{0, 1, 0}, r, mass, velocity, omega, walls.spring_lo_m[p], force, torque,
-               walls.force_lo_n[p]);
-  wall_contact(law, dt_s, over_hi, Vec3{0, -1, 0}, r, mass, velocity, omega, walls.spring_hi_m[p], force, torque,
-               walls.force_hi_n[p]);
-  return std::max(over_lo, over_hi) / r;
-}
-
 // Where the force pass's blocks of pairs start: block b evaluates the pairs from its first
 // particle's first pair, rounded down to a multiple of 8 pairs (so that every SIMD block of
 // pairs is aligned), to the next block's start; after the last block, the pairs of local first
@@ -121,42 +65,32 @@ void list_sum_needs(PairList& pairs, std::size_t n) {
 ForcePassResult compute_contact_forces(const ContactLaw& law, double dt_s, const Box& box,
                                        ParticleStore& particles, std::size_t local_count,
                                        PairList& pairs, SideWalls& walls, ThreadShares* shares) {
+  Interaction* const added[1] = {&walls};
+  return compute_forces(law, dt_s, box, particles, local_count, pairs,
+                        std::span<Interaction* const>(added, walls.present ? 1 : 0), shares);
+}
+
+ForcePassResult compute_forces(const ContactLaw& law, double dt_s, const Box& box, ParticleStore& particles,
+                               std::size_t local_count, PairList& pairs, std::span<Interaction* const> added,
+                               ThreadShares* shares) {
   const std::size_t n = local_count;
-  if (walls.present && walls.spring_lo_m.size() != n) {
-    walls.spring_lo_m.assign(n, Vec3{});
-    walls.spring_hi_m.assign(n, Vec3{});
-    walls.force_lo_n.assign(n, Vec3{});
-    walls.force_hi_n.assign(n, Vec3{});
-  }
-  if (walls.present && walls.candidates_generation != pairs.generation) {
-    list_wall_candidates(particles, n, walls);
-    walls.candidates_generation = pairs.generation;
-  }
+  for (Interaction* interaction : added) interaction->prepare(particles, n, pairs.generation);
   if (pairs.sum_needs_generation != pairs.generation) list_sum_needs(pairs, n);
   const PairPass pass(law, dt_s, box, particles, pairs);
+  const ForcePass context{dt_s, box, particles, n, pass};
   const std::size_t local_pairs = static_cast<std::size_t>(pairs.first_of_i[n]);
   // the pairs of ghost first members first: no block waits for them
   double worst = pass.evaluate_threaded(local_pairs, pairs.size());
 
   const std::int32_t* need_lo = pairs.sum_needs_first_block.data();
   const std::int32_t* need_hi = pairs.sum_needs_last_block.data();
-  // the pairs' sums of these particles, then the side walls (after the pairs: the same order
-  // of sums on every rank); returns the walls' largest overlap / radius
+  // the contacts' sums of these particles, then each added interaction's terms in turn (the
+  // same order of additions on every rank); returns their largest overlap / radius
   const auto sum_particles = [&](const std::int32_t* list, std::size_t count) {
     pass.sum(list, count, particles);
-    double wall_worst = 0.0;
-    if (!walls.present) return wall_worst;
-    std::visit(
-        [&](const auto& l) {
-          for (std::size_t q = 0; q < count; ++q) {
-            const auto p = static_cast<std::size_t>(list[q]);
-            if (walls.is_candidate[p])
-              wall_worst = std::max(wall_worst, add_wall_contacts(l, dt_s, pass.packed(p), p, walls,
-                                                                  particles.force_n[p], particles.torque_n_m[p]));
-          }
-        },
-        walls.law);
-    return wall_worst;
+    double added_worst = 0.0;
+    for (Interaction* interaction : added) added_worst = std::max(added_worst, interaction->add_to(context, list, count));
+    return added_worst;
   };
   const std::size_t blocks = (n + kSumBlock - 1) / kSumBlock;
   // Each thread evaluates the pairs of its run of blocks in order and sums each particle as

@@ -75,22 +75,18 @@ void Halo::migrate(ShearCell& cell, SideWalls& walls, std::vector<SpringRecord>&
                       "is unstable or the bricks are too narrow; use fewer ranks");
         (delta == step ? leave : stay).push_back(p);
       }
-      Bytes message;
       std::vector<std::int64_t> leaving_ids;
-      std::vector<ParticleRecord> records;
-      for (std::size_t p : leave) {
-        records.push_back(record_of(ps, walls, p));
-        leaving_ids.push_back(ps.id[p]);
-      }
+      for (std::size_t p : leave) leaving_ids.push_back(ps.id[p]);
       std::sort(leaving_ids.begin(), leaving_ids.end());
       std::vector<SpringRecord> their_springs;
       for (const auto& s : springs)
         if (std::binary_search(leaving_ids.begin(), leaving_ids.end(), s.id_i) ||
             std::binary_search(leaving_ids.begin(), leaving_ids.end(), s.id_j))
           their_springs.push_back(s);
-      const std::uint64_t counts[2] = {records.size(), their_springs.size()};
-      append_pod(message, counts, 2);
-      append_pod(message, records.data(), records.size());
+      const std::uint64_t counts[2] = {leave.size(), their_springs.size()};
+      Bytes message(sizeof counts);
+      std::memcpy(message.data(), counts, sizeof counts);
+      for (std::size_t p : leave) append_particle_record(message, ps, &walls, p, ps.position_m[p]);
       append_pod(message, their_springs.data(), their_springs.size());
       const int to = m_grid.neighbour(me, dim, step), from = m_grid.neighbour(me, dim, -step);
       const Bytes got = m_comm->send_receive(message, to, from);
@@ -99,11 +95,8 @@ void Halo::migrate(ShearCell& cell, SideWalls& walls, std::vector<SpringRecord>&
       std::uint64_t got_counts[2];
       std::memcpy(got_counts, got.data(), sizeof got_counts);
       const std::byte* at = got.data() + sizeof got_counts;
-      for (std::uint64_t k = 0; k < got_counts[0]; ++k, at += sizeof(ParticleRecord)) {
-        ParticleRecord r;
-        std::memcpy(&r, at, sizeof r);
-        append_record(ps, &walls, r);
-      }
+      for (std::uint64_t k = 0; k < got_counts[0]; ++k, at += particle_record_bytes())
+        append_from_record(at, ps, walls.present ? &walls : nullptr);
       for (std::uint64_t k = 0; k < got_counts[1]; ++k, at += sizeof(SpringRecord)) {
         SpringRecord s;
         std::memcpy(&s, at, sizeof s);
@@ -122,7 +115,6 @@ void Halo::build_ghosts(ShearCell& cell, double reach_m) {
   m_routes.clear();
   m_bin.assign(ps.position_m.begin(), ps.position_m.begin() + m_local_count);
   const int me = m_comm->rank();
-  SideWalls no_walls;
   for (int dim = 0; dim < 2; ++dim) {
     const int n = m_grid.count(dim);
     if (n == 1) continue;
@@ -137,26 +129,20 @@ void Halo::build_ghosts(ShearCell& cell, double reach_m) {
       Vec3 shift{};
       if (step > 0 && mine == n - 1) shift[dim] = -length;  // across the periodic boundary
       if (step < 0 && mine == 0) shift[dim] = length;
-      std::vector<ParticleRecord> records;
+      Bytes message;
       if (route.to >= 0) {
         for (std::size_t p = 0; p < candidates; ++p) {
           const double b = m_bin[p][dim];
           if (step > 0 ? b >= hi - reach_m : b < lo + reach_m) {
             route.send_slots.push_back(static_cast<std::int32_t>(p));
-            ParticleRecord r = record_of(ps, no_walls, p);
-            r.bin_position_m = m_bin[p] + shift;
-            records.push_back(r);
+            append_particle_record(message, ps, nullptr, p, m_bin[p] + shift);
           }
         }
       }
-      Bytes message;
-      append_pod(message, records.data(), records.size());
-      const auto got = pods_of<ParticleRecord>(m_comm->send_receive(message, route.to, route.from));
+      const Bytes got = m_comm->send_receive(message, route.to, route.from);
       route.receive_begin = ps.size();
-      for (const auto& r : got) {
-        append_record(ps, nullptr, r);
-        m_bin.push_back(r.bin_position_m);
-      }
+      for (std::size_t at = 0; at + particle_record_bytes() <= got.size(); at += particle_record_bytes())
+        m_bin.push_back(append_from_record(got.data() + at, ps, nullptr));
       route.receive_end = ps.size();
       m_routes.push_back(std::move(route));
     }

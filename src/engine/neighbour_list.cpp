@@ -49,10 +49,7 @@ void order_pairs(PairList& pairs, const ParticleStore& particles, std::size_t lo
   if (identity) return;
   permute(pairs.i, order);
   permute(pairs.j, order);
-  permute(pairs.spring_m, order);
-  permute(pairs.force_on_i_n, order);
-  permute(pairs.torque_on_i_n_m, order);
-  permute(pairs.torque_on_j_n_m, order);
+  for_each_field([&](const char*, auto& v) { permute(v, order); }, pairs);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // id, with its contact history (kept by contact_history across builds). Per-pair results of the
 // force pass sit beside it so that each particle sums them in the order of its partners' ids
 // (same bits for any thread count and any rank count).
+#include <concepts>
 #include <cstdint>
 #include <vector>
 
@@ -32,5 +33,19 @@ struct PairList {
 
   std::size_t size() const { return i.size(); }
 };
+
+// The per-pair arrays that outlive a force pass, with the checkpoint's names, in one list (the
+// checkpoint, the gather to rank 0, the re-ordering of the list and a restore go through it;
+// i and j, slots, travel as global ids beside them). The spring is the contact's history; the
+// others are the last pass's results, which the checkpoint keeps for the snapshot and the
+// first half kick of a resumed run. The effective radius and mass are derived (index_pairs).
+template <class Visit, class... Lists>
+  requires(std::derived_from<std::remove_const_t<Lists>, PairList> && ...)
+void for_each_field(Visit&& visit, Lists&... lists) {
+  visit("spring", lists.spring_m...);
+  visit("force_on_i", lists.force_on_i_n...);
+  visit("torque_on_i", lists.torque_on_i_n_m...);
+  visit("torque_on_j", lists.torque_on_j_n_m...);
+}
 
 }  // namespace gouge

@@ -1,31 +1,38 @@
 #pragma once
-// A particle as it travels between ranks: everything the store and the side walls hold for it.
-// Plain data, copied into messages as bytes (all ranks run the same binary).
+// A particle as it travels between ranks or to rank 0: one fixed-size record of bytes holding
+// every field of the store (for_each_field of model/particle_store.h), then the side walls'
+// per-particle fields (zeros where the walls are not in use, and for a ghost), then where the
+// neighbour grid places it. The fields are listed once, there; all ranks run the same binary.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
+#include "engine/communicator.h"
 #include "engine/contact_forces.h"
 #include "model/particle_store.h"
 
 namespace gouge {
 
-struct ParticleRecord {
-  std::int64_t id;
-  double radius_m, mass_kg, inverse_mass, inverse_inertia;
-  Vec3 position_m, velocity_m_per_s, angular_velocity_rad_per_s, force_n, torque_n_m;
-  Vec3 wall_spring_lo_m, wall_spring_hi_m, wall_force_lo_n, wall_force_hi_n;
-  Vec3 bin_position_m;  // where the neighbour grid places it (a periodic image for a ghost)
-  Role role;
-};
+// Bytes of one record.
+std::size_t particle_record_bytes();
+// Appends the record of `slot`; `walls` null (or not in use) gives zero wall fields.
+void append_particle_record(Bytes& out, const ParticleStore& particles, const SideWalls* walls,
+                            std::size_t slot, const Vec3& bin_position_m);
+// Appends the particle of the record at `at`, and its wall history to `walls` when given and
+// in use (a ghost has no wall contacts here: null); returns where the grid places it.
+Vec3 append_from_record(const std::byte* at, ParticleStore& particles, WallHistory* walls);
+// The record's role, id and position, without unpacking it.
+Role record_role(const std::byte* at);
+std::int64_t record_id(const std::byte* at);
+Vec3 record_position(const std::byte* at);
 
-ParticleRecord record_of(const ParticleStore& particles, const SideWalls& walls, std::size_t slot);
-// Appends the particle; `walls` (null for a ghost, which has no wall contacts here) gets its
-// wall history when the wall arrays are in use.
-void append_record(ParticleStore& particles, SideWalls* walls, const ParticleRecord& r);
+// Whether the walls keep a history for every particle of the store.
+bool walls_in_use(const ParticleStore& particles, const SideWalls& walls);
 // Keeps the first `count` slots of the particle arrays (drops the ghosts).
 void truncate_particles(ParticleStore& particles, SideWalls& walls, std::size_t count);
-// Re-orders (and drops) local slots: slot k of the result is old slot order[k].
-void reorder_particles(ParticleStore& particles, SideWalls& walls,
-                       const std::vector<std::size_t>& order);
+// Re-orders (and drops) local slots: slot k of the result is old slot order[k]; `walls` get
+// the same order when they are given and their arrays have one entry a particle.
+void reorder_particles(ParticleStore& particles, WallHistory* walls, const std::vector<std::size_t>& order);
+void reorder_particles(ParticleStore& particles, SideWalls& walls, const std::vector<std::size_t>& order);
 
 }  // namespace gouge

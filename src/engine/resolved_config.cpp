@@ -20,7 +20,7 @@ std::array<double*, 5> derived_values(SimulationConfig& c) {
 SimulationConfig resolved_config(const SimulationConfig& given, const Simulation& sim) {
   SimulationConfig c = given;
   c.run.timestep_s = sim.dt_s();
-  c.loading.servo_layer_modulus_pa = servo_layer_modulus_pa(given.loading);
+  c.loading.servo_layer_modulus_pa = sim.parameters().servo_layer_modulus_pa;
   c.plates.particle_diameter_m = sim.cell().plate_diameter_m;
   if (const auto* linear = std::get_if<LinearSpringDashpotLaw>(&sim.law()))
     c.contact.normal_stiffness_n_per_m = linear->params.normal_stiffness_n_per_m;

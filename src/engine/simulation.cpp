@@ -10,14 +10,11 @@
 
 #include "core/error.h"
 #include "engine/brick_balance.h"
-#include "physics/material.h"
 #include "engine/contact_history.h"
 #include "engine/exact_sum.h"
 #include "engine/lane_kernels.h"
 #include "engine/slots_by_id.h"
 #include "engine/spatial_sort.h"
-#include "engine/timestep.h"
-#include "physics/restitution.h"
 
 namespace gouge {
 
@@ -26,82 +23,23 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// What a particle touches: another particle of the same material (a grain or a plate grain),
-// or a side wall, which is rigid and flat.
-enum class Counterpart { particle, rigid_wall };
-
-ContactLaw make_law(const SimulationConfig& config, double friction, double mean_radius_m,
-                    Counterpart counterpart) {
-  const auto& m = config.material;
-  const double youngs = physics::youngs_modulus_pa(m.shear_modulus_pa, m.poisson_ratio);
-  if (config.contact.model == ContactModel::hertz_mindlin) {
-    HertzMindlinLaw law;
-    const bool wall = counterpart == Counterpart::rigid_wall;
-    law.params.effective_youngs_pa =
-        wall ? physics::wall_effective_youngs_modulus_pa(youngs, m.poisson_ratio)
-             : physics::effective_youngs_modulus_pa(youngs, m.poisson_ratio);
-    law.params.effective_shear_pa =
-        wall ? physics::wall_effective_shear_modulus_pa(youngs, m.poisson_ratio)
-             : physics::effective_shear_modulus_pa(youngs, m.poisson_ratio);
-    law.params.friction = friction;
-    law.params.damping_factor = config.contact.damping == DampingCalibration::exact
-                                    ? physics::exact_hertz_damping_factor(m.restitution)
-                                    : physics::liggghts_hertz_damping_factor(m.restitution);
-    return law;
-  }
-  // The linear spring is a parameter of the contact, not of the bodies: walls use it as is.
-  LinearSpringDashpotLaw law;
-  const double kn = linear_normal_stiffness_n_per_m(config, mean_radius_m);
-  law.params.normal_stiffness_n_per_m = kn;
-  law.params.tangential_stiffness_n_per_m = kn * config.contact.tangential_to_normal_stiffness;
-  law.params.stiffness_modulus_pa = config.contact.normal_stiffness_modulus_pa;
-  law.params.tangential_to_normal = config.contact.tangential_to_normal_stiffness;
-  law.params.friction = friction;
-  law.params.damping_ratio = physics::linear_damping_ratio_for_restitution(m.restitution);
-  return law;
-}
-
 }  // namespace
 
 Simulation::Simulation(const SimulationConfig& config, ShearCell shear_cell, Communicator& comm)
     : m_cell(std::move(shear_cell)),
-      m_neighbours(config.run.neighbour_skin_diameters * m_cell.mean_diameter_m),
+      m_parameters(derive_run_parameters(config, m_cell)),
+      m_neighbours(m_parameters.neighbour_skin_m),
       m_comm(&comm),
       m_halo(BrickGrid{m_cell.box}, comm) {
-  double r_min = std::numeric_limits<double>::max(), m_min = r_min, r_mean = 0.0;
-  for (std::size_t p = 0; p < m_cell.gouge_count; ++p) {
-    r_min = std::min(r_min, m_cell.particles.radius_m[p]);
-    m_min = std::min(m_min, m_cell.particles.mass_kg[p]);
-    r_mean += m_cell.particles.radius_m[p];
-  }
-  r_mean /= std::max<std::size_t>(1, m_cell.gouge_count);
-  m_dt_s = default_timestep_s(config, r_min, m_min, r_mean);
-  m_rayleigh_time_s = physics::rayleigh_time_s(r_min, config.material.density_kg_m3,
-                                             config.material.shear_modulus_pa,
-                                             config.material.poisson_ratio);
-  m_law = make_law(config, config.material.friction, r_mean, Counterpart::particle);
   m_walls.present = !m_cell.box.periodic[1];
   m_walls.y_lo_m = m_cell.box.lo.y;
   m_walls.skin_m = m_neighbours.skin_m();
   m_walls.y_hi_m = m_cell.box.hi.y;
-  m_walls.law = make_law(config, config.material.wall_friction, r_mean, Counterpart::rigid_wall);
-  m_max_overlap_fraction_limit = config.run.max_overlap_fraction;
-  m_balance_bricks = config.run.balance_bricks;
-  double r_max = 0.0;
-  for (double r : m_cell.particles.radius_m) r_max = std::max(r_max, r);
-  m_sort_cell_size_m = 2.0 * r_max + m_neighbours.skin_m();
-  m_ghost_reach_m = 2.0 * r_max + m_neighbours.skin_m();
-
-  const double area = area_m2();
-  m_servo.target_force_n = config.loading.normal_stress_pa * area;
-  const double modulus = servo_layer_modulus_pa(config.loading);
-  m_servo.layer_modulus_times_area_n = modulus * area;
-  m_servo.time_constant_s = config.loading.servo_time_constant_steps * m_dt_s;
-  m_servo.max_velocity_m_per_s = config.loading.servo_max_velocity_m_per_s;
+  m_walls.law = m_parameters.wall_law;
 
   const Vec3 len = m_cell.box.length();
   const double min_box = m_cell.box.periodic[1] ? std::min(len.x, len.y) : len.x;
-  if (min_box < 2.0 * (2.0 * r_max + m_neighbours.skin_m()))
+  if (min_box < 2.0 * m_parameters.ghost_reach_m)
     throw Error("the periodic box (" + std::to_string(min_box) +
                 " m) must be at least twice the neighbour cutoff: make cell.length_x_diameters "
                 "(and width_y_diameters when periodic) larger");
@@ -112,9 +50,9 @@ Simulation::Simulation(const SimulationConfig& config, ShearCell shear_cell, Com
   if (comm.size() > 1) {
     // A brick twice the reach wide keeps a ghost from being sent back to where it came from
     // within a stage and leaves room for the grains to move between builds.
-    m_halo = Halo(choose_brick_grid(comm.size(), m_cell.box, m_ghost_reach_m), comm);
+    m_halo = Halo(choose_brick_grid(comm.size(), m_cell.box, m_parameters.ghost_reach_m), comm);
     m_halo.keep_own(m_cell, m_walls);
-    m_halo.build_ghosts(m_cell, m_ghost_reach_m);
+    m_halo.build_ghosts(m_cell, m_parameters.ghost_reach_m);
   }
   refresh_forces();
 }
@@ -164,16 +102,16 @@ void Simulation::reduce_plates(double* max_overlap_fraction) {
   }
   // Scales known beforehand (the target force, the box height) make it one message a step;
   // whether a rank's overlap passed the limit goes with it.
-  const int force_exponent = std::ilogb(std::max(m_servo.target_force_n, 1e-300));
+  const int force_exponent = std::ilogb(std::max(m_parameters.servo.target_force_n, 1e-300));
   const int height_exponent =
       std::ilogb(std::max({std::abs(m_cell.box.lo.z), std::abs(m_cell.box.hi.z), 1e-300})) + 1;
   const int exponents[8] = {force_exponent, force_exponent, force_exponent, force_exponent,
                             force_exponent, force_exponent, height_exponent, height_exponent};
   // (both flags are summed: > 0 when a rank raised one)
-  std::int64_t flags[2] = {max_overlap_fraction && *max_overlap_fraction > m_max_overlap_fraction_limit,
+  std::int64_t flags[2] = {max_overlap_fraction && *max_overlap_fraction > m_parameters.max_overlap_fraction_limit,
                            m_neighbours.will_need_rebuild(
                                integration_data(), std::exchange(m_gouge_will_move, std::nullopt), ps,
-                               m_cell.box, local_count(), top_plate_speed_bound_m_per_s(m_motion, m_servo) * m_dt_s)};
+                               m_cell.box, local_count(), top_plate_speed_bound_m_per_s(m_motion, m_parameters.servo) * m_parameters.dt_s)};
   const std::vector<double> sum = exact_sums_at(*m_comm, std::span(m_plate_terms), exponents, flags);
   if (flags[0] > 0) m_comm->max_in_place({max_overlap_fraction, 1});  // for the message
   m_next_step_rebuilds = flags[1] > 0;
@@ -186,13 +124,13 @@ void Simulation::reduce_plates(double* max_overlap_fraction) {
 }
 
 void Simulation::check_overlap(double worst) const {
-  if (worst <= m_max_overlap_fraction_limit) return;
+  if (worst <= m_parameters.max_overlap_fraction_limit) return;
   std::ostringstream msg;
   msg << "the run went unstable at step " << m_step_count << " (t = " << m_time_s
       << " s): a contact overlap reached " << worst * 100.0
       << " % of the smaller radius (limit run.max_overlap_fraction = "
-      << m_max_overlap_fraction_limit * 100.0 << " %). The time step (" << m_dt_s << " s, "
-      << m_dt_s / m_rayleigh_time_s << " x the Rayleigh time of the smallest particle; the default is 0.2 of it, or less for a "
+      << m_parameters.max_overlap_fraction_limit * 100.0 << " %). The time step (" << m_parameters.dt_s << " s, "
+      << m_parameters.dt_s / m_parameters.rayleigh_time_s << " x the Rayleigh time of the smallest particle; the default is 0.2 of it, or less for a "
          "stiff linear spring)"
       << " is too large for the stiffness or the plates move too fast: lower "
          "run.timestep_safety (or run.timestep_s), loading.approach_velocity_m_per_s, "
@@ -211,8 +149,8 @@ IntegrationData Simulation::integration_data() {
   d.torque = reinterpret_cast<const double*>(ps.torque_n_m.data());
   d.inverse_mass = ps.inverse_mass.data();
   d.inverse_inertia = ps.inverse_inertia.data();
-  d.dt_s = m_dt_s;
-  const Vec3 g_half = m_body_acceleration_m_per_s2 * (0.5 * m_dt_s);
+  d.dt_s = m_parameters.dt_s;
+  const Vec3 g_half = m_body_acceleration_m_per_s2 * (0.5 * m_parameters.dt_s);
   d.half_gravity_kick[0] = g_half.x;
   d.half_gravity_kick[1] = g_half.y;
   d.half_gravity_kick[2] = g_half.z;
@@ -246,7 +184,7 @@ void Simulation::move_top_plate() {
     case VerticalControl::hold: break;
     case VerticalControl::approach: vt.z = -m_motion.approach_velocity_m_per_s; break;
     case VerticalControl::servo:
-      vt.z = servo_velocity(m_servo, m_plate_forces.top_n.z, thickness_m());
+      vt.z = servo_velocity(m_parameters.servo, m_plate_forces.top_n.z, thickness_m());
       break;
   }
   m_top_plate_velocity_m_per_s = vt;
@@ -254,10 +192,10 @@ void Simulation::move_top_plate() {
   Vec3* v = ps.velocity_m_per_s.data();
   for (std::size_t p = m_cell.top_begin; p < m_cell.top_end; ++p) {
     v[p] = vt;
-    x[p] += vt * m_dt_s;
+    x[p] += vt * m_parameters.dt_s;
     if (x[p].x >= len.x) x[p].x -= len.x; else if (x[p].x < 0.0) x[p].x += len.x;
   }
-  m_top_plate_displacement_x_m += vt.x * m_dt_s;
+  m_top_plate_displacement_x_m += vt.x * m_parameters.dt_s;
 }
 
 void Simulation::set_motion(const TopPlateMotion& motion) {
@@ -307,14 +245,14 @@ void Simulation::update_neighbours() {
   }
   auto springs = spring_records(m_pairs, ps);
   if (m_halo.decomposed()) {
-    if (m_balance_bricks) rebalance_bricks();
+    if (m_parameters.balance_bricks) rebalance_bricks();
     m_halo.migrate(m_cell, m_walls, springs);
   }
   const auto build_start = Clock::now();
   // Every so many builds the particles are put back in spatial order (cheap next to the
   // build, and what keeps two threads from fighting over cache lines).
-  if (sort) sort_spatially(m_cell, m_walls, m_sort_cell_size_m);
-  if (m_halo.decomposed()) m_halo.build_ghosts(m_cell, m_ghost_reach_m);
+  if (sort) sort_spatially(m_cell, m_walls, m_parameters.sort_cell_size_m);
+  if (m_halo.decomposed()) m_halo.build_ghosts(m_cell, m_parameters.ghost_reach_m);
   m_neighbours.build(ps, m_cell.box, search_layout(), m_pairs);
   apply_spring_records(m_pairs, ps, springs);
   index_pairs(m_pairs, ps, local_count());
@@ -337,14 +275,18 @@ void Simulation::rebalance_bricks() {
       s = std::max(s, busy[static_cast<std::size_t>(r)]);
     }
     // (a face moves at most half a ghost reach a build: no particle skips a brick)
-    grid.faces[dim] = balanced_faces(grid.faces_along(dim), slab_busy, m_ghost_reach_m, 0.5 * m_ghost_reach_m);
+    grid.faces[dim] = balanced_faces(grid.faces_along(dim), slab_busy, m_parameters.ghost_reach_m, 0.5 * m_parameters.ghost_reach_m);
   }
   m_halo.set_grid(grid);
 }
 
 ForcePassResult Simulation::compute_forces() {
-  return compute_contact_forces(m_law, m_dt_s, m_cell.box, m_cell.particles, local_count(), m_pairs, m_walls,
-                                &m_force_thread_shares);
+  // the interactions added to the contacts, in the order of their terms in every particle's sum
+  Interaction* added[1];
+  std::size_t count = 0;
+  if (m_walls.present) added[count++] = &m_walls;
+  return gouge::compute_forces(m_parameters.law, m_parameters.dt_s, m_cell.box, m_cell.particles, local_count(), m_pairs,
+                               std::span<Interaction* const>(added, count), &m_force_thread_shares);
 }
 
 void Simulation::integrate_second_half() {
@@ -366,7 +308,7 @@ void Simulation::step() {
   m_busy_s += seconds_since(start);
   reduce_plates(&m_last_max_overlap_fraction);  // (all ranks learn whether one passed the limit)
   ++m_step_count;
-  m_time_s += m_dt_s;
+  m_time_s += m_parameters.dt_s;
   check_overlap(m_last_max_overlap_fraction);
 }
 
@@ -417,15 +359,12 @@ void Simulation::restore(WholeState whole, std::int64_t neighbour_builds, const 
   const std::vector<std::int64_t> whole_ids = whole.cell.particles.id;  // slots of the file
   const SlotsById whole_slots(whole_ids);
   m_cell = std::move(whole.cell);
-  m_walls.spring_lo_m = std::move(whole.wall_spring_lo_m);
-  m_walls.spring_hi_m = std::move(whole.wall_spring_hi_m);
-  m_walls.force_lo_n = std::move(whole.wall_force_lo_n);
-  m_walls.force_hi_n = std::move(whole.wall_force_hi_n);
+  static_cast<WallHistory&>(m_walls) = std::move(whole.walls);
   m_top_count = static_cast<std::int64_t>(m_cell.top_end - m_cell.top_begin);
   m_bottom_count = static_cast<std::int64_t>(m_cell.bottom_end - m_cell.bottom_begin);
   if (m_halo.decomposed()) {
     m_halo.keep_own(m_cell, m_walls);
-    m_halo.build_ghosts(m_cell, m_ghost_reach_m + m_neighbours.skin_m());
+    m_halo.build_ghosts(m_cell, m_parameters.ghost_reach_m + m_neighbours.skin_m());
   }
   auto& ps = m_cell.particles;
   const std::size_t n = local_count();
@@ -440,10 +379,7 @@ void Simulation::restore(WholeState whole, std::int64_t neighbour_builds, const 
                   std::to_string(whole_ids[a < 0 ? whole.pairs.i[k] : whole.pairs.j[k]]) + ")");
     restored.i.push_back(a);
     restored.j.push_back(b);
-    restored.spring_m.push_back(whole.pairs.spring_m[k]);
-    restored.force_on_i_n.push_back(whole.pairs.force_on_i_n[k]);
-    restored.torque_on_i_n_m.push_back(whole.pairs.torque_on_i_n_m[k]);
-    restored.torque_on_j_n_m.push_back(whole.pairs.torque_on_j_n_m[k]);
+    for_each_field([k](const char*, auto& to, const auto& from) { to.push_back(from[k]); }, restored, whole.pairs);
   }
   index_pairs(restored, ps, n);
   m_pairs = std::move(restored);

@@ -18,6 +18,7 @@
 #include "engine/neighbour_list.h"
 #include "engine/pair_list.h"
 #include "engine/plate_control.h"
+#include "engine/run_parameters.h"
 #include "engine/whole_state.h"
 #include "model/shear_cell.h"
 #include "core/simulation_config.h"
@@ -64,18 +65,19 @@ class Simulation {
   const PairList& pairs() const { return m_pairs; }
   const NeighbourList& neighbours() const { return m_neighbours; }
   const SideWalls& walls() const { return m_walls; }
-  const ContactLaw& law() const { return m_law; }
-  const ServoParams& servo() const { return m_servo; }
+  const ContactLaw& law() const { return m_parameters.law; }
+  const ServoParams& servo() const { return m_parameters.servo; }
+  const RunParameters& parameters() const { return m_parameters; }
   Vec3 top_plate_velocity_m_per_s() const { return m_top_plate_velocity_m_per_s; }
   const PlateForces& plate_forces() const { return m_plate_forces; }
-  double dt_s() const { return m_dt_s; }
-  double rayleigh_time_s() const { return m_rayleigh_time_s; }  // of the smallest gouge particle
+  double dt_s() const { return m_parameters.dt_s; }
+  double rayleigh_time_s() const { return m_parameters.rayleigh_time_s; }  // of the smallest gouge particle
   double time_s() const { return m_time_s; }
   std::int64_t step_count() const { return m_step_count; }
   double top_plate_displacement_x_m() const { return m_top_plate_displacement_x_m; }  // total x travel
-  double max_overlap_fraction_limit() const { return m_max_overlap_fraction_limit; }
-  bool balance_bricks() const { return m_balance_bricks; }  // (run.balance_bricks)
-  double sort_cell_size_m() const { return m_sort_cell_size_m; }  // grid of the spatial sort
+  double max_overlap_fraction_limit() const { return m_parameters.max_overlap_fraction_limit; }
+  bool balance_bricks() const { return m_parameters.balance_bricks; }  // (run.balance_bricks)
+  double sort_cell_size_m() const { return m_parameters.sort_cell_size_m; }  // grid of the spatial sort
   // This rank's largest overlap of the last force pass (all ranks' when one passed the limit).
   double last_max_overlap_fraction() const { return m_last_max_overlap_fraction; }
 
@@ -133,25 +135,18 @@ class Simulation {
 
   // (m_cell first: the neighbour list and the halo are made from it)
   ShearCell m_cell;
+  RunParameters m_parameters;  // derived from the configuration once (engine/run_parameters)
   PairList m_pairs;
   NeighbourList m_neighbours;
   SideWalls m_walls;
-  ContactLaw m_law;
-  ServoParams m_servo;
   Vec3 m_top_plate_velocity_m_per_s{};
   PlateForces m_plate_forces{};
-  double m_dt_s = 0.0;
-  double m_rayleigh_time_s = 0.0;
   double m_time_s = 0.0;
   std::int64_t m_step_count = 0;
   double m_top_plate_displacement_x_m = 0.0;
-  double m_max_overlap_fraction_limit = 0.25;
-  bool m_balance_bricks = true;
-  double m_sort_cell_size_m = 0.0;
   double m_last_max_overlap_fraction = 0.0;
   Communicator* m_comm;
   Halo m_halo;
-  double m_ghost_reach_m = 0.0;
   double m_thickness_m = 0.0;
   std::int64_t m_top_count = 0, m_bottom_count = 0;  // plate particles on all ranks
   std::size_t m_particle_count = 0, m_gouge_count = 0;

@@ -40,10 +40,10 @@ Snapshot snapshot_of(const Simulation& sim, double shear_strain) {
     c.branch_m.push_back(branch);
     c.overlap_m.push_back(overlap);
   }
-  if (sim.walls().present && !whole.wall_force_lo_n.empty()) {
+  if (sim.walls().present && !whole.walls.force_lo_n.empty()) {
     for (std::size_t p = 0; p < whole.cell.gouge_count; ++p) {
       for (int side = 0; side < 2; ++side) {
-        const Vec3 f = side == 0 ? whole.wall_force_lo_n[p] : whole.wall_force_hi_n[p];
+        const Vec3 f = side == 0 ? whole.walls.force_lo_n[p] : whole.walls.force_hi_n[p];
         if (norm2(f) == 0.0) continue;
         const Vec3 x = ps.position_m[p];
         const double wall_y = side == 0 ? sim.walls().y_lo_m : sim.walls().y_hi_m;

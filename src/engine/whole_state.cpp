@@ -17,12 +17,15 @@ namespace gouge {
 
 namespace {
 
-struct PairRecord {
-  std::int64_t id_i, id_j;
-  Vec3 spring_m, force_on_i_n, torque_on_i_n_m, torque_on_j_n_m;
-};
-
 int role_rank(Role r) { return r == Role::gouge ? 0 : r == Role::bottom ? 1 : 2; }
+
+// A pair as it goes to rank 0: the two global ids, then its fields (for_each_field of PairList).
+std::size_t pair_record_bytes() {
+  std::size_t bytes = 2 * sizeof(std::int64_t);
+  PairList none;
+  for_each_field([&](const char*, auto& v) { bytes += sizeof(typename std::decay_t<decltype(v)>::value_type); }, none);
+  return bytes;
+}
 
 }  // namespace
 
@@ -31,97 +34,92 @@ WholeState gather_whole_state(const Simulation& sim) {
   const std::size_t n = sim.local_count();
   const auto& reference = sim.neighbours().reference_positions();
   const bool with_reference = reference.size() == n;
-  std::vector<ParticleRecord> particles(n);
-  for (std::size_t p = 0; p < n; ++p) particles[p] = record_of(ps, sim.walls(), p);
-  if (with_reference)
-    for (std::size_t p = 0; p < n; ++p) particles[p].bin_position_m = reference[p];
-  std::vector<PairRecord> pairs;
-  pairs.reserve(sim.pairs().size());
-  for (std::size_t k = 0; k < sim.pairs().size(); ++k) {
-    const auto a = sim.pairs().i[k], b = sim.pairs().j[k];
-    if (static_cast<std::size_t>(a) >= n) continue;  // the rank that holds i gives the pair
-    pairs.push_back({ps.id[a], ps.id[b], sim.pairs().spring_m[k], sim.pairs().force_on_i_n[k],
-                     sim.pairs().torque_on_i_n_m[k], sim.pairs().torque_on_j_n_m[k]});
-  }
+  const auto& pl = sim.pairs();
+  std::uint64_t pair_count = 0;
+  for (std::size_t k = 0; k < pl.size(); ++k) pair_count += static_cast<std::size_t>(pl.i[k]) < n;
   Bytes message;
-  const std::uint64_t counts[3] = {particles.size(), pairs.size(), with_reference ? 1u : 0u};
+  const std::uint64_t counts[3] = {n, pair_count, with_reference ? 1u : 0u};
   append_pod(message, counts, 3);
-  append_pod(message, particles.data(), particles.size());
-  append_pod(message, pairs.data(), pairs.size());
+  message.reserve(message.size() + n * particle_record_bytes() + pair_count * pair_record_bytes());
+  for (std::size_t p = 0; p < n; ++p)
+    append_particle_record(message, ps, &sim.walls(), p, with_reference ? reference[p] : ps.position_m[p]);
+  for (std::size_t k = 0; k < pl.size(); ++k) {
+    const auto a = pl.i[k], b = pl.j[k];
+    if (static_cast<std::size_t>(a) >= n) continue;  // the rank that holds i gives the pair
+    append_pod(message, &ps.id[a], 1);
+    append_pod(message, &ps.id[b], 1);
+    for_each_field([&](const char*, const auto& v) { append_pod(message, &v[k], 1); }, pl);
+  }
   const std::vector<Bytes> parts = sim.comm().gather_to_root(message);
 
   WholeState whole;
   if (!sim.comm().is_root()) return whole;
-  std::vector<ParticleRecord> all;
-  std::vector<PairRecord> all_pairs;
+  ShearCell& c = whole.cell;
+  auto& all = c.particles;
+  WallHistory* walls = sim.walls().present ? &whole.walls : nullptr;
+  std::vector<Vec3> bins;
+  std::vector<const std::byte*> pair_records;
   bool all_reference = true;
   for (const Bytes& part : parts) {
-    std::uint64_t c[3];
-    std::memcpy(c, part.data(), sizeof c);
-    const std::byte* at = part.data() + sizeof c;
-    const std::size_t p0 = all.size(), k0 = all_pairs.size();
-    all.resize(p0 + c[0]);
-    std::memcpy(all.data() + p0, at, c[0] * sizeof(ParticleRecord));
-    at += c[0] * sizeof(ParticleRecord);
-    all_pairs.resize(k0 + c[1]);
-    std::memcpy(all_pairs.data() + k0, at, c[1] * sizeof(PairRecord));
-    all_reference = all_reference && c[2] == 1;
+    std::uint64_t count[3];
+    std::memcpy(count, part.data(), sizeof count);
+    const std::byte* at = part.data() + sizeof count;
+    for (std::uint64_t p = 0; p < count[0]; ++p, at += particle_record_bytes())
+      bins.push_back(append_from_record(at, all, walls));
+    for (std::uint64_t k = 0; k < count[1]; ++k, at += pair_record_bytes()) pair_records.push_back(at);
+    all_reference = all_reference && count[2] == 1;
   }
   // Spatial order within each group (the order of the spatial sort, ids within a cell): what
   // reads the files walks neighbours that are near in memory, and the order depends only on
   // the positions, not on the ranks.
   const double h = sim.sort_cell_size_m() > 0 ? sim.sort_cell_size_m() : std::max(sim.cell().box.length().x, 1e-300);
   const SpatialOrder spatial(sim.cell().box, h, all.size());
-  auto cell_key = [&](const Vec3& x) { return spatial.key(x); };
   std::vector<std::tuple<int, std::uint64_t, std::int64_t, std::size_t>> keys(all.size());
   for (std::size_t p = 0; p < all.size(); ++p)
-    keys[p] = {role_rank(all[p].role), cell_key(all[p].position_m), all[p].id, p};
+    keys[p] = {role_rank(all.role[p]), spatial.key(all.position_m[p]), all.id[p], p};
   std::sort(keys.begin(), keys.end());
-  {
-    std::vector<ParticleRecord> ordered(all.size());
-    for (std::size_t p = 0; p < all.size(); ++p) ordered[p] = all[std::get<3>(keys[p])];
-    all = std::move(ordered);
-  }
-  ShearCell& c = whole.cell;
+  std::vector<std::size_t> order(all.size());
+  for (std::size_t p = 0; p < all.size(); ++p) order[p] = std::get<3>(keys[p]);
+  reorder_particles(all, walls, order);
+  if (all_reference)
+    for (std::size_t p : order) whole.neighbour_reference_m.push_back(bins[p]);
   c.box = sim.cell().box;
   c.mean_diameter_m = sim.cell().mean_diameter_m;
   c.plate_diameter_m = sim.cell().plate_diameter_m;
-  for (const auto& r : all) {
-    append_record(c.particles, nullptr, r);
-    if (sim.walls().present) {
-      whole.wall_spring_lo_m.push_back(r.wall_spring_lo_m);
-      whole.wall_spring_hi_m.push_back(r.wall_spring_hi_m);
-      whole.wall_force_lo_n.push_back(r.wall_force_lo_n);
-      whole.wall_force_hi_n.push_back(r.wall_force_hi_n);
-    }
-    if (all_reference) whole.neighbour_reference_m.push_back(r.bin_position_m);
-  }
   std::size_t groups[3] = {0, 0, 0};
-  for (const auto& r : all) ++groups[role_rank(r.role)];
+  for (Role r : all.role) ++groups[role_rank(r)];
   c.gouge_count = groups[0];
   c.bottom_begin = groups[0];
   c.bottom_end = c.top_begin = groups[0] + groups[1];
   c.top_end = all.size();
 
-  const SlotsById slots(c.particles.id);
+  const SlotsById slots(all.id);
   auto slot = [&](std::int64_t id) {
     const std::int32_t found = slots.find(id);
     if (found < 0) throw Error("internal: a pair names particle " + std::to_string(id) + ", which no rank holds");
     return found;
   };
-  std::vector<std::pair<std::int32_t, std::int32_t>> ends(all_pairs.size());
-  for (std::size_t k = 0; k < all_pairs.size(); ++k) ends[k] = {slot(all_pairs[k].id_i), slot(all_pairs[k].id_j)};
-  std::vector<std::size_t> order(all_pairs.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return ends[a] < ends[b]; });
-  auto& pl = whole.pairs;
-  for (std::size_t k : order) {
-    pl.i.push_back(ends[k].first);
-    pl.j.push_back(ends[k].second);
-    pl.spring_m.push_back(all_pairs[k].spring_m);
-    pl.force_on_i_n.push_back(all_pairs[k].force_on_i_n);
-    pl.torque_on_i_n_m.push_back(all_pairs[k].torque_on_i_n_m);
-    pl.torque_on_j_n_m.push_back(all_pairs[k].torque_on_j_n_m);
+  std::vector<std::pair<std::int32_t, std::int32_t>> ends(pair_records.size());
+  for (std::size_t k = 0; k < pair_records.size(); ++k) {
+    std::int64_t ids[2];
+    std::memcpy(ids, pair_records[k], sizeof ids);
+    ends[k] = {slot(ids[0]), slot(ids[1])};
+  }
+  std::vector<std::size_t> pair_order(pair_records.size());
+  std::iota(pair_order.begin(), pair_order.end(), 0);
+  std::sort(pair_order.begin(), pair_order.end(), [&](std::size_t a, std::size_t b) { return ends[a] < ends[b]; });
+  auto& out = whole.pairs;
+  for (std::size_t k : pair_order) {
+    out.i.push_back(ends[k].first);
+    out.j.push_back(ends[k].second);
+    const std::byte* at = pair_records[k] + 2 * sizeof(std::int64_t);
+    for_each_field([&](const char*, auto& v) {
+      using T = typename std::decay_t<decltype(v)>::value_type;
+      T value;
+      std::memcpy(&value, at, sizeof value);
+      v.push_back(value);
+      at += sizeof value;
+    }, out);
   }
   return whole;
 }

@@ -5,6 +5,7 @@
 // those slots. What checkpoints store and snapshots show.
 #include <vector>
 
+#include "engine/contact_forces.h"
 #include "engine/pair_list.h"
 #include "model/shear_cell.h"
 
@@ -14,8 +15,8 @@ class Simulation;
 
 struct WholeState {
   ShearCell cell;
-  PairList pairs;  // i, j, spring_m, force_on_i_n, torque_on_i_n_m, torque_on_j_n_m
-  std::vector<Vec3> wall_spring_lo_m, wall_spring_hi_m, wall_force_lo_n, wall_force_hi_n;
+  PairList pairs;     // i, j and the fields of for_each_field (pair_list.h)
+  WallHistory walls;  // empty when the box has no side walls
   std::vector<Vec3> neighbour_reference_m;  // empty when the next step rebuilds anyway
 };
 

@@ -3,6 +3,7 @@
 // never changes. Contact history is keyed by local slot (the pair list's (i, j), remapped when
 // the spatial sort re-orders the slots); snapshots and checkpoints carry the global id, which a
 // later MPI decomposition would need to match ghosts.
+#include <concepts>
 #include <cstdint>
 #include <vector>
 
@@ -28,5 +29,26 @@ struct ParticleStore {
   void add(std::int64_t particle_id, Role particle_role, double radius, double density,
            const Vec3& position);
 };
+
+// Every per-particle array of the store, with the name the checkpoint gives it, in one list:
+// the checkpoint, migration between ranks, the gather to rank 0 and every re-ordering of the
+// slots go through it, so a new field is one line here. `visit(name, array...)` is called in
+// this order (the order of the checkpoint's datasets) with that array of each store given
+// (several: to walk two stores side by side).
+template <class Visit, class... Stores>
+  requires(std::derived_from<std::remove_const_t<Stores>, ParticleStore> && ...)
+void for_each_field(Visit&& visit, Stores&... stores) {
+  visit("id", stores.id...);
+  visit("role", stores.role...);
+  visit("radius", stores.radius_m...);
+  visit("mass", stores.mass_kg...);
+  visit("inverse_mass", stores.inverse_mass...);
+  visit("inverse_inertia", stores.inverse_inertia...);
+  visit("position", stores.position_m...);
+  visit("velocity", stores.velocity_m_per_s...);
+  visit("angular_velocity", stores.angular_velocity_rad_per_s...);
+  visit("force", stores.force_n...);
+  visit("torque", stores.torque_n_m...);
+}
 
 }  // namespace gouge

@@ -195,5 +195,55 @@ TEST(ForcePass, every_particle_gets_its_own_pairs_in_id_order_on_any_thread_coun
   omp_set_num_threads(threads_before);
 }
 
+// An interaction added after the contacts and the walls (as the bonds will be): a term of its
+// own on each local particle, from the particle's id so that no slot or thread enters it.
+struct IdTerm : Interaction {
+  std::vector<int> calls;  // per slot: how often add_to saw it (threads get disjoint lists)
+  static Vec3 term(std::int64_t id) { return Vec3{1e-3 * static_cast<double>(id % 17), -0.5, 1.0 / (1.0 + id)}; }
+  void prepare(const ParticleStore&, std::size_t local_count, std::uint64_t) override { calls.assign(local_count, 0); }
+  double add_to(const ForcePass& pass, const std::int32_t* list, std::size_t count) override {
+    for (std::size_t q = 0; q < count; ++q) {
+      const auto p = static_cast<std::size_t>(list[q]);
+      ++calls[p];
+      pass.particles.force_n[p] += term(pass.particles.id[p]);
+      pass.particles.torque_n_m[p] += term(pass.particles.id[p]) * 2.0;
+    }
+    return 0.0;
+  }
+};
+
+TEST(ForcePass, added_interactions_come_after_the_contacts_in_their_order_once_a_particle) {
+  const ContactLaw law = hertz(0.5);
+  const double dt = 2e-8;
+  const Cell start = make_cell(11);
+  const Sums expected = plain_sums(law, dt, start);
+  const int threads_before = omp_get_max_threads();
+  for (int threads : {1, 2, 3}) {
+    SCOPED_TRACE(threads);
+    omp_set_num_threads(threads);
+    Cell c = start;
+    IdTerm extra;
+    Interaction* const added[2] = {&c.walls, &extra};
+    compute_forces(law, dt, c.box, c.particles, kLocal, c.pairs, added);
+    for (std::size_t p = 0; p < kLocal; ++p) {
+      ASSERT_EQ(extra.calls[p], 1) << "particle " << p;
+      const Vec3 t = IdTerm::term(c.particles.id[p]);
+      // one fixed sequence of additions: contacts, lower wall, upper wall, the added term
+      const Vec3 want = expected.force[p] + c.walls.force_lo_n[p] + c.walls.force_hi_n[p] + t;
+      ASSERT_EQ(c.particles.force_n[p], want) << "particle " << p;
+    }
+    // in the other order the term comes before the walls: other sums where a wall touches
+    Cell d = start;
+    IdTerm first;
+    Interaction* const reversed[2] = {&first, &d.walls};
+    compute_forces(law, dt, d.box, d.particles, kLocal, d.pairs, reversed);
+    for (std::size_t p = 0; p < kLocal; ++p) {
+      const Vec3 want = expected.force[p] + IdTerm::term(d.particles.id[p]) + d.walls.force_lo_n[p] + d.walls.force_hi_n[p];
+      ASSERT_EQ(d.particles.force_n[p], want) << "particle " << p;
+    }
+  }
+  omp_set_num_threads(threads_before);
+}
+
 }  // namespace
 }  // namespace gouge

@@ -9,6 +9,9 @@
 
 #include "core/snapshot.h"
 #include "engine/resolved_config.h"
+#include "engine/run_parameters.h"
+#include "model/psd.h"
+#include "physics/material.h"
 #include "engine/shear_cell_run.h"
 #include "io/config_toml.h"
 #include "io/snapshot_hdf5.h"
@@ -132,6 +135,51 @@ TEST(SameRunConfiguration, ignores_derived_values_only_where_the_configuration_l
   EXPECT_FALSE(same_run_configuration(given_velocity, resolved));
   resolved.loading.shear_velocity_m_per_s = 0.2;
   EXPECT_TRUE(same_run_configuration(given_velocity, resolved));
+}
+
+// The run's derived numbers come from one place: a Simulation runs on derive_run_parameters'
+// values, and a Simulation built from the resolved configuration (every derived key written
+// out) derives the very same numbers again, bit for bit, for either contact law.
+TEST(RunParameters, derived_once_and_the_resolved_configuration_gives_them_again) {
+  for (const char* law : {"hertz_mindlin", "linear"}) {
+    SCOPED_TRACE(law);
+    const SimulationConfig given = parse_config_text("", "<test>", {"cell.particles=400", "cell.length_x_diameters=8",
+                                             "cell.width_y_diameters=5", std::string("contact.model=") + law});
+    const auto diameters = sample_diameters(given.psd, given.cell.particles, given.seed);
+    const ShearCell cell = build_shear_cell(given, diameters, psd_mean_diameter(given.psd));
+    const RunParameters p = derive_run_parameters(given, cell);
+    const Simulation sim(given, cell);
+    EXPECT_EQ(sim.dt_s(), p.dt_s);
+    EXPECT_EQ(sim.servo().target_force_n, p.servo.target_force_n);
+    EXPECT_EQ(sim.servo().time_constant_s, p.servo.time_constant_s);
+    EXPECT_EQ(sim.walls().law.index(), p.wall_law.index());
+    // independent checks of two of them: the servo's target force is sigma_n * Lx * Ly, and the
+    // Hertz time step is the safety factor times the Rayleigh time of the smallest grain
+    EXPECT_DOUBLE_EQ(p.servo.target_force_n,
+                     given.loading.normal_stress_pa * cell.box.length().x * cell.box.length().y);
+    if (std::string(law) == "hertz_mindlin") {
+      double r_min = 1.0;
+      for (std::size_t k = 0; k < cell.gouge_count; ++k) r_min = std::min(r_min, cell.particles.radius_m[k]);
+      EXPECT_DOUBLE_EQ(p.dt_s, given.run.timestep_safety *
+                                   physics::rayleigh_time_s(r_min, given.material.density_kg_m3,
+                                                            given.material.shear_modulus_pa,
+                                                            given.material.poisson_ratio));
+    }
+    const SimulationConfig resolved = resolved_config(given, sim);
+    EXPECT_EQ(resolved.run.timestep_s, p.dt_s);
+    EXPECT_EQ(resolved.loading.servo_layer_modulus_pa, p.servo_layer_modulus_pa);
+    const RunParameters again = derive_run_parameters(resolved, cell);
+    EXPECT_EQ(again.dt_s, p.dt_s);
+    EXPECT_EQ(again.servo_layer_modulus_pa, p.servo_layer_modulus_pa);
+    EXPECT_EQ(again.servo.layer_modulus_times_area_n, p.servo.layer_modulus_times_area_n);
+    EXPECT_EQ(again.servo.time_constant_s, p.servo.time_constant_s);
+    EXPECT_EQ(again.ghost_reach_m, p.ghost_reach_m);
+    if (const auto* linear = std::get_if<LinearSpringDashpotLaw>(&p.law)) {
+      const auto* linear_again = std::get_if<LinearSpringDashpotLaw>(&again.law);
+      ASSERT_NE(linear_again, nullptr);
+      EXPECT_EQ(linear_again->params.normal_stiffness_n_per_m, linear->params.normal_stiffness_n_per_m);
+    }
+  }
 }
 
 }  // namespace
