@@ -10,7 +10,6 @@
 #include <set>
 #include <thread>
 
-#include "campaign/campaign_lock.h"
 #include "campaign/campaign_results.h"
 #include "campaign/paper_tables.h"
 #include "campaign/process_pool.h"
@@ -19,6 +18,7 @@
 #include "campaign/run_position.h"
 #include "campaign/slurm_campaign.h"
 #include "core/error.h"
+#include "core/folder_lock.h"
 
 namespace gouge::campaign {
 
@@ -84,16 +84,20 @@ int run_campaign(const CampaignSpec& spec, const CampaignOptions& options, std::
   if (options.list_only) {
     for (const auto& r : spec.runs) {
       const RunFolderState s = inspect_run_folder(folder / "runs" / r.name);
-      out << fmt::format("{:<20} {:<11} {:<10} strain {:.3f}  {}{}\n", r.name, kind_name(s.kind),
+      out << fmt::format("{:<20} {:<11} {:<10} strain {:.3f}  {}{}{}\n", r.name, kind_name(s.kind),
                          s.state, s.shear_strain, r.config.filename().string(),
-                         is_selected(r) ? "" : "  (not selected)");
+                         is_selected(r) ? "" : "  (not selected)",
+                         s.kind == RunFolderKind::live ? "  (running: " + s.holder + ")" : "");
     }
     return 0;
   }
 
   fs::create_directories(folder / "runs");
   fs::create_directories(folder / "logs");
-  CampaignLock lock(folder);
+  // OUT/campaign.lock, inherited by the runs: held while any of them lives, even if this
+  // campaign was killed.
+  const FolderLock lock(folder, "campaign.lock", "another gouge campaign (or runs it started, still finishing)",
+                        "wait for it, or stop it", FolderLock::Inherit::yes);
   // A folder submitted to Slurm: its queued or running tasks would write the same run folders.
   for (const auto& [name, s] : slurm_run_statuses(spec, folder))
     if (s.active)

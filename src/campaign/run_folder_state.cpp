@@ -5,6 +5,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/folder_lock.h"
 #include "io/run_status_json.h"
 
 namespace gouge::campaign {
@@ -16,6 +17,7 @@ const char* kind_name(RunFolderKind kind) {
     case RunFolderKind::absent: return "absent";
     case RunFolderKind::incomplete: return "incomplete";
     case RunFolderKind::resumable: return "resumable";
+    case RunFolderKind::live: return "live";
     case RunFolderKind::finished: return "finished";
     case RunFolderKind::failed: return "failed";
   }
@@ -33,6 +35,12 @@ RunFolderState inspect_run_folder(const fs::path& run_dir) {
     s.message = stored.message;
     s.shear_strain = stored.shear_strain;
   }
+  if (s.state != "finished")
+    if (auto holder = folder_lock_holder(run_dir, kRunFolderLockFile)) {
+      s.kind = RunFolderKind::live;
+      s.holder = *holder;
+      return s;
+    }
   if (s.state == "finished") s.kind = RunFolderKind::finished;
   else if (s.state == "failed") s.kind = RunFolderKind::failed;
   else if (fs::is_regular_file(run_dir / "checkpoint.h5", ec)) s.kind = RunFolderKind::resumable;
@@ -46,7 +54,7 @@ void remove_run_folder(const fs::path& run_dir, const char* why) {
   // What gouge run writes, and its temporary names (core/atomic_file: NAME.tmp...).
   static const std::set<std::string> known{"config.toml", "timeseries.csv", "run_status.json",
                                            "checkpoint.h5", "snapshots", "analysis", "report.html",
-                                           "vtk"};
+                                           "vtk", kRunFolderLockFile};
   for (const auto& entry : fs::directory_iterator(run_dir)) {
     const std::string name = entry.path().filename().string();
     const bool temporary = name.find(".tmp") != std::string::npos;

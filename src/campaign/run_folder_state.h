@@ -1,6 +1,7 @@
 #pragma once
 // What a run folder says about its run (docs/run-folder.md): never started, killed before its
-// first checkpoint, resumable from its checkpoint, finished, or failed (and why).
+// first checkpoint, resumable from its checkpoint, running now (in another process), finished,
+// or failed (and why).
 #include <filesystem>
 #include <string>
 
@@ -10,6 +11,7 @@ enum class RunFolderKind {
   absent,      // no folder, or an empty one
   incomplete,  // a folder without checkpoint.h5: killed before its first checkpoint
   resumable,   // checkpoint.h5 and a state other than finished / failed
+  live,        // not finished, and a process holds its lock (RUN_DIR/.lock): running now
   finished,
   failed,
 };
@@ -19,6 +21,7 @@ struct RunFolderState {
   std::string state;    // run_status.json "state" ("" when there is none)
   std::string message;  // run_status.json "message" (why it failed)
   double shear_strain = 0.0;
+  std::string holder;   // live: who runs it ("PID 123 on host h")
 };
 
 RunFolderState inspect_run_folder(const std::filesystem::path& run_dir);

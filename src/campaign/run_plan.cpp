@@ -43,6 +43,10 @@ Planned plan_from_folder(const CampaignRun& run, const fs::path& dir, bool retry
       p.what = Planned::Do::resume;
       p.action = fmt::format("resumed (from strain {:.3f})", s.shear_strain);
       break;
+    case RunFolderKind::live:
+      p.action = "skipped (running in another process)";
+      p.message = fmt::format("{} is in use by {}", dir.string(), s.holder);
+      break;
     case RunFolderKind::finished: p.action = "skipped (finished)"; break;
     case RunFolderKind::failed:
       if (retry_failed) {

@@ -7,7 +7,6 @@
 #include <ostream>
 #include <set>
 
-#include "campaign/campaign_lock.h"
 #include "campaign/campaign_results.h"
 #include "campaign/command_output.h"
 #include "campaign/paper_tables.h"
@@ -19,6 +18,7 @@
 #include "campaign/slurm_script.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/folder_lock.h"
 
 namespace gouge::campaign {
 
@@ -132,7 +132,10 @@ int submit_slurm_campaign(const CampaignSpec& spec, const CampaignOptions& optio
   std::optional<PaperTables> paper;
   if (!spec.paper_tables.empty()) paper = PaperTables::read(spec.paper_tables);
   for (const char* sub : {"runs", "logs", "slurm/tasks"}) fs::create_directories(folder / sub);
-  CampaignLock lock(folder);
+  // OUT/campaign.lock, inherited by the runs: held while any of them lives, even if this
+  // campaign was killed.
+  const FolderLock lock(folder, "campaign.lock", "another gouge campaign (or runs it started, still finishing)",
+                        "wait for it, or stop it", FolderLock::Inherit::yes);
 
   SlurmRecord record = read_slurm_record(folder).value_or(SlurmRecord{});
   record.campaign_file = fs::absolute(spec.file);

@@ -24,6 +24,7 @@ std::string logs_text(const RunEvidence& e) {
 }
 
 std::string resumable_text(const RunFolderState& f) {
+  if (f.kind == RunFolderKind::live) return "running now, outside this Slurm campaign (" + f.holder + ")";
   if (f.kind == RunFolderKind::resumable)
     return fmt::format("checkpointed at strain {:.3f}: the next submission resumes it", f.shear_strain);
   return "no checkpoint: the next submission starts it again";

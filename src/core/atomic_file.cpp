@@ -1,9 +1,8 @@
 #include "core/atomic_file.h"
 
-#include <fstream>
 #include <unistd.h>
 
-#include "core/error.h"
+#include "core/output_file.h"
 
 namespace gouge {
 
@@ -23,21 +22,20 @@ void write_atomically(const std::filesystem::path& target,
     std::filesystem::remove(tmp, ignored);
     throw;
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw Error("cannot write " + target.string() + ": " + ec.message());
+  try {
+    rename_file(tmp, target);
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw;
   }
 }
 
 void write_text_atomically(const std::filesystem::path& target, const std::string& text) {
   write_atomically(target, [&](const std::filesystem::path& tmp) {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw Error("cannot open " + tmp.string() + " for writing");
-    out << text;
+    OutputFile out(tmp, OutputFile::Mode::truncate);
+    out.write(text, static_cast<std::int64_t>(text.size()));
     out.close();
-    if (!out) throw Error("failed writing " + tmp.string());
   });
 }
 

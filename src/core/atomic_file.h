@@ -11,7 +11,8 @@ namespace gouge {
 std::filesystem::path temporary_path_for(const std::filesystem::path& target);
 
 // Calls write(temp_path), then renames temp_path to target. If write throws, the temporary
-// file is removed and the exception passes on; target is untouched.
+// file is removed and the exception passes on; target is untouched. A failed rename throws
+// StorageError (core/output_file.h), as every failed write does.
 void write_atomically(const std::filesystem::path& target,
                       const std::function<void(const std::filesystem::path&)>& write);
 

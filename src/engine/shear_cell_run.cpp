@@ -11,6 +11,8 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/folder_lock.h"
+#include "core/output_file.h"
 #include "core/snapshot_file_name.h"
 #include "engine/checkpoint.h"
 #include "engine/progress_line.h"
@@ -102,14 +104,20 @@ class Runner {
         m_sim.step();
         after_step();
       }
+    } catch (const StorageError& e) {
+      stop_on_storage_error(e);
     } catch (const Error& e) {
       write_status(m_dir, "failed", m_sim.step_count(), strain(), e.what());
       m_line.finish("");
       throw;
     }
     const auto timed_to = std::chrono::steady_clock::now();
-    write_checkpoint(m_dir / "checkpoint.h5", m_sim, m_progress);
-    write_status(m_dir, state, m_sim.step_count(), strain());
+    try {
+      write_checkpoint(m_dir / "checkpoint.h5", m_sim, m_progress);
+      write_status(m_dir, state, m_sim.step_count(), strain());
+    } catch (const StorageError& e) {
+      stop_on_storage_error(e);
+    }
     RunSummary s;
     s.state = state;
     s.interrupted = interrupted;
@@ -131,6 +139,32 @@ class Runner {
 
  private:
   double strain() const { return shear_strain(m_sim, m_progress); }
+
+  // A write failed (a full disk): a stop, not a failure. The run keeps its last checkpoint
+  // (no new one: the outputs since it are incomplete, and a resume from it rewrites them, with
+  // the same bits); run_status.json says "stopped" at that checkpoint's step and why, so that a
+  // campaign resumes it. If even run_status.json cannot be written, the one there says
+  // "running" at the last checkpoint, which a campaign resumes too.
+  [[noreturn]] void stop_on_storage_error(const StorageError& e) {
+    m_line.finish("");
+    const bool checkpointed = fs::exists(m_dir / "checkpoint.h5");
+    const std::string message =
+        checkpointed ? fmt::format("{}; stopped: resumable from the last checkpoint once there is room "
+                                   "(gouge run --resume {})",
+                                   e.what(), m_dir.string())
+                     : fmt::format("{}; stopped before the first checkpoint: nothing to resume, start "
+                                   "it again once there is room",
+                                   e.what());
+    try {
+      if (is_root() && checkpointed) {
+        const RunStatus last = read_run_status(m_dir / "run_status.json");
+        write_status(m_dir, "stopped", last.step, last.shear_strain, message);
+      }
+    } catch (const Error&) {
+      // (the disk is still full: the status of the last checkpoint stays)
+    }
+    throw StorageError(message, e.error_number());
+  }
 
   // Where the load balance left the cuts (on several ranks, with the progress line).
   void print_brick_faces() const {
@@ -363,8 +397,22 @@ class Runner {
   SimulationConfig m_resolved;     // what config.toml says: m_config with the derived values
 };
 
+// RUN_DIR/.lock (core/folder_lock, docs/run-folder.md): one process writes in a run folder.
+constexpr const char* kRunLockFile = kRunFolderLockFile;
+
+// Taken by rank 0 for the run's whole life; throws naming the holder when another process has it.
+FolderLock run_folder_lock(const fs::path& run_dir) {
+  return FolderLock(run_dir, kRunLockFile, "another gouge run",
+                    "let it end, or stop it (Ctrl-C or kill -TERM: it checkpoints), before running in this folder");
+}
+
+// (a lock file left by a run that ended counts as nothing)
 bool folder_is_empty_or_absent(const fs::path& dir) {
-  return !fs::exists(dir) || (fs::is_directory(dir) && fs::is_empty(dir));
+  if (!fs::exists(dir)) return true;
+  if (!fs::is_directory(dir)) return false;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().filename() != kRunLockFile) return false;
+  return true;
 }
 
 }  // namespace
@@ -385,10 +433,15 @@ void stop_on_interrupt_signals() {
 RunSummary start_run(const SimulationConfig& config, const fs::path& run_dir,
                      const RunControl& control) {
   Communicator& comm = world_communicator();
+  const auto not_empty = [&] {
+    return Error(run_dir.string() + " already exists and is not empty: choose another -o, or "
+                 "continue the run in it with gouge run --resume " + run_dir.string());
+  };
+  std::optional<FolderLock> lock;
+  // A folder another process is writing in is refused naming it (not just as "not empty").
+  if (comm.is_root() && fs::exists(run_dir / kRunLockFile)) lock.emplace(run_folder_lock(run_dir));
   // every rank looks before rank 0 makes the folder (any() waits for all of them)
-  if (comm.any(!folder_is_empty_or_absent(run_dir)))
-    throw Error(run_dir.string() + " already exists and is not empty: choose another -o, or "
-                "continue the run in it with gouge run --resume " + run_dir.string());
+  if (comm.any(!folder_is_empty_or_absent(run_dir))) throw not_empty();
   // Everything that can fail on bad input happens before the folder is made.
   const auto diameters = sample_diameters(config.psd, config.cell.particles, config.seed);
   ShearCell cell = build_shear_cell(config, diameters, psd_mean_diameter(config.psd));
@@ -399,8 +452,14 @@ RunSummary start_run(const SimulationConfig& config, const fs::path& run_dir,
   sim.set_motion(approach);
 
   const bool created = !fs::exists(run_dir);
+  if (comm.is_root()) {
+    // Locked before anything is written or could be removed: of two processes started on one
+    // folder at once, the second stops here, leaving the first one's folder alone.
+    fs::create_directories(run_dir);
+    if (!lock) lock.emplace(run_folder_lock(run_dir));
+    if (!folder_is_empty_or_absent(run_dir)) throw not_empty();  // (a run that ran meanwhile)
+  }
   try {
-    if (comm.is_root()) fs::create_directories(run_dir);
     write_resolved_config(run_dir, resolved_config(config, sim));
     write_status(run_dir, "running", 0, 0.0);
     Runner runner(config, run_dir, std::move(sim), RunProgress{}, control);
@@ -408,9 +467,10 @@ RunSummary start_run(const SimulationConfig& config, const fs::path& run_dir,
                                      : std::nullopt);
   } catch (...) {
     // A run that failed before its first checkpoint leaves nothing behind.
-    if (comm.is_root() && created && !fs::exists(run_dir / "checkpoint.h5")) {
+    if (comm.is_root() && !fs::exists(run_dir / "checkpoint.h5")) {
       std::error_code ignored;
-      fs::remove_all(run_dir, ignored);
+      if (created) fs::remove_all(run_dir, ignored);
+      else fs::remove(run_dir / kRunLockFile, ignored);  // (an empty folder stays empty)
     }
     throw;
   }
@@ -419,9 +479,14 @@ RunSummary start_run(const SimulationConfig& config, const fs::path& run_dir,
 RunSummary resume_run(const SimulationConfig& config, const fs::path& run_dir,
                       const RunControl& control) {
   const fs::path checkpoint = run_dir / "checkpoint.h5";
+  Communicator& comm = world_communicator();
+  // Before the checkpoint is read: another process may be writing it (one before its first
+  // checkpoint is named too, rather than as "no checkpoint").
+  std::optional<FolderLock> lock;
+  if (comm.is_root() && fs::exists(run_dir / kRunLockFile)) lock.emplace(run_folder_lock(run_dir));
   if (!fs::exists(checkpoint))
     throw Error(run_dir.string() + ": no checkpoint.h5 to resume from");
-  Communicator& comm = world_communicator();
+  if (comm.is_root() && !lock) lock.emplace(run_folder_lock(run_dir));
   Simulation sim(config, read_checkpoint_cell(checkpoint), comm);
   RunProgress progress;
   read_checkpoint(checkpoint, sim, progress);

@@ -1,7 +1,9 @@
 #include "io/hdf5_file.h"
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/large_buffer.h"
+#include "core/output_file.h"
 
 namespace gouge::h5 {
 
@@ -217,10 +219,30 @@ bool Location::has_attribute(const std::string& name) const {
   return H5Aexists(id(), name.c_str()) > 0;
 }
 
-Location create_file(const std::filesystem::path& path) {
-  Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-  if (f.id() < 0) throw Error("cannot create HDF5 file " + path.string());
-  return Location(std::move(f), path.string(), "/");
+void write_file(const std::filesystem::path& path, const std::function<void(const Location& root)>& fill) {
+  std::string image;
+  {
+    Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    // Grown 8 MiB at a time (realloc: a large block moves by remapping, not copying).
+    if (fapl.id() < 0 || H5Pset_fapl_core(fapl.id(), std::size_t{8} << 20, false) < 0)
+      throw Error(path.string() + ": cannot set up an HDF5 file in memory");
+    // (the name only names it: nothing is created on disk)
+    Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id()), H5Fclose);
+    if (f.id() < 0) throw Error("cannot create HDF5 file " + path.string() + " (in memory)");
+    const Location root(std::move(f), path.string(), "/");
+    fill(root);
+    if (H5Fflush(root.id(), H5F_SCOPE_LOCAL) < 0) root.fail("cannot complete the file in memory");
+    const ssize_t size = H5Fget_file_image(root.id(), nullptr, 0);
+    if (size < 0) root.fail("cannot take the file's image");
+    image.resize(static_cast<std::size_t>(size));
+    if (size > 0 && H5Fget_file_image(root.id(), image.data(), image.size()) != size)
+      root.fail("cannot take the file's image");
+  }  // (the file in memory is closed here, before its image is written)
+  write_atomically(path, [&](const std::filesystem::path& tmp) {
+    OutputFile out(tmp, OutputFile::Mode::truncate);
+    out.write(image, static_cast<std::int64_t>(image.size()));
+    out.close();
+  });
 }
 
 Location open_file(const std::filesystem::path& path) {

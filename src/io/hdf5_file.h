@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -68,7 +69,14 @@ class Location {
   std::string m_path;
 };
 
-Location create_file(const std::filesystem::path& path);  // truncates
-Location open_file(const std::filesystem::path& path);    // read-only
+// Writes the HDF5 file `path`: fill(root) adds its content to a file built in memory (HDF5's
+// core driver, no backing store: HDF5 itself never writes to disk, so no failing disk can leave
+// it with a half-closed file); the whole image is then written to a temporary name and renamed
+// (core/atomic_file), every write checked (core/output_file: a full disk throws StorageError
+// naming the file, the free space and the size it needed). Every HDF5 id is closed on every
+// path, exceptions included. Costs the file's size in memory twice while the image is taken.
+void write_file(const std::filesystem::path& path, const std::function<void(const Location& root)>& fill);
+
+Location open_file(const std::filesystem::path& path);  // read-only
 
 }  // namespace gouge::h5

@@ -12,7 +12,7 @@ struct RunStatus {
   std::string state;        // "running", "stopped", "finished" or "failed"
   std::int64_t step = 0;
   double shear_strain = 0.0;
-  std::string message;      // why it failed; "" otherwise
+  std::string message;      // why it failed or stopped (a full disk); "" otherwise
 };
 
 // Written to a temporary name and renamed. Bytes that are not valid UTF-8 in the message (a

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <string>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
 #include "io/hdf5_file.h"
 
@@ -43,8 +42,7 @@ int read_axis(const h5::Location& root, const std::string& name, int fallback) {
 }  // namespace
 
 void write_snapshot_hdf5(const std::filesystem::path& path, const Snapshot& s) {
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
-    const h5::Location root = h5::create_file(tmp);
+  h5::write_file(path, [&](const h5::Location& root) {
     root.set_attribute("format", std::string("gouge-snapshot"));
     root.set_attribute("format_version", snapshot_format_version);
     root.set_attribute("step", std::int64_t(s.step));

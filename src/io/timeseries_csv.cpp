@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <fstream>
 #include <sstream>
 
 #include "core/atomic_file.h"
@@ -27,9 +28,7 @@ std::string header_line() {
 }  // namespace
 
 TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path)
-    : m_out(path, std::ios::app | std::ios::binary) {
-  if (!m_out) throw Error("cannot open " + path.string() + " for writing");
-}
+    : m_out(path, OutputFile::Mode::append) {}
 
 TimeseriesWriter TimeseriesWriter::create(const std::filesystem::path& path) {
   write_text_atomically(path, header_line());
@@ -43,6 +42,7 @@ TimeseriesWriter TimeseriesWriter::resume(const std::filesystem::path& path,
   std::string line, kept = header_line();
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
+    if (in.eof()) break;  // a last line without its newline: torn by a crash or a full disk
     if (line.empty()) continue;
     const auto comma = line.find(',');
     try {
@@ -59,14 +59,20 @@ TimeseriesWriter TimeseriesWriter::resume(const std::filesystem::path& path,
 
 void TimeseriesWriter::append(const TimeseriesRow& r) {
   // 17 significant digits: the values read back exactly.
-  m_out << fmt::format(
+  const std::string text = fmt::format(
       "{},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
       "{:.17g},{:.17g},{:.17g},{:.17g},{},{:.17g}\n",
       r.step, r.time_s, r.stage, r.shear_strain, r.shear_stress_pa, r.normal_stress_pa,
       r.shear_stress_top_pa, r.shear_stress_bottom_pa, r.normal_stress_top_pa,
       r.normal_stress_bottom_pa, r.friction_top, r.friction_bottom, r.friction, r.thickness_m,
       r.inertial_number, r.kinetic_energy_j, r.contacts, r.coordination);
-  m_out.flush();
+  const std::int64_t before = m_out.size();
+  try {
+    m_out.write(text);
+  } catch (const StorageError&) {
+    m_out.truncate_to(before);  // (a resume then finds the file as it was before this row)
+    throw;
+  }
 }
 
 }  // namespace gouge

@@ -3,9 +3,10 @@
 // that a crashed or running simulation can be plotted at any time.
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
+
+#include "core/output_file.h"
 
 namespace gouge {
 
@@ -33,11 +34,13 @@ class TimeseriesWriter {
   // step <= keep_up_to_step and appends after them.
   static TimeseriesWriter create(const std::filesystem::path& path);
   static TimeseriesWriter resume(const std::filesystem::path& path, std::int64_t keep_up_to_step);
+  // Every row is written whole or not at all: a failed write (a full disk) cuts the file back
+  // to the rows before it and throws StorageError (core/output_file.h); never skipped.
   void append(const TimeseriesRow& row);
 
  private:
   explicit TimeseriesWriter(const std::filesystem::path& path);
-  std::ofstream m_out;
+  OutputFile m_out;
 };
 
 }  // namespace gouge

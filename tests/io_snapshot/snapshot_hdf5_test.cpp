@@ -196,10 +196,9 @@ TEST(SnapshotHdf5, InconsistentLengthsAreAnError) {
 
 TEST(SnapshotHdf5, OtherHdf5FormatIsRejected) {
   const fs::path file = scratch_dir() / "other.h5";
-  {
-    const h5::Location root = h5::create_file(file);
+  h5::write_file(file, [](const h5::Location& root) {
     root.set_attribute("format", std::string("gouge-checkpoint"));
-  }
+  });
   expect_error_naming(file, "gouge-snapshot");
 }
 

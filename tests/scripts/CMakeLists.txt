@@ -58,3 +58,16 @@ add_test(NAME bench_killed_leaves_no_workers
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_kill_test.sh)
 set_tests_properties(bench_killed_leaves_no_workers PROPERTIES LABELS "scripts;bench" SKIP_RETURN_CODE 77
   TIMEOUT 120 ENVIRONMENT "GOUGE_BINARY=$<TARGET_FILE:gouge>;OMPI_MCA_btl_vader_backing_directory=/tmp")
+# A full disk (a 3 MB tmpfs, where the test may mount one; and a write failure injected by
+# GOUGE_FAIL_WRITE_AFTER_BYTES): a resumable stop with a message that says so, then the same
+# bits after a resume (~15 s).
+add_test(NAME disk_full_stops_resumably
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_test.sh)
+set_tests_properties(disk_full_stops_resumably PROPERTIES LABELS "scripts;engine" SKIP_RETURN_CODE 77
+  TIMEOUT 180 ENVIRONMENT "GOUGE_BINARY=$<TARGET_FILE:gouge>")
+# Two processes on one run folder: the second is refused naming the first's PID; after SIGKILL
+# a resume takes the folder over (~5 s).
+add_test(NAME run_folder_locked
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_lock_test.sh)
+set_tests_properties(run_folder_locked PROPERTIES LABELS "scripts;engine;campaign" SKIP_RETURN_CODE 77
+  TIMEOUT 120 ENVIRONMENT "GOUGE_BINARY=$<TARGET_FILE:gouge>")
