@@ -94,6 +94,30 @@ struct OutputConfig {
   bool progress = true;
 };
 
+// What a grain is: one unbreakable sphere (the paper), or a breakable aggregate of small
+// bonded spheres filling the sphere the PSD drew (ESyS-Particle's SphAggGougeBlock, Abe & Mair).
+enum class GrainKind { sphere, aggregate };
+
+struct GrainsConfig {
+  GrainKind kind = GrainKind::sphere;
+  double particle_diameter_fraction = 0.25;  // aggregate: small particle diameter / mean grain diameter
+  double particle_diameter_spread = 0.2;     // small radii uniform in [1 - spread/2, 1] x nominal
+};
+
+// The brittle-beam bonds within a grain (physics/brittle_beam_bond.h; ESyS-Particle's
+// BrittleBeamPrms): beam stiffness from E and nu, Mohr-Coulomb strength from C and tan phi.
+struct BondsConfig {
+  double youngs_modulus_pa = 5.5e10;  // E = 2 G (1 + nu) of the paper's grains (G 22 GPa, nu 0.25)
+  double poisson_ratio = 0.25;
+  double cohesion_pa = 1e8;
+  double tan_friction_angle = 1.0;
+  double beta_bending = 1.0;     // beta1: weight of the bending moment in the normal term
+  double beta_twisting = 1.0;    // beta2: weight of the twisting moment in the shear term
+  double tension_cutoff = 1.0;   // T
+  bool smoothing = false;        // LAMMPS bpm: forces x (1 - B^4)
+  bool esys_conventions = false; // ESyS-Particle 2.3.5's half bending moment, r_i + r_j rest length, shear point
+};
+
 struct SimulationConfig {
   std::uint64_t seed = 42;
   MaterialConfig material;
@@ -104,6 +128,8 @@ struct SimulationConfig {
   LoadingConfig loading;
   RunConfig run;
   OutputConfig output;
+  GrainsConfig grains;
+  BondsConfig bonds;
 };
 
 }  // namespace gouge

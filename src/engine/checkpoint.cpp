@@ -20,8 +20,9 @@ const char* stage_name(Stage stage) {
 namespace {
 
 // 2: particles in a fixed order (gouge, bottom, top, each by id) and pairs oriented by id,
-// whatever the rank count that wrote it.
-constexpr std::int64_t checkpoint_version = 2;
+// whatever the rank count that wrote it. 3: the particles' orientation and grain, the bonds
+// (version 2 is read as a run without bonds).
+constexpr std::int64_t checkpoint_version = 3;
 
 std::vector<std::int64_t> widen(const std::vector<std::int32_t>& v) { return {v.begin(), v.end()}; }
 std::vector<std::int32_t> narrow(const std::vector<std::int64_t>& v) { return {v.begin(), v.end()}; }
@@ -43,15 +44,36 @@ void read_field(const h5::Location& group, const char* name, std::vector<Role>& 
   v.clear();
   for (auto b : group.read_uint8s(name)) v.push_back(static_cast<Role>(b));
 }
+// (quaternions as 4 N doubles: w x y z of each)
+void write_field(const h5::Location& group, const char* name, const std::vector<physics::Quaternion>& q) {
+  std::vector<double> flat;
+  flat.reserve(4 * q.size());
+  for (const auto& r : q) flat.insert(flat.end(), {r.w, r.x, r.y, r.z});
+  group.write(name, flat);
+}
+void read_field(const h5::Location& group, const char* name, std::vector<physics::Quaternion>& q) {
+  const auto flat = group.read_doubles(name);
+  if (flat.size() % 4 != 0) group.fail(std::string("'") + name + "' does not hold 4 numbers a quaternion");
+  q.resize(flat.size() / 4);
+  for (std::size_t k = 0; k < q.size(); ++k) q[k] = {flat[4 * k], flat[4 * k + 1], flat[4 * k + 2], flat[4 * k + 3]};
+}
 
 // Writes (reads) every array of `fields` (a store with a for_each_field list) into `group`.
 template <class Fields>
 void write_fields(const h5::Location& group, const Fields& fields) {
   for_each_field([&](const char* name, const auto& v) { write_field(group, name, v); }, fields);
 }
+// (a field that a checkpoint of format 2 did not have, the particles' orientation and grain,
+// keeps its default: `fill(v)` gets the arrays it lacks)
+template <class Fields, class Fill>
+void read_fields(const h5::Location& group, Fields& fields, Fill&& fill) {
+  for_each_field([&](const char* name, auto& v) {
+    if (group.exists(name)) read_field(group, name, v); else fill(v);
+  }, fields);
+}
 template <class Fields>
 void read_fields(const h5::Location& group, Fields& fields) {
-  for_each_field([&](const char* name, auto& v) { read_field(group, name, v); }, fields);
+  read_fields(group, fields, [&](auto&) { group.fail("a dataset is missing"); });
 }
 
 }  // namespace
@@ -83,6 +105,9 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim,
     pairs.write("j", widen(whole.pairs.j));
     write_fields(pairs, whole.pairs);
     write_fields(f.create_group("walls"), whole.walls);
+    auto bonds = f.create_group("bonds");
+    write_fields(bonds, whole.bonds);
+    bonds.set_attribute("broke_in_last_step", static_cast<std::int64_t>(whole.bond_broke_in_last_step));
     auto s = f.create_group("state");
     s.set_attribute("step", sim.step_count());
     s.set_attribute("time_s", sim.time_s());
@@ -112,7 +137,7 @@ ShearCell read_checkpoint_cell(const std::filesystem::path& path) {
   h5::Location f = h5::open_file(path);
   if (!f.has_attribute("format") || f.string_attribute("format") != "gouge-checkpoint")
     f.fail("not a gouge checkpoint");
-  if (f.int64_attribute("format_version") != checkpoint_version)
+  if (f.int64_attribute("format_version") != checkpoint_version && f.int64_attribute("format_version") != 2)
     f.fail("written by another version of gouge (checkpoint format " +
            std::to_string(f.int64_attribute("format_version")) + ", this gouge reads " +
            std::to_string(checkpoint_version) + "): finish the run with the gouge that started it");
@@ -129,11 +154,17 @@ ShearCell read_checkpoint_cell(const std::filesystem::path& path) {
   c.bottom_end = ranges[2];
   c.top_begin = ranges[3];
   c.top_end = ranges[4];
+  if (f.exists("bonds")) read_fields(f.open_group("bonds"), c.bonds);  // (they bound the time step)
   c.mean_diameter_m = cell.double_attribute("mean_diameter_m");
   c.plate_diameter_m = cell.double_attribute("plate_diameter_m");
   auto p = f.open_group("particles");
   auto& ps = c.particles;
-  read_fields(p, ps);
+  const std::size_t count = p.read_int64s("id").size();
+  read_fields(p, ps, [&](auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    if constexpr (std::is_same_v<T, std::int64_t>) v.assign(count, -1);  // (grain: none)
+    else v.assign(count, T{});                                            // (orientation: the identity)
+  });
   return c;
 }
 
@@ -149,6 +180,11 @@ void read_checkpoint(const std::filesystem::path& path, Simulation& sim, RunProg
   whole.pairs.j = narrow(pairs.read_int64s("j"));
   read_fields(pairs, whole.pairs);
   read_fields(f.open_group("walls"), whole.walls);
+  if (f.exists("bonds")) {  // (format 3)
+    auto bonds = f.open_group("bonds");
+    read_fields(bonds, whole.bonds);
+    whole.bond_broke_in_last_step = bonds.int64_attribute("broke_in_last_step") != 0;
+  }
   // (the motion first: restoring decides whether the next step rebuilds, which its plate speed is part of)
   TopPlateMotion motion;
   motion.vertical = static_cast<VerticalControl>(s.int64_attribute("vertical_control"));

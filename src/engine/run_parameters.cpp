@@ -1,8 +1,11 @@
 #include "engine/run_parameters.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <vector>
 
+#include "engine/slots_by_id.h"
 #include "engine/timestep.h"
 #include "physics/material.h"
 #include "physics/restitution.h"
@@ -46,6 +49,39 @@ ContactLaw make_law(const SimulationConfig& config, double friction, double mean
   return law;
 }
 
+physics::BrittleBeamParams bond_law(const BondsConfig& b) {
+  physics::BrittleBeamParams p;
+  p.youngs_modulus_pa = b.youngs_modulus_pa;
+  p.poisson_ratio = b.poisson_ratio;
+  p.cohesion_pa = b.cohesion_pa;
+  p.tan_friction_angle = b.tan_friction_angle;
+  p.beta1 = b.beta_bending;
+  p.beta2 = b.beta_twisting;
+  p.tension_cutoff = b.tension_cutoff;
+  p.smoothing = b.smoothing;
+  p.esys_half_bending_moment = p.esys_rest_length_is_radius_sum = p.esys_shear_at_radius_ratio_point =
+      b.esys_conventions;
+  return p;
+}
+
+// The bonds' bound on dt: the axial oscillation of each bond, sqrt(m* / k_r) (the bending and
+// twisting modes of a sphere pair are slower: k_b / I and k_t / I are below k_r / m).
+double bond_timestep_s(const SimulationConfig& config, const ShearCell& cell, const physics::BrittleBeamParams& law) {
+  const auto& b = cell.bonds;
+  if (b.size() == 0) return 0.0;
+  const SlotsById slots(cell.particles.id);
+  const auto slot = [&](std::int64_t id) { return static_cast<std::size_t>(slots.find(id)); };
+  double shortest = std::numeric_limits<double>::max();
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    const std::size_t i = slot(b.id_i[k]), j = slot(b.id_j[k]);
+    const double mi = cell.particles.mass_kg[i], mj = cell.particles.mass_kg[j];
+    const double reduced = mi * mj / (mi + mj);
+    const auto c = physics::beam_constants(law, b.rest_length_m[k], cell.particles.radius_m[i], cell.particles.radius_m[j]);
+    shortest = std::min(shortest, std::sqrt(reduced / c.normal_stiffness_n_per_m));
+  }
+  return config.run.timestep_safety * shortest;
+}
+
 }  // namespace
 
 RunParameters derive_run_parameters(const SimulationConfig& config, const ShearCell& cell) {
@@ -59,6 +95,9 @@ RunParameters derive_run_parameters(const SimulationConfig& config, const ShearC
   }
   r_mean /= std::max<std::size_t>(1, cell.gouge_count);
   p.dt_s = default_timestep_s(config, r_min, m_min, r_mean);
+  p.bond_law = bond_law(config.bonds);
+  p.bond_timestep_s = bond_timestep_s(config, cell, p.bond_law);
+  if (config.run.timestep_s <= 0.0 && p.bond_timestep_s > 0.0) p.dt_s = std::min(p.dt_s, p.bond_timestep_s);
   p.rayleigh_time_s = physics::rayleigh_time_s(r_min, config.material.density_kg_m3,
                                                config.material.shear_modulus_pa, config.material.poisson_ratio);
   p.law = make_law(config, config.material.friction, r_mean, Counterpart::particle);

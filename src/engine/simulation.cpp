@@ -36,6 +36,11 @@ Simulation::Simulation(const SimulationConfig& config, ShearCell shear_cell, Com
   m_walls.skin_m = m_neighbours.skin_m();
   m_walls.y_hi_m = m_cell.box.hi.y;
   m_walls.law = m_parameters.wall_law;
+  m_bonds = Bonds(std::move(m_cell.bonds), m_parameters.bond_law);
+  m_cell.bonds = BondList{};
+  if (!m_bonds.empty() && comm.size() > 1)
+    throw Error("a cell with bonded (breakable) grains runs on one MPI rank in this version: run it "
+                "without mpirun, on threads (OMP_NUM_THREADS)");
 
   const Vec3 len = m_cell.box.length();
   const double min_box = m_cell.box.periodic[1] ? std::min(len.x, len.y) : len.x;
@@ -68,13 +73,16 @@ SearchLayout Simulation::search_layout() const {
 void Simulation::refresh_forces() {
   if (m_comm->any(m_neighbours.needs_rebuild(m_cell.particles, m_cell.box, local_count()))) {
     m_neighbours.build(m_cell.particles, m_cell.box, search_layout(), m_pairs);
+    bonds_after_list_build();
     apply_spring_records(m_pairs, m_cell.particles, spring_records(m_pairs, m_cell.particles));
     index_pairs(m_pairs, m_cell.particles, local_count());
   }
   // Evaluate on copies of the springs: a refresh must not advance the contact history.
   const auto springs = m_pairs.spring_m;
   const auto wall_lo = m_walls.spring_lo_m, wall_hi = m_walls.spring_hi_m;
+  m_bonds.set_breaking(false);  // (a refresh breaks no bond)
   const ForcePassResult r = compute_forces();
+  m_bonds.set_breaking(true);
   m_pairs.spring_m = springs;
   if (!wall_lo.empty()) {
     m_walls.spring_lo_m = wall_lo;
@@ -167,6 +175,12 @@ void Simulation::integrate_first_half() {
   d.reference = reference_for_checks();
   d.limit2 = m_neighbours.moved_limit2();
   m_gouge_moved = integrate(d, true);
+  if (!m_bonds.empty()) {
+    // the orientations, which the bonds' law reads, by the half-kicked angular velocity
+    auto& ps = m_cell.particles;
+    for (std::size_t p = 0; p < m_cell.gouge_count; ++p)
+      ps.orientation[p] = physics::integrate_orientation(ps.orientation[p], ps.angular_velocity_rad_per_s[p], m_parameters.dt_s);
+  }
 }
 
 const double* Simulation::reference_for_checks() const {
@@ -239,6 +253,7 @@ void Simulation::update_neighbours() {
     // serve the next one).
     std::swap(m_pairs, m_previous_pairs);
     m_neighbours.build(ps, m_cell.box, search_layout(), m_pairs);
+    bonds_after_list_build();
     carry_springs_by_slot(m_previous_pairs, m_pairs, local_count());
     index_pairs(m_pairs, ps, local_count());
     return;
@@ -254,6 +269,7 @@ void Simulation::update_neighbours() {
   if (sort) sort_spatially(m_cell, m_walls, m_parameters.sort_cell_size_m);
   if (m_halo.decomposed()) m_halo.build_ghosts(m_cell, m_parameters.ghost_reach_m);
   m_neighbours.build(ps, m_cell.box, search_layout(), m_pairs);
+  bonds_after_list_build();
   apply_spring_records(m_pairs, ps, springs);
   index_pairs(m_pairs, ps, local_count());
   m_busy_s += seconds_since(build_start);
@@ -280,11 +296,22 @@ void Simulation::rebalance_bricks() {
   m_halo.set_grid(grid);
 }
 
+void Simulation::bonds_after_list_build() {
+  if (m_bonds.empty()) return;
+  m_bonds.remap(m_cell.particles, local_count());
+  m_bonds.drop_bonded_pairs(m_pairs);
+}
+
 ForcePassResult Simulation::compute_forces() {
   // the interactions added to the contacts, in the order of their terms in every particle's sum
-  Interaction* added[1];
+  Interaction* added[2];
   std::size_t count = 0;
   if (m_walls.present) added[count++] = &m_walls;
+  if (!m_bonds.empty()) {
+    // (the pass computes the forces of the step being made: its breaks are that step's)
+    m_bonds.set_clock(m_cell.box, m_step_count + 1, m_time_s + m_parameters.dt_s);
+    added[count++] = &m_bonds;
+  }
   return gouge::compute_forces(m_parameters.law, m_parameters.dt_s, m_cell.box, m_cell.particles, local_count(), m_pairs,
                                std::span<Interaction* const>(added, count), &m_force_thread_shares);
 }
@@ -307,6 +334,8 @@ void Simulation::step() {
   integrate_second_half();
   m_busy_s += seconds_since(start);
   reduce_plates(&m_last_max_overlap_fraction);  // (all ranks learn whether one passed the limit)
+  // a broken bond's pair becomes a contact: in the list built at the next step
+  if (m_bonds.broke_in_last_pass()) m_next_step_rebuilds = true;
   ++m_step_count;
   m_time_s += m_parameters.dt_s;
   check_overlap(m_last_max_overlap_fraction);
@@ -383,6 +412,9 @@ void Simulation::restore(WholeState whole, std::int64_t neighbour_builds, const 
   }
   index_pairs(restored, ps, n);
   m_pairs = std::move(restored);
+  m_bonds.set_list(std::move(whole.bonds));
+  if (!m_bonds.empty()) m_bonds.remap(ps, n);
+  m_bonds.set_broke_in_last_pass(whole.bond_broke_in_last_step);
   std::vector<Vec3> reference;
   if (!whole.neighbour_reference_m.empty()) {
     reference.resize(n);
@@ -391,6 +423,7 @@ void Simulation::restore(WholeState whole, std::int64_t neighbour_builds, const 
   m_neighbours.restore(std::move(reference), neighbour_builds);
   m_sort_at_next_build = true;
   reduce_plates();
+  if (m_bonds.broke_in_last_pass()) m_next_step_rebuilds = true;
   // (none of it enters reduce_plates: the decision made ahead there still holds)
   m_step_count = clock.step_count;
   m_time_s = clock.time_s;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/bonds.h"
 #include "engine/brick_grid.h"
 #include "engine/communicator.h"
 #include "engine/contact_forces.h"
@@ -65,6 +66,9 @@ class Simulation {
   const PairList& pairs() const { return m_pairs; }
   const NeighbourList& neighbours() const { return m_neighbours; }
   const SideWalls& walls() const { return m_walls; }
+  const Bonds& bonds() const { return m_bonds; }  // of breakable grains (empty for spheres)
+  // The bonds' breaks since the last call (the run records them: bond_breaks.h5).
+  std::vector<BondBreakRecord> take_bond_breaks() { return m_bonds.take_breaks(); }
   const ContactLaw& law() const { return m_parameters.law; }
   const ServoParams& servo() const { return m_parameters.servo; }
   const RunParameters& parameters() const { return m_parameters; }
@@ -139,6 +143,7 @@ class Simulation {
   PairList m_pairs;
   NeighbourList m_neighbours;
   SideWalls m_walls;
+  Bonds m_bonds;
   Vec3 m_top_plate_velocity_m_per_s{};
   PlateForces m_plate_forces{};
   double m_time_s = 0.0;
@@ -166,6 +171,8 @@ class Simulation {
   // Seconds this rank computed (not waited) since the bricks were last balanced.
   double m_busy_s = 0.0;
   void rebalance_bricks();  // moves the cuts by the ranks' busy times (engine/brick_balance)
+  // After every Verlet-list build: the bonds find their slots, and bonded pairs leave the list.
+  void bonds_after_list_build();
 };
 
 }  // namespace gouge

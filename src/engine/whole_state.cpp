@@ -56,6 +56,9 @@ WholeState gather_whole_state(const Simulation& sim) {
   if (!sim.comm().is_root()) return whole;
   ShearCell& c = whole.cell;
   auto& all = c.particles;
+  // (bonds run on one rank: its list is the whole one)
+  whole.bonds = sim.bonds().intact_list();
+  whole.bond_broke_in_last_step = sim.bonds().broke_in_last_pass();
   WallHistory* walls = sim.walls().present ? &whole.walls : nullptr;
   std::vector<Vec3> bins;
   std::vector<const std::byte*> pair_records;

@@ -7,6 +7,7 @@
 
 #include "engine/contact_forces.h"
 #include "engine/pair_list.h"
+#include "model/bond_list.h"
 #include "model/shear_cell.h"
 
 namespace gouge {
@@ -17,6 +18,8 @@ struct WholeState {
   ShearCell cell;
   PairList pairs;     // i, j and the fields of for_each_field (pair_list.h)
   WallHistory walls;  // empty when the box has no side walls
+  BondList bonds;     // the intact bonds of breakable grains
+  bool bond_broke_in_last_step = false;  // (then the next step builds the Verlet list)
   std::vector<Vec3> neighbour_reference_m;  // empty when the next step rebuilds anyway
 };
 

@@ -382,6 +382,54 @@ std::vector<ConfigKey> make_keys() {
   keys.push_back(boolean_key(GOUGE_FIELD(output, progress),
                              "print progress (strain, friction, steps per second, time left)"));
 
+  keys.push_back(choice_key<GrainKind>(
+      GOUGE_FIELD(grains, kind), {{"sphere", GrainKind::sphere}, {"aggregate", GrainKind::aggregate}},
+      "sphere: every grain one unbreakable sphere (the paper); aggregate: every grain the sphere "
+      "the PSD drew, filled with small particles bonded by breakable brittle-beam bonds "
+      "([bonds]; docs/engine.md, Breakable grains)"));
+  keys.push_back(real_key(GOUGE_FIELD(grains, particle_diameter_fraction), "", interval(0, false, 1, true),
+                          "aggregate: the small particles' diameter / the mean grain diameter"));
+  // Plausible: below 0.02 a grain holds over 50 000 particles; 25 is a percentage.
+  keys.back().plausible = fraction(from(0.02));
+  keys.push_back(real_key(GOUGE_FIELD(grains, particle_diameter_spread), "", interval(0, true, 1, false),
+                          "aggregate: the small radii are uniform in [1 - spread/2, 1] x the nominal one"));
+  // Plausible: beyond 0.5 the small radii differ by more than a factor 1.3 inside a grain and
+  // neighbours of the lattice no longer touch; 20 is a percentage.
+  keys.back().plausible = fraction(up_to(0.5));
+  keys.push_back(real_key(GOUGE_FIELD(bonds, youngs_modulus_pa), "Pa", above(0),
+                          "Young's modulus E of the bonds' beams (k_r = E A / L, k_b = E I / L)"));
+  // Plausible: as material.shear_modulus_pa.
+  keys.back().plausible = between(1e5, 1e12);
+  keys.push_back(real_key(GOUGE_FIELD(bonds, poisson_ratio), "", interval(-1, false, 0.5, false),
+                          "Poisson ratio of the beams (G = E / (2 (1 + nu)): k_s, k_t)"));
+  // Plausible: as material.poisson_ratio.
+  keys.back().plausible = from(0);
+  keys.push_back(real_key(GOUGE_FIELD(bonds, cohesion_pa), "Pa", above(0),
+                          "cohesion C of the bonds: F_s,max = A C, M_t,max = C J / R, tensile "
+                          "strength C / tan(phi)"));
+  // Plausible: rock cohesion is 1 to 100 MPa; models go a decade further either way.
+  keys.back().plausible = between(1e3, 1e11);
+  keys.push_back(real_key(GOUGE_FIELD(bonds, tan_friction_angle), "", above(0),
+                          "tan(phi) of the bonds' Mohr-Coulomb criterion"));
+  keys.back().plausible = between(1e-2, 100);
+  keys.push_back(real_key(GOUGE_FIELD(bonds, beta_bending), "", at_least(0),
+                          "beta1: weight of the bending moment in the normal term N"));
+  // Plausible: ESyS-Particle and LAMMPS use 1; beyond 10 the moment alone decides.
+  keys.back().plausible = up_to(10);
+  keys.push_back(real_key(GOUGE_FIELD(bonds, beta_twisting), "", at_least(0),
+                          "beta2: weight of the twisting moment in the shear term S"));
+  // Plausible: as bonds.beta_bending.
+  keys.back().plausible = up_to(10);
+  keys.push_back(real_key(GOUGE_FIELD(bonds, tension_cutoff), "", above(0),
+                          "T: a bond breaks in tension when N > T, in shear when S > 1 - N"));
+  // Plausible: 1 is exact Mohr-Coulomb with a tension cut-off; above 10 there is no cut-off.
+  keys.back().plausible = between(1e-2, 10);
+  keys.push_back(boolean_key(GOUGE_FIELD(bonds, smoothing),
+                             "LAMMPS bpm's smoothing: all bond forces x (1 - B^4), B = N + S"));
+  keys.push_back(boolean_key(GOUGE_FIELD(bonds, esys_conventions),
+                             "ESyS-Particle 2.3.5's conventions: half the bending moment, the rest "
+                             "length r_i + r_j, the shear force at the radius-ratio point"));
+
   // Not a field: the parser keeps what was given (every setting adds to the list); what is
   // written is the keys whose values are outside their plausible range, so that a resolved
   // configuration (whose derived values may be too) reads back.
@@ -556,6 +604,8 @@ const std::vector<ConfigTable>& config_tables() {
       {"loading", "compaction to the normal stress, then shear at constant velocity"},
       {"run", "time stepping and stopping"},
       {"output", "what is written to the run folder, and how often"},
+      {"grains", "what a grain is: an unbreakable sphere, or a breakable aggregate of bonded particles"},
+      {"bonds", "the brittle-beam bonds of breakable grains (ESyS-Particle's BrittleBeamPrms)"},
       {"checks", "values outside their plausible range that are meant"},
   };
   return tables;

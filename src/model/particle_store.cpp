@@ -5,7 +5,7 @@
 namespace gouge {
 
 void ParticleStore::add(std::int64_t particle_id, Role particle_role, double radius,
-                        double density, const Vec3& position) {
+                        double density, const Vec3& position, std::int64_t grain_id) {
   const double mass = physics::sphere_mass_kg(radius, density);
   const bool free = particle_role == Role::gouge;
   id.push_back(particle_id);
@@ -19,6 +19,8 @@ void ParticleStore::add(std::int64_t particle_id, Role particle_role, double rad
   angular_velocity_rad_per_s.push_back({});
   force_n.push_back({});
   torque_n_m.push_back({});
+  orientation.push_back({});
+  grain.push_back(grain_id);
 }
 
 }  // namespace gouge

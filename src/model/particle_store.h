@@ -9,6 +9,7 @@
 
 #include "core/snapshot.h"
 #include "core/vec3.h"
+#include "physics/quaternion.h"
 
 namespace gouge {
 
@@ -24,10 +25,13 @@ struct ParticleStore {
   std::vector<Vec3> angular_velocity_rad_per_s;
   std::vector<Vec3> force_n;
   std::vector<Vec3> torque_n_m;
+  // body frame to space frame; integrated only in runs with bonds (their law reads it)
+  std::vector<physics::Quaternion> orientation;
+  std::vector<std::int64_t> grain;  // the breakable grain the particle belongs to; -1: none
 
   std::size_t size() const { return id.size(); }
   void add(std::int64_t particle_id, Role particle_role, double radius, double density,
-           const Vec3& position);
+           const Vec3& position, std::int64_t grain_id = -1);
 };
 
 // Every per-particle array of the store, with the name the checkpoint gives it, in one list:
@@ -49,6 +53,8 @@ void for_each_field(Visit&& visit, Stores&... stores) {
   visit("angular_velocity", stores.angular_velocity_rad_per_s...);
   visit("force", stores.force_n...);
   visit("torque", stores.torque_n_m...);
+  visit("orientation", stores.orientation...);
+  visit("grain", stores.grain...);
 }
 
 }  // namespace gouge

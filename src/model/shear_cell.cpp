@@ -1,5 +1,7 @@
 #include "model/shear_cell.h"
 
+#include "model/aggregate_grains.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -101,7 +103,8 @@ ShearCell build_shear_cell(const SimulationConfig& config, const std::vector<dou
     solid_volume += std::numbers::pi / 6.0 * d * d * d;
     d_max = std::max(d_max, d);
   }
-  const double loose_height = solid_volume / (config.cell.initial_solid_fraction * lx * ly);
+  // (at least the largest diameter: a cell of a few grains still places them between the plates)
+  const double loose_height = std::max(d_max, solid_volume / (config.cell.initial_solid_fraction * lx * ly));
   // Gouge centres live between the plates' jittered bumps.
   const double plate_clearance = 0.5 * dp + config.plates.jitter_z_fraction * dp;
   const double z_lo = plate_clearance, z_hi = plate_clearance + loose_height;
@@ -141,6 +144,21 @@ ShearCell build_shear_cell(const SimulationConfig& config, const std::vector<dou
                   " particles loosely at cell.initial_solid_fraction = " +
                   std::to_string(config.cell.initial_solid_fraction) +
                   ": lower it (random loose packing jams near 0.38)");
+  }
+  if (config.grains.kind == GrainKind::aggregate) {
+    // Each placed sphere becomes a grain of small bonded particles (ids from the first gouge id
+    // on, grain by grain; grain g is the g-th sphere placed, largest first).
+    AggregateOptions options;
+    options.particle_diameter_m = config.grains.particle_diameter_fraction * mean_diameter_m;
+    options.diameter_spread = config.grains.particle_diameter_spread;
+    options.seed = config.seed;
+    const AggregateFill fill = fill_spherical_grains(placed, placed_r, options);
+    cell.particles = ParticleStore{};
+    std::int64_t id = plate_count + 1;
+    for (std::size_t p = 0; p < fill.size(); ++p)
+      cell.particles.add(id++, Role::gouge, fill.radius_m[p], config.material.density_kg_m3, fill.position_m[p],
+                         fill.grain[p]);
+    cell.bonds = make_bonds(cell.particles, fill.bonds, cell.box);
   }
   cell.gouge_count = cell.particles.size();
   std::int64_t plate_id = 1;

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "core/snapshot.h"
+#include "model/bond_list.h"
 #include "model/particle_store.h"
 #include "core/simulation_config.h"
 
@@ -16,6 +17,7 @@ struct ShearCell {
   std::size_t bottom_begin = 0, bottom_end = 0, top_begin = 0, top_end = 0;
   double mean_diameter_m = 0.0;   // of the gouge (the PSD's mean: sets box and inertial number)
   double plate_diameter_m = 0.0;
+  BondList bonds;  // breakable grains: the bonds made at build (none for spherical grains)
 };
 
 // Builds the cell for `config` from the sampled gouge diameters (any order).

@@ -61,7 +61,11 @@ TEST(ConfigResolved, EveryFieldChangedWritesAndParsesBackIdentically) {
 TEST(ConfigResolved, EveryKeyIsWrittenOnceWithItsUnitAndMeaning) {
   const auto text = config_to_toml(SimulationConfig{});
   for (const auto& key : config_keys()) {
-    const auto line_start = text.find(fmt::format("\n{} = ", key.name));
+    // (within the key's own table: two tables may have keys of one name, such as kind)
+    const std::string table = key.full_name().substr(0, key.full_name().size() - std::string(key.name).size());
+    const auto table_start = table.empty() ? 0 : text.find(fmt::format("\n[{}]\n", table.substr(0, table.size() - 1)));
+    ASSERT_NE(table_start, std::string::npos) << key.full_name();
+    const auto line_start = text.find(fmt::format("\n{} = ", key.name), table_start);
     ASSERT_NE(line_start, std::string::npos) << key.full_name();
     const auto line = text.substr(line_start + 1, text.find('\n', line_start + 1) - line_start - 1);
     EXPECT_THAT(line, HasSubstr("# ")) << line;

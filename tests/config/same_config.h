@@ -61,6 +61,18 @@ inline void expect_same_config(const SimulationConfig& a, const SimulationConfig
   EXPECT_EQ(a.output.checkpoint_every_steps, b.output.checkpoint_every_steps);
   EXPECT_EQ(a.output.vtk, b.output.vtk);
   EXPECT_EQ(a.output.progress, b.output.progress);
+  EXPECT_EQ(a.grains.kind, b.grains.kind);
+  EXPECT_EQ(a.grains.particle_diameter_fraction, b.grains.particle_diameter_fraction);
+  EXPECT_EQ(a.grains.particle_diameter_spread, b.grains.particle_diameter_spread);
+  EXPECT_EQ(a.bonds.youngs_modulus_pa, b.bonds.youngs_modulus_pa);
+  EXPECT_EQ(a.bonds.poisson_ratio, b.bonds.poisson_ratio);
+  EXPECT_EQ(a.bonds.cohesion_pa, b.bonds.cohesion_pa);
+  EXPECT_EQ(a.bonds.tan_friction_angle, b.bonds.tan_friction_angle);
+  EXPECT_EQ(a.bonds.beta_bending, b.bonds.beta_bending);
+  EXPECT_EQ(a.bonds.beta_twisting, b.bonds.beta_twisting);
+  EXPECT_EQ(a.bonds.tension_cutoff, b.bonds.tension_cutoff);
+  EXPECT_EQ(a.bonds.smoothing, b.bonds.smoothing);
+  EXPECT_EQ(a.bonds.esys_conventions, b.bonds.esys_conventions);
 }
 
 }  // namespace gouge::test

@@ -1,0 +1,100 @@
+#pragma once
+// The bonds of breakable grains as an interaction of the force pass (engine/interaction.h): each
+// intact bond of the list is evaluated by the brittle-beam law (physics/brittle_beam_bond.h) once
+// a pass, bond-major and independently (any thread count: the same bits), and every local
+// particle adds its bonds' forces and torques after its contacts and side walls, in the order of
+// its partners' global ids. A bond found broken exerts no force from that step on: it leaves the
+// list at the next remap and becomes a break record (which term broke it, its loads, the
+// elastic energy released), and its pair becomes an ordinary contact of the run's law, with no
+// tangential history, from the next neighbour-list build on (a break makes the next step build
+// one). A bonded pair is never a contact: the pair list drops it (drop_bonded_pairs).
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "core/snapshot.h"
+#include "engine/interaction.h"
+#include "engine/pair_list.h"
+#include "model/bond_list.h"
+#include "model/particle_store.h"
+#include "physics/brittle_beam_bond.h"
+
+namespace gouge {
+
+// One bond's break, as the run records it (run folder: bond_breaks.h5, docs/run-folder.md).
+struct BondBreakRecord {
+  std::int64_t step = 0;
+  double time_s = 0.0;
+  std::int64_t id_i = 0, id_j = 0, grain = -1;
+  Vec3 midpoint_m{}, bond_vector_m{};  // the midpoint (wrapped into the box) and x_j - x_i
+  double normal_force_n = 0.0;         // > 0 in tension
+  double shear_force_n = 0.0, bending_moment_nm = 0.0, twisting_moment_nm = 0.0;
+  double normal_term = 0.0, shear_term = 0.0;  // N and S of the criterion
+  std::int32_t mode = 0;                       // 1 tension (N > T), 2 shear (S > 1 - N)
+  double elastic_energy_j = 0.0;               // stored in the bond when it broke: released
+};
+
+class Bonds : public Interaction {
+ public:
+  Bonds() = default;
+  Bonds(BondList list, const physics::BrittleBeamParams& params) : m_list(std::move(list)), m_params(params) {}
+
+  const BondList& list() const { return m_list; }
+  const physics::BrittleBeamParams& params() const { return m_params; }
+  bool empty() const { return m_list.size() == 0; }
+  // Replaces the list (a restore); remap must follow.
+  void set_list(BondList list) { m_list = std::move(list); m_slot_i.clear(); }
+
+  // After the slots changed (a list build, a sort, a restore): drops the bonds broken since the
+  // last remap, finds every bond's two slots by id and lists each local particle's bonds in the
+  // order of the partners' ids. Every bond must have both particles among the slots.
+  void remap(const ParticleStore& particles, std::size_t local_count);
+  // Removes the pairs of bonded particles from a pair list just built (before it is indexed).
+  void drop_bonded_pairs(PairList& pairs) const;
+
+  // (Interaction) Evaluates every bond (bond-major, threaded), notes the breaks.
+  void prepare(const ParticleStore& particles, std::size_t local_count, std::uint64_t list_generation) override;
+  // (Interaction) Adds each listed particle's bonds, by the partners' ids.
+  double add_to(const ForcePass& pass, const std::int32_t* particles, std::size_t count) override;
+
+  // The pass's box, step and time, for the break records (set before each pass).
+  void set_clock(const Box& box, std::int64_t step, double time_s) {
+    m_box = box;
+    m_step = step;
+    m_time_s = time_s;
+  }
+  // The breaks found since take_breaks was last called, in bond order (the ids' order).
+  std::vector<BondBreakRecord> take_breaks() { return std::exchange(m_new_breaks, {}); }
+  bool broke_in_last_pass() const { return m_broke_in_last_pass; }
+  // Intact bonds now (those broken in the last pass no longer count).
+  std::int64_t intact_count() const { return static_cast<std::int64_t>(m_list.size()) - m_pending_removal; }
+  // The intact bonds (without those broken in the last pass): what a checkpoint keeps.
+  BondList intact_list() const;
+  // Off: a pass finds no break (a refresh of the forces, which is not a step).
+  void set_breaking(bool on) { m_breaking = on; }
+  // After a restore: whether the pass before the checkpoint broke a bond (the step after it builds).
+  void set_broke_in_last_pass(bool broke) { m_broke_in_last_pass = broke; }
+  // The bonds' forces of the last pass, for snapshots: per bond of list(), zero for a broken one.
+  const std::vector<physics::BondForce>& last_forces() const { return m_force; }
+
+ private:
+  BondList m_list;
+  physics::BrittleBeamParams m_params;
+  // per bond: the two slots (remap), intact in the last pass, the last pass's results
+  std::vector<std::int32_t> m_slot_i, m_slot_j;
+  std::vector<std::uint8_t> m_intact;
+  std::vector<physics::BondForce> m_force;
+  // per local particle: its bonds (first_of[p] .. first_of[p+1]) by partner id
+  std::vector<std::int32_t> m_first_of, m_bonds_of;
+  // per slot (local and ghost): its bonded partners' slots, for drop_bonded_pairs
+  std::vector<std::int32_t> m_partner_first, m_partner_slots;
+  std::int64_t m_pending_removal = 0;
+  bool m_broke_in_last_pass = false;
+  bool m_breaking = true;
+  std::vector<BondBreakRecord> m_new_breaks;
+  Box m_box;
+  std::int64_t m_step = 0;
+  double m_time_s = 0.0;
+};
+
+}  // namespace gouge
