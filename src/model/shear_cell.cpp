@@ -93,8 +93,12 @@ ShearCell build_shear_cell(const SimulationConfig& config, const std::vector<dou
                            double mean_diameter_m) {
   ShearCell cell;
   cell.mean_diameter_m = mean_diameter_m;
-  cell.plate_diameter_m =
-      config.plates.particle_diameter_m > 0 ? config.plates.particle_diameter_m : mean_diameter_m;
+  // (by default the plates are made of particles of the grains' own size: the gouge's, or for
+  // aggregates the small particles', which a plate of grain-sized bumps would crush)
+  const double aggregate_particle_m = config.grains.particle_diameter_fraction * mean_diameter_m;
+  cell.plate_diameter_m = config.plates.particle_diameter_m > 0 ? config.plates.particle_diameter_m
+                          : config.grains.kind == GrainKind::aggregate ? aggregate_particle_m
+                                                                       : mean_diameter_m;
   const double dp = cell.plate_diameter_m;
   const double lx = config.cell.length_x_diameters * mean_diameter_m;
   const double ly = config.cell.width_y_diameters * mean_diameter_m;

@@ -8,18 +8,23 @@ from conftest import READER_DATA, gouge_command
 
 
 def cli_error(*args):
-    """The message of a failing gouge command, without its "gouge <command>: error: " prefix."""
+    """The message of a failing gouge command, without its "gouge <command>: error: " prefix and,
+    for a usage error (exit status 2), without the pointer to --help that only the command adds."""
     p = gouge_command(*args, check=False)
-    assert p.returncode == 1, p.stderr
+    assert p.returncode in (1, 2), p.stderr
     line = p.stderr.strip().splitlines()[-1]
-    return line.split(": error: ", 1)[1]
+    message = line.split(": error: ", 1)[1]
+    if p.returncode == 2:
+        message = message.split("; see 'gouge ", 1)[0]
+    return message
 
 
 def test_a_bad_threshold_says_what_the_command_says(tiny_run):
     path = sorted((tiny_run / "snapshots").glob("*.h5"))[0]
     with pytest.raises(gouge.Error) as e:
         gouge.analyze(gouge.read_snapshot(path), thresholds=["0.9Fx"])
-    assert str(e.value) == cli_error("analyze", "-t", "0.9Fx", path)
+    # (the command names the option the value came in: "--threshold: ...")
+    assert cli_error("analyze", "-t", "0.9Fx", path) == "--threshold: " + str(e.value)
     assert "0.9Fx" in str(e.value)
 
 
