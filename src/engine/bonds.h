@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/bond_break.h"
 #include "core/snapshot.h"
 #include "engine/interaction.h"
 #include "engine/pair_list.h"
@@ -20,19 +21,6 @@
 #include "physics/brittle_beam_bond.h"
 
 namespace gouge {
-
-// One bond's break, as the run records it (run folder: bond_breaks.h5, docs/run-folder.md).
-struct BondBreakRecord {
-  std::int64_t step = 0;
-  double time_s = 0.0;
-  std::int64_t id_i = 0, id_j = 0, grain = -1;
-  Vec3 midpoint_m{}, bond_vector_m{};  // the midpoint (wrapped into the box) and x_j - x_i
-  double normal_force_n = 0.0;         // > 0 in tension
-  double shear_force_n = 0.0, bending_moment_nm = 0.0, twisting_moment_nm = 0.0;
-  double normal_term = 0.0, shear_term = 0.0;  // N and S of the criterion
-  std::int32_t mode = 0;                       // 1 tension (N > T), 2 shear (S > 1 - N)
-  double elastic_energy_j = 0.0;               // stored in the bond when it broke: released
-};
 
 class Bonds : public Interaction {
  public:

@@ -7,6 +7,8 @@
 #include <csignal>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <optional>
 
 #include "core/atomic_file.h"
@@ -20,6 +22,7 @@
 #include "engine/run_progress.h"
 #include "engine/simulation.h"
 #include "engine/state_snapshot.h"
+#include "io/bond_breaks_hdf5.h"
 #include "io/config_toml.h"
 #include "io/run_status_json.h"
 #include "io/snapshot_hdf5.h"
@@ -58,6 +61,10 @@ void write_resolved_config(const fs::path& run_dir, const SimulationConfig& reso
   write_text_atomically(run_dir / "config.toml", config_to_toml(resolved));
 }
 
+constexpr const char* kBondBreaksFile = "bond_breaks.h5";
+
+bool with_bonds(const SimulationConfig& config) { return config.grains.kind == GrainKind::aggregate; }
+
 class Runner {
  public:
   Runner(const SimulationConfig& config, const fs::path& run_dir, Simulation sim,
@@ -70,6 +77,12 @@ class Runner {
     // stopped, and the checkpoint format needs nothing new.
     m_previous_strain = strain();
     if (config.output.vtk && is_root()) open_vtk_series();
+    // a resumed run keeps the breaks up to its checkpoint (the file may hold later ones)
+    if (fs::exists(m_dir / kBondBreaksFile)) {
+      m_breaks = read_bond_breaks(m_dir / kBondBreaksFile);
+      std::erase_if(m_breaks, [&](const BondBreakRecord& r) { return r.step > m_sim.step_count(); });
+      for (const auto& r : m_breaks) (r.mode == 1 ? m_broken_tension : m_broken_shear) += 1;
+    }
     const BrickGrid& bricks = m_sim.bricks();
     if (m_sim.comm().size() > 1 && is_root() && control.progress)
       fmt::print(stderr, "gouge run: {} ranks, the box cut into {} x {} bricks (x, y)\n",
@@ -113,7 +126,7 @@ class Runner {
     }
     const auto timed_to = std::chrono::steady_clock::now();
     try {
-      write_checkpoint(m_dir / "checkpoint.h5", m_sim, m_progress);
+      checkpoint();
       write_status(m_dir, state, m_sim.step_count(), strain());
     } catch (const StorageError& e) {
       stop_on_storage_error(e);
@@ -191,6 +204,11 @@ class Runner {
   void after_step() {
     const auto& out = m_config.output;
     const std::int64_t step = m_sim.step_count();
+    for (BondBreakRecord& r : m_sim.take_bond_breaks()) {
+      r.shear_strain = strain();
+      (r.mode == 1 ? m_broken_tension : m_broken_shear) += 1;
+      m_breaks.push_back(r);
+    }
     const Measurement m = m_sim.measure_plates_only();
     switch (m_progress.stage) {
       case Stage::approach:
@@ -219,7 +237,7 @@ class Runner {
       if (out.snapshot_every_steps > 0 || out.snapshot_every_strain > 0) snapshot();
     }
     if (out.checkpoint_every_steps > 0 && step % out.checkpoint_every_steps == 0) {
-      write_checkpoint(m_dir / "checkpoint.h5", m_sim, m_progress);
+      checkpoint();
       // Where the checkpoint stands, for `gouge campaign --list` and for anyone watching.
       write_status(m_dir, "running", step, strain());
     }
@@ -289,7 +307,7 @@ class Runner {
     m_resolved.loading.shear_velocity_m_per_s = v;
     write_resolved_config(m_dir, m_resolved);
     if (m_config.output.snapshot_after_compaction) snapshot();
-    write_checkpoint(m_dir / "checkpoint.h5", m_sim, m_progress);
+    checkpoint();
   }
 
   void sample() {
@@ -336,6 +354,9 @@ class Runner {
     r.coordination = m_sim.gouge_count()
                          ? static_cast<double>(m.contacts + m.gouge_contacts) / m_sim.gouge_count()
                          : 0.0;
+    r.intact_bonds = m_sim.bonds().intact_count();
+    r.broken_bonds_tension = m_broken_tension;
+    r.broken_bonds_shear = m_broken_shear;
     if (m_timeseries) m_timeseries->append(r);
     m_last_friction = r.friction;
     m_last_normal = r.normal_stress_pa;
@@ -392,6 +413,15 @@ class Runner {
   std::optional<TimeseriesWriter> m_timeseries;
   std::optional<vtk::SeriesWriter> m_vtk;
   double m_last_friction = 0.0, m_last_normal = 0.0;
+  // breakable grains: every break so far (RUN_DIR/bond_breaks.h5), and their counts by mode
+  std::vector<BondBreakRecord> m_breaks;
+  std::int64_t m_broken_tension = 0, m_broken_shear = 0;
+
+  // The checkpoint, after the breaks up to its step (so the file never lacks one it holds).
+  void checkpoint() {
+    if (with_bonds(m_config) && is_root()) write_bond_breaks(m_dir / kBondBreaksFile, m_breaks);
+    write_checkpoint(m_dir / "checkpoint.h5", m_sim, m_progress);
+  }
   double m_previous_strain = 0.0;  // strain() after the previous step (for snapshot_every_strain)
   bool m_stop_asked = false;       // by RunControl::on_progress
   SimulationConfig m_resolved;     // what config.toml says: m_config with the derived values
@@ -430,6 +460,27 @@ void stop_on_interrupt_signals() {
   std::signal(SIGUSR1, on_interrupt_signal);
 }
 
+namespace {
+
+// What a cell of breakable grains is made of, as it is built.
+void print_aggregates(const ShearCell& cell) {
+  std::map<std::int64_t, std::int64_t> per_grain;
+  for (std::size_t p = 0; p < cell.gouge_count; ++p) ++per_grain[cell.particles.grain[p]];
+  std::int64_t low = std::numeric_limits<std::int64_t>::max(), high = 0;
+  for (const auto& [grain, count] : per_grain) {
+    low = std::min(low, count);
+    high = std::max(high, count);
+  }
+  const double grains = static_cast<double>(per_grain.size());
+  fmt::print(stderr,
+             "gouge run: {} breakable grains of {} particles ({:.1f} a grain, {} to {}), {} bonds: bonded "
+             "coordination {:.2f}\n",
+             per_grain.size(), cell.gouge_count, static_cast<double>(cell.gouge_count) / std::max(1.0, grains), low,
+             high, cell.bonds.size(), 2.0 * static_cast<double>(cell.bonds.size()) / std::max<double>(1.0, static_cast<double>(cell.gouge_count)));
+}
+
+}  // namespace
+
 RunSummary start_run(const SimulationConfig& config, const fs::path& run_dir,
                      const RunControl& control) {
   Communicator& comm = world_communicator();
@@ -445,6 +496,7 @@ RunSummary start_run(const SimulationConfig& config, const fs::path& run_dir,
   // Everything that can fail on bad input happens before the folder is made.
   const auto diameters = sample_diameters(config.psd, config.cell.particles, config.seed);
   ShearCell cell = build_shear_cell(config, diameters, psd_mean_diameter(config.psd));
+  if (with_bonds(config) && comm.is_root() && control.progress) print_aggregates(cell);
   Simulation sim(config, std::move(cell), comm);
   TopPlateMotion approach;
   approach.vertical = VerticalControl::approach;
@@ -463,7 +515,7 @@ RunSummary start_run(const SimulationConfig& config, const fs::path& run_dir,
     write_resolved_config(run_dir, resolved_config(config, sim));
     write_status(run_dir, "running", 0, 0.0);
     Runner runner(config, run_dir, std::move(sim), RunProgress{}, control);
-    return runner.run(comm.is_root() ? std::optional(TimeseriesWriter::create(run_dir / "timeseries.csv"))
+    return runner.run(comm.is_root() ? std::optional(TimeseriesWriter::create(run_dir / "timeseries.csv", with_bonds(config)))
                                      : std::nullopt);
   } catch (...) {
     // A run that failed before its first checkpoint leaves nothing behind.
@@ -501,7 +553,7 @@ RunSummary resume_run(const SimulationConfig& config, const fs::path& run_dir,
   const std::int64_t step = sim.step_count();
   write_status(run_dir, "running", step, shear_strain(sim, progress));
   Runner runner(config, run_dir, std::move(sim), progress, control);
-  return runner.run(comm.is_root() ? std::optional(TimeseriesWriter::resume(run_dir / "timeseries.csv", step))
+  return runner.run(comm.is_root() ? std::optional(TimeseriesWriter::resume(run_dir / "timeseries.csv", step, with_bonds(config)))
                                    : std::nullopt);
 }
 

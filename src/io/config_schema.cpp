@@ -262,7 +262,7 @@ std::vector<ConfigKey> make_keys() {
 
   keys.push_back(real_key(GOUGE_FIELD(plates, particle_diameter_m), "m", at_least(0),
                           "diameter of the particles glued to the plates; 0 = the mean gouge "
-                          "diameter"));
+                          "diameter (with grains.kind = aggregate: the small particles' diameter)"));
   // Plausible: as psd.mean_diameter_m.
   keys.back().plausible = auto_or(between(1e-6, 1));
   keys.push_back(real_key(GOUGE_FIELD(plates, jitter_xy_fraction), "plate-particle diameters",

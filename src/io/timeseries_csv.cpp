@@ -19,27 +19,34 @@ const std::vector<std::string>& timeseries_columns() {
   return columns;
 }
 
+const std::vector<std::string>& bond_timeseries_columns() {
+  static const std::vector<std::string> columns = {"intact_bonds", "broken_bonds_tension", "broken_bonds_shear"};
+  return columns;
+}
+
 namespace {
-std::string header_line() {
+std::string header_line(bool with_bonds) {
   std::string h;
   for (const auto& c : timeseries_columns()) h += (h.empty() ? "" : ",") + c;
+  if (with_bonds)
+    for (const auto& c : bond_timeseries_columns()) h += "," + c;
   return h + "\n";
 }
 }  // namespace
 
-TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path)
-    : m_out(path, OutputFile::Mode::append) {}
+TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path, bool with_bonds)
+    : m_out(path, OutputFile::Mode::append), m_with_bonds(with_bonds) {}
 
-TimeseriesWriter TimeseriesWriter::create(const std::filesystem::path& path) {
-  write_text_atomically(path, header_line());
-  return TimeseriesWriter(path);
+TimeseriesWriter TimeseriesWriter::create(const std::filesystem::path& path, bool with_bonds) {
+  write_text_atomically(path, header_line(with_bonds));
+  return TimeseriesWriter(path, with_bonds);
 }
 
 TimeseriesWriter TimeseriesWriter::resume(const std::filesystem::path& path,
-                                          std::int64_t keep_up_to_step) {
+                                          std::int64_t keep_up_to_step, bool with_bonds) {
   std::ifstream in(path);
   if (!in) throw Error(path.string() + ": missing: cannot resume the time series");
-  std::string line, kept = header_line();
+  std::string line, kept = header_line(with_bonds);
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
     if (in.eof()) break;  // a last line without its newline: torn by a crash or a full disk
@@ -54,18 +61,20 @@ TimeseriesWriter TimeseriesWriter::resume(const std::filesystem::path& path,
   }
   in.close();
   write_text_atomically(path, kept);
-  return TimeseriesWriter(path);
+  return TimeseriesWriter(path, with_bonds);
 }
 
 void TimeseriesWriter::append(const TimeseriesRow& r) {
   // 17 significant digits: the values read back exactly.
-  const std::string text = fmt::format(
+  std::string text = fmt::format(
       "{},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
-      "{:.17g},{:.17g},{:.17g},{:.17g},{},{:.17g}\n",
+      "{:.17g},{:.17g},{:.17g},{:.17g},{},{:.17g}",
       r.step, r.time_s, r.stage, r.shear_strain, r.shear_stress_pa, r.normal_stress_pa,
       r.shear_stress_top_pa, r.shear_stress_bottom_pa, r.normal_stress_top_pa,
       r.normal_stress_bottom_pa, r.friction_top, r.friction_bottom, r.friction, r.thickness_m,
       r.inertial_number, r.kinetic_energy_j, r.contacts, r.coordination);
+  if (m_with_bonds) text += fmt::format(",{},{},{}", r.intact_bonds, r.broken_bonds_tension, r.broken_bonds_shear);
+  text += "\n";
   const std::int64_t before = m_out.size();
   try {
     m_out.write(text);
