@@ -57,6 +57,18 @@ struct SnapshotContacts {
   std::size_t size() const { return id_i.size(); }
 };
 
+// The intact bonds of breakable grains (none for spherical grains or foreign dumps), each with
+// the loads of the last step: force_on_i_n is the bond's whole force on id_i (id_j gets the
+// opposite), normal_force_n its axial part, > 0 in tension; N and S are the terms of the
+// breaking criterion (a bond breaks at N > T or S > 1 - N).
+struct SnapshotBonds {
+  std::vector<std::int64_t> id_i, id_j, grain;
+  std::vector<Vec3> force_on_i_n;
+  std::vector<double> normal_force_n, shear_force_n, bending_moment_nm, twisting_moment_nm;
+  std::vector<double> normal_term, shear_term;
+  std::size_t size() const { return id_i.size(); }
+};
+
 struct Snapshot {
   std::int64_t step = 0;
   double time_s = 0.0;
@@ -67,6 +79,7 @@ struct Snapshot {
   std::string source;   // where it came from: "gouge", "liggghts", "lammps", "esys", ...
   SnapshotParticles particles;
   SnapshotContacts contacts;
+  SnapshotBonds bonds;
 };
 
 // The minimum-image displacement b - a in a (partly) periodic box.

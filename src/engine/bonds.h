@@ -62,6 +62,8 @@ class Bonds : public Interaction {
   void set_breaking(bool on) { m_breaking = on; }
   // After a restore: whether the pass before the checkpoint broke a bond (the step after it builds).
   void set_broke_in_last_pass(bool broke) { m_broke_in_last_pass = broke; }
+  // Per bond of list(): whether it was intact in the last pass.
+  const std::vector<std::uint8_t>& intact_flags() const { return m_intact; }
   // The bonds' forces of the last pass, for snapshots: per bond of list(), zero for a broken one.
   const std::vector<physics::BondForce>& last_forces() const { return m_force; }
 

@@ -78,6 +78,20 @@ void write_snapshot_hdf5(const std::filesystem::path& path, const Snapshot& s) {
     contacts.write("force_tangential", c.force_tangential_n);
     contacts.write("branch", c.branch_m);
     contacts.write("overlap", c.overlap_m);
+    if (s.bonds.size() > 0) {  // (breakable grains only: other snapshots are as before)
+      const auto& b = s.bonds;
+      const h5::Location bonds = root.create_group("bonds");
+      bonds.write("id_i", b.id_i);
+      bonds.write("id_j", b.id_j);
+      bonds.write("grain", b.grain);
+      bonds.write("force_on_i", b.force_on_i_n);
+      bonds.write("normal_force", b.normal_force_n);
+      bonds.write("shear_force", b.shear_force_n);
+      bonds.write("bending_moment", b.bending_moment_nm);
+      bonds.write("twisting_moment", b.twisting_moment_nm);
+      bonds.write("normal_term", b.normal_term);
+      bonds.write("shear_term", b.shear_term);
+    }
   });
 }
 
@@ -158,6 +172,26 @@ Snapshot read_snapshot_hdf5(const std::filesystem::path& path, SnapshotContent c
   if (everything) {
     c.overlap_m = contacts.read_doubles("overlap");
     expect_rows(contacts, "overlap", c.overlap_m, m, "id_i");
+  }
+  if (everything && root.exists("bonds")) {
+    const h5::Location bonds = root.open_group("bonds");
+    auto& b = s.bonds;
+    b.id_i = bonds.read_int64s("id_i");
+    const std::size_t nb = b.id_i.size();
+    b.id_j = bonds.read_int64s("id_j");
+    expect_rows(bonds, "id_j", b.id_j, nb, "id_i");
+    b.grain = bonds.read_int64s("grain");
+    expect_rows(bonds, "grain", b.grain, nb, "id_i");
+    b.force_on_i_n = bonds.read_vec3s("force_on_i");
+    expect_rows(bonds, "force_on_i", b.force_on_i_n, nb, "id_i");
+    const std::pair<const char*, std::vector<double>*> scalars[] = {
+        {"normal_force", &b.normal_force_n}, {"shear_force", &b.shear_force_n},
+        {"bending_moment", &b.bending_moment_nm}, {"twisting_moment", &b.twisting_moment_nm},
+        {"normal_term", &b.normal_term}, {"shear_term", &b.shear_term}};
+    for (const auto& [name, column] : scalars) {
+      *column = bonds.read_doubles(name);
+      expect_rows(bonds, name, *column, nb, "id_i");
+    }
   }
   return s;
 }

@@ -16,6 +16,8 @@
 
 #include "engine/checkpoint.h"
 #include "engine/simulation.h"
+#include "engine/state_snapshot.h"
+#include "io/snapshot_hdf5.h"
 #include "io/config_toml.h"
 #include "model/psd.h"
 #include "small_run.h"
@@ -256,6 +258,35 @@ TEST(BondedGrains, a_checkpoint_while_bonds_break_resumes_with_the_same_bits) {
     for (auto& r : second.take_bond_breaks()) breaks.push_back(r);
   }
   expect_same(straight, state_of(second, breaks));
+  std::filesystem::remove_all(folder);
+}
+
+// A snapshot holds the intact bonds with their loads, and reads back from its file as written.
+TEST(BondedGrains, snapshots_hold_the_intact_bonds_and_their_loads) {
+  const SimulationConfig config = breaking_config(12);
+  Simulation sim(config, cell_of(config));
+  shake(sim, 0.5, 11);
+  for (int s = 0; s < 300; ++s) sim.step();
+  const Snapshot s = snapshot_of(sim, 0.0);
+  ASSERT_GT(s.bonds.size(), 0u);
+  EXPECT_EQ(static_cast<std::int64_t>(s.bonds.size()), sim.bonds().intact_count());
+  EXPECT_LT(s.bonds.size(), sim.bonds().list().size() + 1);
+  for (std::size_t k = 0; k < s.bonds.size(); ++k) {
+    EXPECT_LT(s.bonds.id_i[k], s.bonds.id_j[k]);
+    // the force is its axial and its shear part, at right angles
+    const double f2 = norm2(s.bonds.force_on_i_n[k]);
+    const double parts = s.bonds.normal_force_n[k] * s.bonds.normal_force_n[k] + s.bonds.shear_force_n[k] * s.bonds.shear_force_n[k];
+    EXPECT_NEAR(f2, parts, 1e-9 * std::max(parts, 1e-30)) << k;
+    EXPECT_LE(s.bonds.normal_term[k], config.bonds.tension_cutoff);  // (intact)
+  }
+  const auto folder = testing::fresh_folder("bonded_snapshot");
+  std::filesystem::create_directories(folder);
+  write_snapshot_hdf5(folder / "s.h5", s);
+  const Snapshot back = read_snapshot_hdf5(folder / "s.h5", SnapshotContent::everything);
+  EXPECT_EQ(back.bonds.id_i, s.bonds.id_i);
+  EXPECT_EQ(back.bonds.grain, s.bonds.grain);
+  EXPECT_EQ(back.bonds.force_on_i_n, s.bonds.force_on_i_n);
+  EXPECT_EQ(back.bonds.shear_term, s.bonds.shear_term);
   std::filesystem::remove_all(folder);
 }
 
