@@ -52,6 +52,10 @@ template <typename T>
 auto contact_array(std::vector<T> SnapshotContacts::*member) {
   return [member](py::object self) { return view(self.cast<const Snapshot&>().contacts.*member, self); };
 }
+template <typename T>
+auto bond_array(std::vector<T> SnapshotBonds::*member) {
+  return [member](py::object self) { return view(self.cast<const Snapshot&>().bonds.*member, self); };
+}
 
 // Copies an (n, 3) array of doubles (any n; `what` names it in messages).
 std::vector<Vec3> vec3s(const py::array_t<double, py::array::c_style | py::array::forcecast>& a,
@@ -156,6 +160,18 @@ void bind_snapshot(py::module_& m) {
       .def_property_readonly("force_tangential_n", contact_array(&SnapshotContacts::force_tangential_n))
       .def_property_readonly("branch_m", contact_array(&SnapshotContacts::branch_m))
       .def_property_readonly("overlap_m", contact_array(&SnapshotContacts::overlap_m))
+      // breakable grains: the intact bonds and their loads (empty arrays otherwise)
+      .def_property_readonly("n_bonds", [](const Snapshot& s) { return s.bonds.size(); })
+      .def_property_readonly("bond_id_i", bond_array(&SnapshotBonds::id_i))
+      .def_property_readonly("bond_id_j", bond_array(&SnapshotBonds::id_j))
+      .def_property_readonly("bond_grain", bond_array(&SnapshotBonds::grain))
+      .def_property_readonly("bond_force_on_i_n", bond_array(&SnapshotBonds::force_on_i_n))
+      .def_property_readonly("bond_normal_force_n", bond_array(&SnapshotBonds::normal_force_n))
+      .def_property_readonly("bond_shear_force_n", bond_array(&SnapshotBonds::shear_force_n))
+      .def_property_readonly("bond_bending_moment_nm", bond_array(&SnapshotBonds::bending_moment_nm))
+      .def_property_readonly("bond_twisting_moment_nm", bond_array(&SnapshotBonds::twisting_moment_nm))
+      .def_property_readonly("bond_normal_term", bond_array(&SnapshotBonds::normal_term))
+      .def_property_readonly("bond_shear_term", bond_array(&SnapshotBonds::shear_term))
       .def_property_readonly(
           "contact_ends",
           [](const Snapshot& s) {  // a new (C, 2) array: the snapshot keeps the two ends apart

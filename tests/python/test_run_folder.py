@@ -43,6 +43,9 @@ def test_snapshot_arrays_are_the_files_datasets_without_copies(tiny_run):
                               ("contact_point_m", "contacts/contact_point"), ("branch_m", "contacts/branch")):
             assert np.array_equal(getattr(s, attr), f[dataset][()]), attr
         assert list(s.box_lo_m) == list(f["box/lo"][()])
+        # spherical grains: no bonds group in the file, empty bond arrays
+        assert "bonds" not in f
+        assert s.n_bonds == 0 and s.bond_force_on_i_n.shape == (0, 3) and s.bond_id_i.shape == (0,)
     # views of the snapshot's memory: the same buffer each time, read-only, kept alive by the array
     a, b = s.position_m, s.position_m
     assert not a.flags.owndata and not a.flags.writeable
