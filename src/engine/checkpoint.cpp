@@ -105,9 +105,11 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim,
     pairs.write("j", widen(whole.pairs.j));
     write_fields(pairs, whole.pairs);
     write_fields(f.create_group("walls"), whole.walls);
-    auto bonds = f.create_group("bonds");
-    write_fields(bonds, whole.bonds);
-    bonds.set_attribute("broke_in_last_step", static_cast<std::int64_t>(whole.bond_broke_in_last_step));
+    if (whole.bonds.size() > 0 || whole.bond_broke_in_last_step) {  // (breakable grains only)
+      auto bonds = f.create_group("bonds");
+      write_fields(bonds, whole.bonds);
+      bonds.set_attribute("broke_in_last_step", static_cast<std::int64_t>(whole.bond_broke_in_last_step));
+    }
     auto s = f.create_group("state");
     s.set_attribute("step", sim.step_count());
     s.set_attribute("time_s", sim.time_s());

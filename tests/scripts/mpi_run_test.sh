@@ -57,4 +57,9 @@ if "${MPI[@]}" -np 5 "$G" run -q --set cell.particles=100 --set cell.length_x_di
 fi
 grep -q "too small for 5 ranks" r5.err || { cat r5.err; echo "no clear error for 5 ranks"; exit 1; }
 [ ! -e r5 ] || { echo "a refused run left its folder"; exit 1; }
+# breakable grains run on one rank in this version: several are refused with a clear message
+if "${MPI[@]}" -np 2 "$G" run -q --set grains.kind=aggregate --set cell.particles=20 -o rb 2> rb.err; then
+  echo "a bonded cell on 2 ranks should have been refused"; exit 1
+fi
+grep -q "runs on one MPI rank" rb.err || { cat rb.err; echo "no clear error for a bonded cell on 2 ranks"; exit 1; }
 echo "all rank counts agree"
