@@ -28,11 +28,20 @@ hid_t native_type<std::int64_t>() { return H5T_NATIVE_INT64; }
 template <>
 hid_t native_type<std::uint8_t>() { return H5T_NATIVE_UINT8; }
 
+// Creation properties without HDF5's object time stamps: the same content gives the same bytes,
+// so that two runs' files compare with cmp, not only h5diff.
+Handle untimed(hid_t property_class) {
+  Handle p(H5Pcreate(property_class), H5Pclose);
+  H5Pset_obj_track_times(p.id(), false);
+  return p;
+}
+
 void write_dataset(const Location& loc, const std::string& name, hid_t type, const void* data,
                    int rank, const hsize_t* dims) {
   Handle space(H5Screate_simple(rank, dims, nullptr), H5Sclose);
   if (space.id() < 0) loc.fail("cannot create dataspace for " + name);
-  Handle dset(H5Dcreate2(loc.id(), name.c_str(), type, space.id(), H5P_DEFAULT, H5P_DEFAULT,
+  const Handle dcpl = untimed(H5P_DATASET_CREATE);
+  Handle dset(H5Dcreate2(loc.id(), name.c_str(), type, space.id(), H5P_DEFAULT, dcpl.id(),
                          H5P_DEFAULT),
               H5Dclose);
   if (dset.id() < 0) loc.fail("cannot create dataset " + name);
@@ -116,7 +125,8 @@ void Location::fail(const std::string& what) const {
 }
 
 Location Location::create_group(const std::string& name) const {
-  Handle g(H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  const Handle gcpl = untimed(H5P_GROUP_CREATE);
+  Handle g(H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, gcpl.id(), H5P_DEFAULT), H5Gclose);
   if (g.id() < 0) fail("cannot create group " + name);
   return Location(std::move(g), m_file, join(m_path, name));
 }
