@@ -45,8 +45,7 @@ void Bonds::remap(const ParticleStore& ps, std::size_t local_count) {
   }
   m_intact.assign(nb, 1);
   m_force.assign(nb, physics::BondForce{});
-  // each local particle's bonds, by the partner's id (the list is sorted by (id_i, id_j): as j
-  // the partners have the smaller ids, then as i the larger, each group in id order)
+  // every slot's bonds and bonded partners (CSR), each particle's by its partner's id
   const std::size_t slots_total = ps.size();
   std::vector<std::int32_t> count(slots_total + 1, 0);
   for (std::size_t k = 0; k < nb; ++k) {
@@ -70,8 +69,6 @@ void Bonds::remap(const ParticleStore& ps, std::size_t local_count) {
     bond_of[static_cast<std::size_t>(fill[i])] = static_cast<std::int32_t>(k);
     m_partner_slots[static_cast<std::size_t>(fill[i]++)] = m_slot_j[k];
   }
-  // a particle's bonds as j sorted by id_i, then as i by id_j (the list order is by (id_i,
-  // id_j), so as j they come by id_i already; as i by id_j too)
   m_first_of.assign(count.begin(), count.begin() + static_cast<std::ptrdiff_t>(local_count) + 1);
   m_bonds_of.assign(bond_of.begin(), bond_of.begin() + count[local_count]);
 }
