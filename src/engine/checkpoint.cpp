@@ -67,8 +67,18 @@ void write_fields(const h5::Location& group, const Fields& fields) {
 // keeps its default: `fill(v)` gets the arrays it lacks)
 template <class Fields, class Fill>
 void read_fields(const h5::Location& group, Fields& fields, Fill&& fill) {
+  const char* first_name = nullptr;
+  std::size_t rows = 0;
   for_each_field([&](const char* name, auto& v) {
     if (group.exists(name)) read_field(group, name, v); else fill(v);
+    // (one row an item in every array: a damaged file is refused here, not indexed past its end)
+    if (!first_name) {
+      first_name = name;
+      rows = v.size();
+    } else if (v.size() != rows) {
+      group.fail(std::string("dataset '") + name + "' has " + std::to_string(v.size()) + " rows, '" + first_name +
+                 "' " + std::to_string(rows));
+    }
   }, fields);
 }
 template <class Fields>
@@ -181,11 +191,12 @@ void read_checkpoint(const std::filesystem::path& path, Simulation& sim, RunProg
   whole.pairs.i = narrow(pairs.read_int64s("i"));
   whole.pairs.j = narrow(pairs.read_int64s("j"));
   read_fields(pairs, whole.pairs);
+  if (whole.pairs.j.size() != whole.pairs.i.size() || whole.pairs.spring_m.size() != whole.pairs.i.size())
+    pairs.fail("datasets 'i', 'j' and 'spring' differ in length");
   read_fields(f.open_group("walls"), whole.walls);
-  if (f.exists("bonds")) {  // (format 3)
-    auto bonds = f.open_group("bonds");
-    read_fields(bonds, whole.bonds);
-    whole.bond_broke_in_last_step = bonds.int64_attribute("broke_in_last_step") != 0;
+  if (f.exists("bonds")) {  // (format 3; read_checkpoint_cell read the list)
+    whole.bonds = std::move(whole.cell.bonds);
+    whole.bond_broke_in_last_step = f.open_group("bonds").int64_attribute("broke_in_last_step") != 0;
   }
   // (the motion first: restoring decides whether the next step rebuilds, which its plate speed is part of)
   TopPlateMotion motion;

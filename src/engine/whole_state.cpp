@@ -21,9 +21,12 @@ int role_rank(Role r) { return r == Role::gouge ? 0 : r == Role::bottom ? 1 : 2;
 
 // A pair as it goes to rank 0: the two global ids, then its fields (for_each_field of PairList).
 std::size_t pair_record_bytes() {
-  std::size_t bytes = 2 * sizeof(std::int64_t);
-  PairList none;
-  for_each_field([&](const char*, auto& v) { bytes += sizeof(typename std::decay_t<decltype(v)>::value_type); }, none);
+  static const std::size_t bytes = [] {
+    std::size_t b = 2 * sizeof(std::int64_t);
+    PairList none;
+    for_each_field([&](const char*, auto& v) { b += sizeof(typename std::decay_t<decltype(v)>::value_type); }, none);
+    return b;
+  }();
   return bytes;
 }
 

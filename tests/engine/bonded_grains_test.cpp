@@ -6,6 +6,7 @@
 // bits at 1 and 2 threads; a checkpoint in the middle of the breaking resumes with the bits and
 // the breaks of the run left alone.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 #include <omp.h>
 
 #include <cmath>
@@ -14,6 +15,7 @@
 #include <random>
 #include <set>
 
+#include "core/error.h"
 #include "engine/checkpoint.h"
 #include "engine/simulation.h"
 #include "engine/state_snapshot.h"
@@ -199,7 +201,8 @@ TEST(BondedGrains, bonds_break_once_each_and_their_pairs_become_contacts) {
   ASSERT_GT(breaks.size(), 10u);
   EXPECT_LT(breaks.size(), bonds_at_start);
   sim.step();  // (its list build drops the broken bonds from the bond list)
-  EXPECT_EQ(sim.bonds().list().size() + breaks.size() + sim.take_bond_breaks().size(), bonds_at_start);
+  const std::size_t last_breaks = sim.take_bond_breaks().size();
+  EXPECT_EQ(static_cast<std::size_t>(sim.bonds().intact_count()) + breaks.size() + last_breaks, bonds_at_start);
   // a broken bond whose particles are still near is an ordinary pair of the list now
   const auto& ps = sim.cell().particles;
   std::set<std::pair<std::int64_t, std::int64_t>> listed;
@@ -287,6 +290,37 @@ TEST(BondedGrains, snapshots_hold_the_intact_bonds_and_their_loads) {
   EXPECT_EQ(back.bonds.grain, s.bonds.grain);
   EXPECT_EQ(back.bonds.force_on_i_n, s.bonds.force_on_i_n);
   EXPECT_EQ(back.bonds.shear_term, s.bonds.shear_term);
+  std::filesystem::remove_all(folder);
+}
+
+// A checkpoint whose arrays of one group disagree in length is refused naming the dataset,
+// before anything indexes past an end.
+TEST(BondedGrains, a_checkpoint_with_arrays_of_unequal_length_is_refused) {
+  const SimulationConfig config = aggregate_config(3);
+  const auto folder = testing::fresh_folder("bonded_damaged");
+  std::filesystem::create_directories(folder);
+  const auto path = folder / "checkpoint.h5";
+  write_checkpoint(path, Simulation(config, cell_of(config)), RunProgress{});
+  {  // one row of 'grain' instead of one a particle
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    H5Ldelete(f, "particles/grain", H5P_DEFAULT);
+    const hsize_t one = 1;
+    const hid_t space = H5Screate_simple(1, &one, nullptr);
+    const hid_t d = H5Dcreate2(f, "particles/grain", H5T_NATIVE_INT64, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const std::int64_t value = 0;
+    H5Dwrite(d, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value);
+    H5Dclose(d);
+    H5Sclose(space);
+    H5Fclose(f);
+  }
+  try {
+    (void)read_checkpoint_cell(path);
+    ADD_FAILURE() << "a damaged checkpoint was read";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'grain' has 1 rows"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+  }
   std::filesystem::remove_all(folder);
 }
 
