@@ -72,7 +72,13 @@ struct LoadingConfig {
   std::int64_t compaction_max_steps = 400000;
 };
 
+// What a run is: the shear cell (the paper), or a bonded block read from files and pressed
+// between two planar walls that approach each other (ESyS-Particle's rot_compress:
+// engine/wall_compression_run, the [compression] keys).
+enum class RunKind { shear_cell, wall_compression };
+
 struct RunConfig {
+  RunKind kind = RunKind::shear_cell;
   double shear_strain = 0.5;             // stop at this engineering shear strain
   double timestep_s = 0.0;               // 0 = timestep_safety x Rayleigh time of smallest
                                          // (linear law: or x sqrt(m_min / k_n), if smaller)
@@ -118,6 +124,26 @@ struct BondsConfig {
   bool esys_conventions = false; // ESyS-Particle 2.3.5's half bending moment, r_i + r_j rest length, shear point
 };
 
+// A run of kind wall_compression: the particles and bonds of a block from two text files,
+// between planar walls at y = wall_lo_y_m and y = wall_hi_y_m (normal along y), each moving
+// toward the other at a speed ramped linearly from 0 to wall_speed_m_per_s over
+// wall_ramp_steps steps. The walls are elastic and frictionless: per particle k = pi r K, K =
+// wall_stiffness_modulus_pa (ESyS-Particle's elastic wall, NRotElasticWallPrms normalK = K).
+struct CompressionConfig {
+  std::string particles_file;               // "id x y z radius tag" a line (# comments)
+  std::string bonds_file;                   // "id1 id2 tag" a line; may be empty (no bonds)
+  double wall_lo_y_m = 0.0, wall_hi_y_m = 0.0;
+  double wall_speed_m_per_s = 0.01;         // each wall's, after the ramp
+  std::int64_t wall_ramp_steps = 0;
+  double wall_stiffness_modulus_pa = 1e10;  // K
+  std::int64_t steps = 100000;
+  double section_area_m2 = 0.0;             // for the axial stress; 0 = the block's x-z extent
+  // Viscous damping of every particle, F = -c m v and T = -c I omega (ESyS-Particle's
+  // LinDampingPrms and RotDampingPrms viscosity); 0 = none.
+  double linear_viscosity_per_s = 0.0;
+  double rotational_viscosity_per_s = 0.0;
+};
+
 struct SimulationConfig {
   std::uint64_t seed = 42;
   MaterialConfig material;
@@ -130,6 +156,7 @@ struct SimulationConfig {
   OutputConfig output;
   GrainsConfig grains;
   BondsConfig bonds;
+  CompressionConfig compression;
 };
 
 }  // namespace gouge

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include "engine/slots_by_id.h"
@@ -46,6 +47,20 @@ ContactLaw make_law(const SimulationConfig& config, double friction, double mean
   law.params.tangential_to_normal = config.contact.tangential_to_normal_stiffness;
   law.params.friction = friction;
   law.params.damping_ratio = physics::linear_damping_ratio_for_restitution(m.restitution);
+  return law;
+}
+
+// The walls of a wall_compression run: ESyS-Particle's elastic wall (Model/EWallInteraction),
+// a frictionless undamped spring k = pi r K per particle. The side-wall contact gives the law
+// r_i + r_j = 2 r, and radius-scaled springs are k = modulus (r_i + r_j) / 4: modulus 2 pi K.
+ContactLaw elastic_wall_law(double stiffness_modulus_pa) {
+  LinearSpringDashpotLaw law;
+  law.params.normal_stiffness_n_per_m = 0.0;
+  law.params.tangential_stiffness_n_per_m = 0.0;
+  law.params.stiffness_modulus_pa = 2.0 * std::numbers::pi * stiffness_modulus_pa;
+  law.params.tangential_to_normal = 0.0;
+  law.params.friction = 0.0;
+  law.params.damping_ratio = 0.0;
   return law;
 }
 
@@ -101,7 +116,9 @@ RunParameters derive_run_parameters(const SimulationConfig& config, const ShearC
   p.rayleigh_time_s = physics::rayleigh_time_s(r_min, config.material.density_kg_m3,
                                                config.material.shear_modulus_pa, config.material.poisson_ratio);
   p.law = make_law(config, config.material.friction, r_mean, Counterpart::particle);
-  p.wall_law = make_law(config, config.material.wall_friction, r_mean, Counterpart::rigid_wall);
+  p.wall_law = config.run.kind == RunKind::wall_compression
+                   ? elastic_wall_law(config.compression.wall_stiffness_modulus_pa)
+                   : make_law(config, config.material.wall_friction, r_mean, Counterpart::rigid_wall);
   p.max_overlap_fraction_limit = config.run.max_overlap_fraction;
   p.balance_bricks = config.run.balance_bricks;
   p.neighbour_skin_m = config.run.neighbour_skin_diameters * cell.mean_diameter_m;

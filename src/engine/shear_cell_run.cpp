@@ -22,6 +22,7 @@
 #include "engine/run_progress.h"
 #include "engine/simulation.h"
 #include "engine/state_snapshot.h"
+#include "engine/wall_compression_run.h"
 #include "io/bond_breaks_hdf5.h"
 #include "io/config_toml.h"
 #include "io/run_status_json.h"
@@ -483,6 +484,7 @@ void print_aggregates(const ShearCell& cell) {
 
 RunSummary start_run(const SimulationConfig& config, const fs::path& run_dir,
                      const RunControl& control) {
+  if (config.run.kind == RunKind::wall_compression) return start_wall_compression_run(config, run_dir, control);
   Communicator& comm = world_communicator();
   const auto not_empty = [&] {
     return Error(run_dir.string() + " already exists and is not empty: choose another -o, or "
@@ -530,6 +532,8 @@ RunSummary start_run(const SimulationConfig& config, const fs::path& run_dir,
 
 RunSummary resume_run(const SimulationConfig& config, const fs::path& run_dir,
                       const RunControl& control) {
+  if (config.run.kind == RunKind::wall_compression)
+    throw Error(run_dir.string() + ": a wall_compression run keeps no checkpoint in this version: start it again");
   const fs::path checkpoint = run_dir / "checkpoint.h5";
   Communicator& comm = world_communicator();
   // Before the checkpoint is read: another process may be writing it (one before its first

@@ -37,6 +37,7 @@ Simulation::Simulation(const SimulationConfig& config, ShearCell shear_cell, Com
   m_walls.y_hi_m = m_cell.box.hi.y;
   m_walls.law = m_parameters.wall_law;
   m_bonds = Bonds(std::move(m_cell.bonds), m_parameters.bond_law);
+  m_damping = ViscousDamping(config.compression.linear_viscosity_per_s, config.compression.rotational_viscosity_per_s);
   m_cell.bonds = BondList{};
   if (!m_bonds.empty() && comm.size() > 1)
     throw Error("a cell with bonded (breakable) grains runs on one MPI rank in this version: run it "
@@ -217,6 +218,25 @@ void Simulation::set_motion(const TopPlateMotion& motion) {
   m_rebuild_decided = false;  // (decided for the old motion's plate speed)
 }
 
+void Simulation::set_side_walls_y(double lo_m, double hi_m) {
+  if (!m_walls.present) throw Error("internal: the cell has no side walls to move (its box is periodic in y)");
+  if (m_walls.skin_m != std::numeric_limits<double>::infinity()) {
+    m_walls.skin_m = std::numeric_limits<double>::infinity();
+    m_walls.candidates_generation = 0;  // (lists every particle at the next pass)
+  }
+  m_walls.y_lo_m = lo_m;
+  m_walls.y_hi_m = hi_m;
+}
+
+std::pair<Vec3, Vec3> Simulation::side_wall_forces_n() const {
+  Vec3 lo{}, hi{};
+  for (std::size_t p = 0; p < m_walls.force_lo_n.size(); ++p) {
+    lo -= m_walls.force_lo_n[p];
+    hi -= m_walls.force_hi_n[p];
+  }
+  return {lo, hi};
+}
+
 void Simulation::set_body_acceleration(Vec3 acceleration_m_per_s2) {
   m_body_acceleration_m_per_s2 = acceleration_m_per_s2;
   m_rebuild_decided = false;
@@ -304,7 +324,7 @@ void Simulation::bonds_after_list_build() {
 
 ForcePassResult Simulation::compute_forces() {
   // the interactions added to the contacts, in the order of their terms in every particle's sum
-  Interaction* added[2];
+  Interaction* added[3];
   std::size_t count = 0;
   if (m_walls.present) added[count++] = &m_walls;
   if (!m_bonds.empty()) {
@@ -312,6 +332,7 @@ ForcePassResult Simulation::compute_forces() {
     m_bonds.set_clock(m_cell.box, m_step_count + 1, m_time_s + m_parameters.dt_s);
     added[count++] = &m_bonds;
   }
+  if (m_damping.active()) added[count++] = &m_damping;
   return gouge::compute_forces(m_parameters.law, m_parameters.dt_s, m_cell.box, m_cell.particles, local_count(), m_pairs,
                                std::span<Interaction* const>(added, count), &m_force_thread_shares);
 }

@@ -20,6 +20,7 @@
 #include "engine/pair_list.h"
 #include "engine/plate_control.h"
 #include "engine/run_parameters.h"
+#include "engine/viscous_damping.h"
 #include "engine/whole_state.h"
 #include "model/shear_cell.h"
 #include "core/simulation_config.h"
@@ -67,6 +68,13 @@ class Simulation {
   const NeighbourList& neighbours() const { return m_neighbours; }
   const SideWalls& walls() const { return m_walls; }
   const Bonds& bonds() const { return m_bonds; }  // of breakable grains (empty for spheres)
+  // Moves the side walls (y) to these planes before the next step (a wall_compression run moves
+  // them every step). From the first call on, every particle is checked against both walls in
+  // every force pass: a moving wall can reach a particle the last list build left out.
+  void set_side_walls_y(double lo_m, double hi_m);
+  // The side walls' summed forces ON the walls of the last force pass (the lower wall's, the
+  // upper wall's), in the order of the slots.
+  std::pair<Vec3, Vec3> side_wall_forces_n() const;
   // The bonds' breaks since the last call (the run records them: bond_breaks.h5).
   std::vector<BondBreakRecord> take_bond_breaks() { return m_bonds.take_breaks(); }
   const ContactLaw& law() const { return m_parameters.law; }
@@ -144,6 +152,7 @@ class Simulation {
   NeighbourList m_neighbours;
   SideWalls m_walls;
   Bonds m_bonds;
+  ViscousDamping m_damping;  // (none unless the configuration asks for it)
   Vec3 m_top_plate_velocity_m_per_s{};
   PlateForces m_plate_forces{};
   double m_time_s = 0.0;

@@ -320,6 +320,12 @@ std::vector<ConfigKey> make_keys() {
                              "the run fails if compaction has not converged after this many "
                              "steps"));
 
+  keys.push_back(choice_key<RunKind>(
+      GOUGE_FIELD(run, kind),
+      {{"shear_cell", RunKind::shear_cell}, {"wall_compression", RunKind::wall_compression}},
+      "shear_cell: the shear cell (packing, compaction, shear); wall_compression: a bonded block "
+      "read from files ([compression]) pressed between two approaching planar walls "
+      "(docs/engine.md, Wall compression)"));
   keys.push_back(real_key(GOUGE_FIELD(run, shear_strain), "", at_least(0),
                           "the run stops at this engineering shear strain (0: after "
                           "compaction)"));
@@ -428,7 +434,40 @@ std::vector<ConfigKey> make_keys() {
                              "LAMMPS bpm's smoothing: all bond forces x (1 - B^4), B = N + S"));
   keys.push_back(boolean_key(GOUGE_FIELD(bonds, esys_conventions),
                              "ESyS-Particle 2.3.5's conventions: half the bending moment, the rest "
-                             "length r_i + r_j, the shear force at the radius-ratio point"));
+                             "length r_i + r_j, the shear force at the radius-ratio point; in a "
+                             "wall_compression run also the particle mass density x r^3 (no 4 pi / 3)"));
+
+  keys.push_back(text_key(GOUGE_FIELD(compression, particles_file),
+                          "wall_compression: the block's particles, one \"id x y z radius tag\" a line "
+                          "(# comments; relative to the configuration file's folder)"));
+  keys.push_back(text_key(GOUGE_FIELD(compression, bonds_file),
+                          "wall_compression: the block's bonds, one \"id1 id2 tag\" a line (ids of "
+                          "particles_file; \"\" = none); each a brittle-beam bond ([bonds]) made at the "
+                          "positions read"));
+  keys.push_back(real_key(GOUGE_FIELD(compression, wall_lo_y_m), "m", any(),
+                          "wall_compression: the lower wall's plane y at the start (normal +y)"));
+  keys.push_back(real_key(GOUGE_FIELD(compression, wall_hi_y_m), "m", any(),
+                          "wall_compression: the upper wall's plane y at the start (normal -y); above "
+                          "wall_lo_y_m"));
+  keys.push_back(real_key(GOUGE_FIELD(compression, wall_speed_m_per_s), "m/s", above(0),
+                          "wall_compression: each wall's speed toward the other after the ramp"));
+  keys.push_back(integer_key(GOUGE_FIELD(compression, wall_ramp_steps), "steps", at_least(0),
+                             "wall_compression: the walls' speed grows linearly from 0 over this many "
+                             "steps (speed x step / ramp at step n < ramp)"));
+  keys.push_back(real_key(GOUGE_FIELD(compression, wall_stiffness_modulus_pa), "Pa", above(0),
+                          "wall_compression: K of the elastic frictionless walls, k = pi r K per "
+                          "particle (ESyS-Particle's elastic wall, normalK = K)"));
+  keys.push_back(integer_key(GOUGE_FIELD(compression, steps), "steps", at_least(1),
+                             "wall_compression: the run stops after this many steps"));
+  keys.push_back(real_key(GOUGE_FIELD(compression, section_area_m2), "m^2", at_least(0),
+                          "wall_compression: the section for the axial stress (mean wall force / "
+                          "this); 0 = the block's extent in x times its extent in z"));
+  keys.push_back(real_key(GOUGE_FIELD(compression, linear_viscosity_per_s), "1/s", at_least(0),
+                          "viscous damping of every free particle, F = -c m v (ESyS-Particle's "
+                          "LinDampingPrms viscosity); 0 = none"));
+  keys.push_back(real_key(GOUGE_FIELD(compression, rotational_viscosity_per_s), "1/s", at_least(0),
+                          "viscous damping of every free particle's spin, T = -c I omega "
+                          "(ESyS-Particle's RotDampingPrms viscosity); 0 = none"));
 
   // Not a field: the parser keeps what was given (every setting adds to the list); what is
   // written is the keys whose values are outside their plausible range, so that a resolved
@@ -606,6 +645,7 @@ const std::vector<ConfigTable>& config_tables() {
       {"output", "what is written to the run folder, and how often"},
       {"grains", "what a grain is: an unbreakable sphere, or a breakable aggregate of bonded particles"},
       {"bonds", "the brittle-beam bonds of breakable grains (ESyS-Particle's BrittleBeamPrms)"},
+      {"compression", "run.kind = wall_compression: a bonded block read from files between two approaching walls"},
       {"checks", "values outside their plausible range that are meant"},
   };
   return tables;

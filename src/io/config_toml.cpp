@@ -161,6 +161,16 @@ class ConfigBuilder {
   }
 
   void check_consistency() {
+    if (config_.run.kind == RunKind::wall_compression) {
+      const CompressionConfig& c = config_.compression;
+      if (c.particles_file.empty())
+        fail({"compression.particles_file", "run.kind"},
+             "run.kind = \"wall_compression\" needs compression.particles_file, the block's particles");
+      if (!(c.wall_hi_y_m > c.wall_lo_y_m))
+        fail({"compression.wall_hi_y_m", "compression.wall_lo_y_m", "run.kind"},
+             fmt::format("compression.wall_hi_y_m = {} must be above compression.wall_lo_y_m = {}",
+                         format_toml_value(c.wall_hi_y_m), format_toml_value(c.wall_lo_y_m)));
+    }
     const PsdConfig& psd = config_.psd;
     switch (psd.kind) {
       case PsdKind::gaussian:
@@ -308,7 +318,8 @@ class ConfigBuilder {
         const auto* text = node.as_string();
         if (!text) wrong_type();
         std::string resolved = text->get();
-        if (key.full_name() == "psd.file" && !resolved.empty())
+        if ((key.full_name() == "psd.file" || key.full_name() == "compression.particles_file" ||
+             key.full_name() == "compression.bonds_file") && !resolved.empty())
           resolved = std::filesystem::absolute(base_folder / resolved).lexically_normal().string();
         if (key.full_name() == kAllowImplausibleKey) allow_implausible(key, resolved, where);
         value = resolved;

@@ -1,0 +1,75 @@
+#include "model/file_block.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
+#include <unordered_map>
+
+#include "core/error.h"
+#include "io/block_files.h"
+
+namespace gouge {
+
+FileBlock build_file_block(const SimulationConfig& config) {
+  const CompressionConfig& c = config.compression;
+  const auto rows = read_block_particles(c.particles_file);
+  const auto bond_rows = c.bonds_file.empty() ? std::vector<BlockBondRow>{} : read_block_bonds(c.bonds_file);
+
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  Vec3 lo{inf, inf, inf}, hi{-inf, -inf, -inf};
+  double r_max = 0.0, r_sum = 0.0;
+  for (const auto& r : rows) {
+    if (!(r.position_m.y > c.wall_lo_y_m && r.position_m.y < c.wall_hi_y_m))
+      throw Error(fmt::format("{}: particle {} (y = {}) is not between the walls at y = {} and {} "
+                              "(compression.wall_lo_y_m, wall_hi_y_m)",
+                              c.particles_file, r.id, r.position_m.y, c.wall_lo_y_m, c.wall_hi_y_m));
+    lo = {std::min(lo.x, r.position_m.x - r.radius_m), 0.0, std::min(lo.z, r.position_m.z - r.radius_m)};
+    hi = {std::max(hi.x, r.position_m.x + r.radius_m), 0.0, std::max(hi.z, r.position_m.z + r.radius_m)};
+    r_max = std::max(r_max, r.radius_m);
+    r_sum += r.radius_m;
+  }
+  const double extent_x = hi.x - lo.x, extent_z = hi.z - lo.z;
+  // (the neighbour cutoff is at most 2 r_max + the skin, well under 4 r_max for any sane skin)
+  const double margin = std::max({extent_x, extent_z, 8.0 * r_max});
+
+  FileBlock block;
+  block.shift_m = {margin - lo.x, 0.0, margin - lo.z};
+  block.section_area_m2 = c.section_area_m2 > 0.0 ? c.section_area_m2 : extent_x * extent_z;
+  ShearCell& cell = block.cell;
+  cell.box.lo = {0.0, c.wall_lo_y_m, 0.0};
+  cell.box.hi = {extent_x + 2.0 * margin, c.wall_hi_y_m, extent_z + 2.0 * margin};
+  cell.box.periodic = {true, false, false};
+  ParticleStore& ps = cell.particles;
+  const double density = config.material.density_kg_m3;
+  for (const auto& r : rows) {
+    ps.add(r.id, Role::gouge, r.radius_m, density, r.position_m + block.shift_m, 0);
+    if (config.bonds.esys_conventions) {
+      // ESyS-Particle's mass: density r^3 (its unit sphere has mass 1), inertia 0.4 m r^2
+      const double m = density * r.radius_m * r.radius_m * r.radius_m;
+      ps.mass_kg.back() = m;
+      ps.inverse_mass.back() = 1.0 / m;
+      ps.inverse_inertia.back() = 1.0 / (0.4 * m * r.radius_m * r.radius_m);
+    }
+  }
+  cell.gouge_count = ps.size();
+  cell.bottom_begin = cell.bottom_end = cell.top_begin = cell.top_end = ps.size();
+  cell.mean_diameter_m = 2.0 * r_sum / static_cast<double>(rows.size());
+  cell.plate_diameter_m = 0.0;
+
+  std::unordered_map<std::int64_t, std::int32_t> slot_of;
+  for (std::size_t k = 0; k < rows.size(); ++k) slot_of[rows[k].id] = static_cast<std::int32_t>(k);
+  std::vector<std::pair<std::int32_t, std::int32_t>> pairs;
+  pairs.reserve(bond_rows.size());
+  for (const auto& b : bond_rows) {
+    const auto a = slot_of.find(b.id_a), z = slot_of.find(b.id_b);
+    if (a == slot_of.end() || z == slot_of.end())
+      throw Error(fmt::format("{}:{}: particle id {} is not in {}", c.bonds_file, b.line,
+                              a == slot_of.end() ? b.id_a : b.id_b, c.particles_file));
+    pairs.emplace_back(a->second, z->second);
+  }
+  cell.bonds = make_bonds(ps, pairs, cell.box);
+  return block;
+}
+
+}  // namespace gouge
