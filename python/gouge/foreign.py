@@ -1,11 +1,18 @@
 """gouge.read: another code's dumps (docs/readers.md) as gouge.Snapshot objects."""
+from __future__ import annotations
+
 import os
 import warnings
+from collections.abc import Iterable
+from typing import Any
 
 from . import _gouge
+from ._gouge import Snapshot
+
+PathOrPaths = str | os.PathLike[str] | Iterable[str | os.PathLike[str]]
 
 
-def _text(key, value):
+def _text(key: str, value: Any) -> Any:
     """A keyword's value as the command line would spell it."""
     if isinstance(value, (bool, float)) or key in ("box",):
         return value
@@ -17,13 +24,13 @@ def _text(key, value):
     return str(value)
 
 
-def _paths(value):
+def _paths(value: PathOrPaths) -> list[str]:
     if isinstance(value, (str, os.PathLike)):
         return [os.fspath(value)]
     return [os.fspath(v) for v in value]
 
 
-def read(format, contacts, particles, **options):
+def read(format: str, contacts: PathOrPaths, particles: PathOrPaths, **options: Any) -> list[Snapshot]:
     """Reads another code's run with gouge's readers, exactly as `gouge convert` and
     `gouge analyze --format` do, and returns its snapshots (gouge.Snapshot) in step order.
 

@@ -1,6 +1,13 @@
 """gouge.analyze: the percolation measures of a contact network (docs/analysis.md), by the C++
 code of `gouge analyze`, for a gouge.Snapshot or for any network given as numpy arrays."""
+from __future__ import annotations
+
+import warnings
+from collections.abc import Sequence
+from typing import Any, Literal
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _gouge
 from ._gouge import Error, Snapshot
@@ -13,19 +20,31 @@ WALL_LOWEST = -5                 # -3 / -4 side walls, -5 any other wall: not in
 _TOPOLOGY_KEYS = ("label", "size", "contacts", "top_particles", "bottom_particles", "particle_ids")
 
 
+def _number(value: Any, unit: str = "") -> str:
+    return "None" if value is None else f"{value:.4g}{unit}"
+
+
 class NetworkAnalysis(dict):
     """The object `gouge analyze --json` prints for a snapshot (docs/analysis-files.md,
     snapshots.jsonl), as a dict, with the particle ids of every spanning cluster added under
-    thresholds[k]["spanning"][l]["particle_ids"]. The headline numbers are attributes too."""
+    thresholds[k]["spanning"][l]["particle_ids"]. The headline numbers are attributes too,
+    named as the dict's keys and the analysis files' columns (F_c_rel: F_c / F_max)."""
 
     F_c = property(lambda self: self["F_c"], doc="percolation threshold, N (None: never spans)")
     F_max = property(lambda self: self["F_max"], doc="largest force, N")
     F_mean = property(lambda self: self["F_mean"], doc="mean force, N")
-    F_c_over_F_max = property(lambda self: self["F_c_rel"], doc="F_c / F_max")
+    F_c_rel = property(lambda self: self["F_c_rel"], doc="F_c / F_max (per_snapshot.csv's F_c_rel)")
     F_c_over_F_mean = property(lambda self: self["F_c_over_F_mean"], doc="F_c / F_mean")
     K_plus_1 = property(lambda self: self["K_plus_1"], doc="particles in the spanning cluster at F_c")
 
-    def threshold(self, name="1Fc"):
+    @property
+    def F_c_over_F_max(self) -> float | None:
+        """Deprecated: F_c_rel, the name of the dict's key and of the analysis files' column."""
+        warnings.warn("NetworkAnalysis.F_c_over_F_max is deprecated: use F_c_rel (the same number, named as in "
+                      "per_snapshot.csv and snapshots.jsonl)", DeprecationWarning, stacklevel=2)
+        return self["F_c_rel"]
+
+    def threshold(self, name: str = "1Fc") -> dict[str, Any]:
         """The result at a named threshold ("1Fc", "0.9Fc", "0.3Fmax", "2Fmean", "0.001N")."""
         for t in self["thresholds"]:
             if t["name"] == name:
@@ -33,12 +52,25 @@ class NetworkAnalysis(dict):
         names = ", ".join(t["name"] for t in self["thresholds"])
         raise Error(f"threshold '{name}': not analysed (analysed: {names}; pass thresholds=[...])")
 
-    def spanning_clusters(self, threshold="1Fc"):
+    def spanning_clusters(self, threshold: str = "1Fc") -> list[np.ndarray]:
         """The particle ids of each distinct spanning cluster at the threshold, largest first."""
         return [c["particle_ids"] for c in self.threshold(threshold)["spanning"]]
 
+    def __repr__(self) -> str:
+        # The dict itself holds every cluster's particle ids and every curve (tens of kB): the
+        # repr gives the headline numbers; dict(a) or a["thresholds"] shows the rest.
+        names = [t.get("name", "?") for t in self.get("thresholds", [])]
+        shown = ", ".join(names[:4]) + (f", ... ({len(names)})" if len(names) > 4 else "")
+        return (f"<gouge.NetworkAnalysis F_c={_number(self.get('F_c'), ' N')} "
+                f"F_c_rel={_number(self.get('F_c_rel'))} K_plus_1={self.get('K_plus_1')} "
+                f"F_mean={_number(self.get('F_mean'), ' N')} F_max={_number(self.get('F_max'), ' N')} "
+                f"contacts={self.get('n_force_contacts', '?')} thresholds=[{shown}]; a dict of {len(self)} keys>")
 
-def _array(value, name, dtype, shape_text, ndim):
+    def _repr_pretty_(self, printer: Any, cycle: bool) -> None:  # IPython and Jupyter
+        printer.text(repr(self))
+
+
+def _array(value: Any, name: str, dtype: Any, shape_text: str, ndim: tuple[int, ...]) -> np.ndarray:
     a = np.asarray(value)
     if a.ndim not in ndim:
         raise Error(f"{name}: expected an array of shape {shape_text}, got shape {a.shape}")
@@ -50,7 +82,7 @@ def _array(value, name, dtype, shape_text, ndim):
     return np.ascontiguousarray(a, dtype=dtype)
 
 
-def _roles(n, roles, top, bottom):
+def _roles(n: int, roles: ArrayLike | None, top: ArrayLike | None, bottom: ArrayLike | None) -> np.ndarray:
     if roles is not None:
         r = _array(roles, "roles", np.int64, f"({n},)", (1,))
         if len(r) != n:
@@ -75,10 +107,13 @@ def _roles(n, roles, top, bottom):
     return r
 
 
-def analyze(snapshot=None, *, ends=None, forces=None, roles=None, top=None, bottom=None,
-            n_particles=None, particle_ids=None, positions=None, radii=None, branches=None,
-            box=None, periodic=(False, False, False), shear_axis=0, normal_axis=2,
-            thresholds=None, force="total"):
+def analyze(snapshot: Snapshot | None = None, *, ends: ArrayLike | None = None, forces: ArrayLike | None = None,
+            roles: ArrayLike | None = None, top: ArrayLike | None = None, bottom: ArrayLike | None = None,
+            n_particles: int | None = None, particle_ids: ArrayLike | None = None,
+            positions: ArrayLike | None = None, radii: ArrayLike | None = None, branches: ArrayLike | None = None,
+            box: tuple[ArrayLike, ArrayLike] | None = None, periodic: Sequence[bool] = (False, False, False),
+            shear_axis: int = 0, normal_axis: int = 2, thresholds: Sequence[str] | None = None,
+            force: Literal["total", "normal"] = "total") -> NetworkAnalysis:
     """The force-network measures of one snapshot, as `gouge analyze` computes them.
 
     Either a gouge.Snapshot (from gouge.Run, gouge.read, gouge.read_snapshot), or a network:
@@ -98,7 +133,7 @@ def analyze(snapshot=None, *, ends=None, forces=None, roles=None, top=None, bott
         if not isinstance(snapshot, Snapshot):
             raise Error(f"analyze: expected a gouge.Snapshot, got {type(snapshot).__name__} "
                         "(or give the network as ends=..., forces=...)")
-        return NetworkAnalysis(_gouge.analyze_snapshot(snapshot, thresholds, force))
+        return NetworkAnalysis(_gouge.analyze_snapshot(snapshot, None if thresholds is None else list(thresholds), force))
     if ends is None or forces is None:
         raise Error("analyze: give a gouge.Snapshot, or the network as ends=(C, 2) and forces=(C,) or (C, 3)")
     ends = _array(ends, "ends", np.int64, "(C, 2)", (2,))
@@ -139,7 +174,7 @@ def analyze(snapshot=None, *, ends=None, forces=None, roles=None, top=None, bott
         _gouge.make_snapshot(ids, _roles(n, roles, top, bottom), rad, pos, ends[:, 0].copy(), ends[:, 1].copy(),
                              f, np.zeros((c, 3)), br, np.zeros((c, 3)), lo, hi, [bool(p) for p in periodic],
                              int(shear_axis), int(normal_axis), 0, 0.0, 0.0, "numpy"),
-        thresholds, force)
+        None if thresholds is None else list(thresholds), force)
     if not (has_positions or branches is not None):
         for t in result["thresholds"]:
             t["spanning"] = [{k: s[k] for k in _TOPOLOGY_KEYS if k in s} for s in t["spanning"]]

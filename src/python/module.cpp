@@ -4,6 +4,9 @@
 
 PYBIND11_MODULE(_gouge, m) {
   m.doc() = "gouge's C++ code (snapshots, analysis, readers, simulation); use the gouge package";
+  m.attr("__version__") = GOUGE_VERSION;  // the project's version (CMakeLists.txt)
+  // The Python the module was compiled against, for the package's message when another one loads it.
+  m.attr("built_for_python") = PY_VERSION;
   // gouge::Error carries the message the CLI prints after "error: " (file, line, key, what was
   // expected); it becomes gouge.Error, a ValueError, so that `except ValueError` catches it too.
   static gouge::python::py::exception<gouge::Error> error(m, "Error", PyExc_ValueError);

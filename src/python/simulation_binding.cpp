@@ -53,7 +53,8 @@ py::dict run_with_python(const fs::path& dir, const PythonRunOptions& options, S
         d["stage"] = r.stage;
         d["step"] = r.step;
         d["shear_strain"] = r.shear_strain;
-        d["fraction_done"] = r.fraction_done;
+        // of the stage; None where the engine does not know it (approach, compaction)
+        d["fraction_done"] = r.fraction_done < 0 ? py::object(py::none()) : py::object(py::float_(r.fraction_done));
         d["text"] = r.text;
         options.progress(d);
       }

@@ -79,8 +79,9 @@ def test_bad_arrays_name_the_argument():
 def test_missing_folders_and_files(tmp_path):
     with pytest.raises(gouge.Error, match="no such run folder"):
         gouge.Run(tmp_path / "absent")
-    (tmp_path / "empty").mkdir()
-    run = gouge.Run(tmp_path / "empty")
+    (tmp_path / "started").mkdir()
+    (tmp_path / "started" / "config.toml").write_text("seed = 1\n")  # a run that has just begun
+    run = gouge.Run(tmp_path / "started")
     with pytest.raises(gouge.Error, match="gouge analyze"):
         run.per_snapshot
     with pytest.raises(gouge.Error, match="timeseries.csv"):

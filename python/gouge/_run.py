@@ -1,23 +1,35 @@
-"""A gouge run folder (docs/run-folder.md) and its analysis (docs/analysis-files.md)."""
+"""A gouge run folder (docs/run-folder.md) and its analysis (docs/analysis-files.md).
+
+(This module was gouge.run until 0.1.0; `from gouge.run import Run` still works, while
+gouge.run itself is now the function that runs a simulation, as `gouge run` does.)"""
+from __future__ import annotations
+
 import json
 import os
 import tomllib
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from functools import cached_property
 from pathlib import Path
+from typing import Any, overload
 
 import pandas as pd
 
 from . import _gouge
-from ._gouge import Error
+from ._gouge import Error, Snapshot
+
+PathLike = str | os.PathLike[str]
+
+# What makes a folder a run folder: any of what `gouge run`, `gouge convert` or `gouge analyze`
+# writes there (the report's test, src/report/run_report.cpp, with config.toml and the status).
+_RUN_FOLDER_SIGNS = ("config.toml", "run_status.json", "timeseries.csv", "snapshots", "analysis")
 
 
-def read_snapshot(path):
+def read_snapshot(path: PathLike) -> Snapshot:
     """One gouge snapshot file (.h5) as a gouge.Snapshot."""
     return _gouge.read_snapshot(os.fspath(path))
 
 
-def read_timeseries(path):
+def read_timeseries(path: PathLike) -> pd.DataFrame:
     """timeseries.csv as a DataFrame: the columns of the file in its order (units in their
     names), read by gouge's own reader (a last line still being written is left out)."""
     path = Path(path)
@@ -37,27 +49,45 @@ def read_timeseries(path):
     return frame
 
 
-class SnapshotList(Sequence):
+class SnapshotList(Sequence[Snapshot]):
     """The snapshots of a run, in step order, read from their files only when indexed."""
 
-    def __init__(self, files):
-        self.files = list(files)
+    def __init__(self, files: Iterable[Path]) -> None:
+        self.files: list[Path] = list(files)
 
-    def __len__(self):
+    def __len__(self) -> int:
         return len(self.files)
 
-    def __getitem__(self, index):
+    @overload
+    def __getitem__(self, index: int) -> Snapshot: ...
+    @overload
+    def __getitem__(self, index: slice) -> SnapshotList: ...
+
+    def __getitem__(self, index: int | slice) -> Snapshot | SnapshotList:
         if isinstance(index, slice):
             return SnapshotList(self.files[index])
         return read_snapshot(self.files[index])
 
     @property
-    def steps(self):
+    def steps(self) -> list[int]:
         """The step of each snapshot, from its file name (snapshot_<step>.h5)."""
         return [int(f.stem.split("_")[-1]) for f in self.files]
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"<{len(self)} snapshots>"
+
+
+def _check_run_folder(path: Path) -> None:
+    if path.is_dir():
+        if any((path / name).exists() for name in _RUN_FOLDER_SIGNS):
+            return
+        raise Error(f"{path}: not a gouge run folder (none of config.toml, run_status.json, timeseries.csv, "
+                    f"snapshots/, analysis/ is there); gouge.simulate(config, {os.fspath(path)!r}) or "
+                    f"`gouge run -o {os.fspath(path)}` makes one, `gouge convert` one from another code's dumps")
+    if path.is_file():
+        hint = "; a snapshot file is read with gouge.read_snapshot(path)" if path.suffix == ".h5" else ""
+        raise Error(f"{path}: a file, not a run folder{hint}")
+    raise Error(f"{path}: no such run folder")
 
 
 class Run:
@@ -70,27 +100,28 @@ class Run:
     per_snapshot      analysis/per_snapshot.csv as a DataFrame (after `gouge analyze`)
     table2, correlations, friction_drops   the other analysis tables as DataFrames
     snapshot_analyses analysis/snapshots.jsonl: one dict per snapshot (curves, histograms)
+
+    A folder that holds nothing a run writes is refused here, not at first use.
     """
 
-    def __init__(self, path):
+    def __init__(self, path: PathLike) -> None:
         self.path = Path(path)
-        if not self.path.is_dir():
-            raise Error(f"{self.path}: no such run folder")
+        _check_run_folder(self.path)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"gouge.Run({os.fspath(self.path)!r})"
 
-    def _file(self, name, made_by):
+    def _file(self, name: PathLike, made_by: str) -> Path:
         f = self.path / name
         if not f.is_file():
             raise Error(f"{f}: not there ({made_by})")
         return f
 
-    def _analysis_file(self, name):
+    def _analysis_file(self, name: str) -> Path:
         return self._file(Path("analysis") / name, f"run `gouge analyze {self.path}` first")
 
     @cached_property
-    def config(self):
+    def config(self) -> dict[str, Any]:
         f = self._file("config.toml", "written by gouge run")
         try:
             with open(f, "rb") as fh:
@@ -99,39 +130,39 @@ class Run:
             raise Error(f"{f}: {e}") from None
 
     @property
-    def status(self):
+    def status(self) -> dict[str, Any]:
         with open(self._file("run_status.json", "written by gouge run"), encoding="utf-8") as fh:
             return json.load(fh)
 
     @cached_property
-    def timeseries(self):
+    def timeseries(self) -> pd.DataFrame:
         return read_timeseries(self._file("timeseries.csv", "written by gouge run"))
 
     @property
-    def snapshots(self):
+    def snapshots(self) -> SnapshotList:
         return SnapshotList(sorted((self.path / "snapshots").glob("snapshot_*.h5")))
 
     @property
-    def has_analysis(self):
+    def has_analysis(self) -> bool:
         return (self.path / "analysis" / "per_snapshot.csv").is_file()
 
     @cached_property
-    def per_snapshot(self):
+    def per_snapshot(self) -> pd.DataFrame:
         return pd.read_csv(self._analysis_file("per_snapshot.csv"))
 
     @cached_property
-    def table2(self):
+    def table2(self) -> pd.DataFrame:
         return pd.read_csv(self._analysis_file("summary_table2.csv"))
 
     @cached_property
-    def correlations(self):
+    def correlations(self) -> pd.DataFrame:
         return pd.read_csv(self._analysis_file("correlations.csv"))
 
     @cached_property
-    def friction_drops(self):
+    def friction_drops(self) -> pd.DataFrame:
         return pd.read_csv(self._analysis_file("friction_drops.csv"))
 
     @cached_property
-    def snapshot_analyses(self):
+    def snapshot_analyses(self) -> list[dict[str, Any]]:
         with open(self._analysis_file("snapshots.jsonl"), encoding="utf-8") as fh:
             return [json.loads(line) for line in fh if line.strip()]
