@@ -8,7 +8,10 @@ BUILD_PKGS=(build-essential cmake ninja-build pkg-config
   libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev libopenmpi-dev
   pybind11-dev python3-dev)
 # python3-numpy, -pandas, -matplotlib: the Python package (docs/python.md) needs them to run.
+# python3-venv, -pip, -setuptools, -wheel: `pip install .` into a venv (the python_pip_install test);
+# python3-tqdm: the progress bar of gouge.simulate; python3-nbclient, -ipykernel: the notebook test.
 TEST_PKGS=(python3 python3-h5py python3-numpy python3-pandas python3-matplotlib python3-pytest
+  python3-venv python3-pip python3-setuptools python3-wheel python3-tqdm python3-nbclient python3-ipykernel
   python3-vtk9 chromium liggghts lammps openmpi-bin slurmctld slurmd slurm-client)
 want=("${BUILD_PKGS[@]}")
 [ "${GOUGE_BUILD_ONLY:-0}" = 1 ] || want+=("${TEST_PKGS[@]}")

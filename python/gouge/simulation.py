@@ -173,6 +173,10 @@ class _Bar:
 
     def __call__(self, report: ProgressReport) -> None:
         fraction = report["fraction_done"]
+        detail = report["text"].split("  step ")[0]
+        detail = detail[len(report["stage"]):].strip() if detail.startswith(report["stage"]) else detail
+        if self.bar is not None:
+            self.bar.set_postfix_str(detail, refresh=False)
         if report["stage"] != self.stage:
             self.stage, self.step = report["stage"], report["step"]
             total = None if fraction is None else 1.0
@@ -181,13 +185,11 @@ class _Bar:
             if self.bar is None:
                 self.bar = self.tqdm(total=total, desc=self.stage, bar_format=bar_format, unit=" steps",
                                      mininterval=0.5, dynamic_ncols=True)
+                self.bar.set_postfix_str(detail, refresh=False)
             else:
                 self.bar.set_description_str(self.stage, refresh=False)
                 self.bar.bar_format = bar_format
-                self.bar.reset(total=total)
-        detail = report["text"].split("  step ")[0]
-        detail = detail[len(self.stage):].strip() if detail.startswith(self.stage) else detail
-        self.bar.set_postfix_str(detail, refresh=False)
+                self.bar.reset(total=total)  # (shows the new stage with its own numbers)
         if fraction is None:
             self.bar.update(report["step"] - self.step)
             self.step = report["step"]

@@ -9,3 +9,18 @@ foreach(test_file ${python_tests})
   set_tests_properties(python_${name} PROPERTIES LABELS "python" TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MPLBACKEND=Agg;GOUGE_BINARY=$<TARGET_FILE:gouge>;GOUGE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# `pip install .` into a clean venv and into the system Python's user site, then `import gouge`
+# from outside the tree (pip_install_check.py). The backend reuses this build's CMake folder
+# (GOUGE_BUILD_DIR): only the packing and the installs are timed here, not a compile.
+add_test(NAME python_pip_install
+         COMMAND ${GOUGE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pip_install_check.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(python_pip_install PROPERTIES LABELS "python" TIMEOUT 600
+  ENVIRONMENT "GOUGE_BUILD_DIR=${PROJECT_BINARY_DIR};GOUGE_BUILD_JOBS=2;GOUGE_PYTHON=${GOUGE_PYTHON}")
+
+# examples/first_hour.ipynb executed in a Jupyter kernel (nbclient + ipykernel), as a user runs it.
+add_test(NAME python_notebook_first_hour
+         COMMAND ${GOUGE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/notebook_check.py
+                 ${PROJECT_SOURCE_DIR}/examples/first_hour.ipynb ${PROJECT_SOURCE_DIR})
+set_tests_properties(python_notebook_first_hour PROPERTIES LABELS "python" TIMEOUT 600
+  ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
