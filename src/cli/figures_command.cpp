@@ -31,17 +31,19 @@ void add_figures_command(CLI::App& app) {
       "figures",
       "Write the paper's figures of a run as one file each (docs/python.md): Fig. 4 (friction and\n"
       "normal stress against strain), Fig. 5 (strong-force orientations, fabric angle), Fig. 6a\n"
-      "(K+1, F_c/F_max and friction against strain), Fig. 6b (K+1 against F_c/F_max), Fig. S2 of\n"
-      "the run (F_max, F_c, F_mean against strain), the percolation curve and P(F/F_mean) of the\n"
-      "last snapshot; of a campaign folder, Figs. S1 and S2. Needs `gouge analyze RUN_DIR` first\n"
-      "for all but Fig. 4. Drawn with matplotlib by the Python package built beside gouge.");
+      "(friction, K+1 and F_c/F_max against strain), Fig. 6b (K+1 against F_c/F_max), F_max, F_c\n"
+      "and F_mean against strain (the run's counterpart of Fig. S2), the percolation curve and\n"
+      "P(F/F_mean) of the last snapshot; of a campaign folder, Figs. S1 and S2. Needs `gouge\n"
+      "analyze RUN_DIR` first (without it: status 1, naming the figures). Drawn with matplotlib\n"
+      "by the Python package built beside gouge.");
   cmd->add_option("RUN_DIR", args->run_dir, "a run folder, or a campaign's output folder")
       ->required()->check(CLI::ExistingDirectory);
   cmd->add_option("--format", args->format, "png (600 dpi), svg or pdf")
       ->capture_default_str()->check(CLI::IsMember({"png", "svg", "pdf"}));
   cmd->add_option("-o,--output", args->output, "the folder to write (default RUN_DIR/figures)");
   cmd->add_option("--strain-window", args->window,
-                  "FROM:TO, the shear strain window of Fig. 5 (the paper's 0.66:0.8); default: all snapshots");
+                  "FROM:TO, the shear strain window of the figures of snapshots (the paper's 0.66:0.8; "
+                  "Fig. 4 marks it); default: all snapshots");
   cmd->callback([args] {
     if (!args->window.empty()) parse_strain_window(args->window);  // the mistake said here, in one line
     const fs::path package = python_package_root();
