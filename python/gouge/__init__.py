@@ -12,8 +12,6 @@ and the paper's figures (docs/python.md).
 The numbers come from the same C++ code as the gouge command (the compiled module
 gouge._gouge); its errors are raised as gouge.Error (a ValueError) with the command's message.
 """
-from __future__ import annotations
-
 import os as _os
 import sys as _sys
 from pathlib import Path as _Path
@@ -47,7 +45,10 @@ except ImportError as _e:
 
 __version__: str = _gouge.__version__
 
+from collections.abc import Sequence as _Sequence  # noqa: E402
+
 from . import _run  # noqa: E402
+from . import simulation as _simulation  # noqa: E402
 from ._gouge import Error, Snapshot  # noqa: E402
 from ._run import Run, read_snapshot  # noqa: E402
 from .foreign import read  # noqa: E402
@@ -59,9 +60,12 @@ from .simulation import ProgressReport, resume, simulate  # noqa: E402
 _sys.modules[__name__ + ".run"] = _run
 
 
-def run(config: _Any = None, out: str | _os.PathLike[str] | None = None, **options: _Any) -> dict[str, _Any]:
+def run(config: _simulation.Config = None, out: _simulation.PathLike | None = None, *,
+        overrides: _Sequence[str] | str = (), progress: _simulation.Progress = "auto", progress_every_s: float = 1.0,
+        progress_line: bool = False, threads: int | None = None,
+        stop_after_steps: int | None = None) -> dict[str, _Any]:
     """gouge.run(config, out, ...): a simulation into the folder `out`, as `gouge run CONFIG -o
-    OUT` does; the same as gouge.simulate (its options: overrides, progress, threads, ...).
+    OUT` does; the same as gouge.simulate, with its options (overrides, progress, threads, ...).
     To open a run folder that is there already: gouge.Run(path)."""
     if out is None:
         if isinstance(config, (str, _os.PathLike)) and _Path(config).is_dir():
@@ -69,10 +73,11 @@ def run(config: _Any = None, out: str | _os.PathLike[str] | None = None, **optio
                         f"the run folder {_os.fspath(config)}, use gouge.Run({_os.fspath(config)!r})")
         raise Error("gouge.run(config, out): give the folder to write the run into (as gouge run's -o), "
                     "e.g. gouge.run(None, 'my_run') for the built-in default cell")
-    return simulate(config, out, **options)
+    return simulate(config, out, overrides=overrides, progress=progress, progress_every_s=progress_every_s,
+                    progress_line=progress_line, threads=threads, stop_after_steps=stop_after_steps)
 
 
-def figures(run: Run | str | _os.PathLike[str], out_dir: str | _os.PathLike[str] | None = None,
+def figures(run: Run | _simulation.PathLike, out_dir: _simulation.PathLike | None = None,
             format: str = "png", strain_window: tuple[float, float] | None = None) -> list[_Path]:
     """The paper's figures of a run (a Run or a folder) as files; returns their paths.
     gouge.paper_figures says what each figure is."""
