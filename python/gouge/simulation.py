@@ -312,5 +312,11 @@ def resume(run_dir: PathLike, *, progress: Progress = "auto", progress_every_s: 
            stop_after_steps: int | None = None) -> dict[str, Any]:
     """Continues a stopped run from its checkpoint (gouge run --resume), with the same bits as
     a run that never stopped; the options are those of simulate()."""
+    folder = Path(run_dir)
+    if not folder.is_dir():
+        raise Error(f"{folder}: no such run folder, nothing to resume")
+    if not (folder / "config.toml").is_file():
+        raise Error(f"{folder}: no config.toml, so no run to resume (gouge.simulate(config, {os.fspath(folder)!r}) "
+                    "starts one)")
     return _run(_gouge.resume, Path(run_dir), progress, progress_every_s, progress_line, threads, stop_after_steps,
                 os.fspath(run_dir))

@@ -159,3 +159,11 @@ def test_an_interrupted_run_says_how_to_resume(tmp_path):
     with pytest.raises(KeyboardInterrupt) as e:
         gouge.simulate(TINY_CELL, tmp_path / "run", progress=progress, threads=1)
     assert any(f"gouge.resume({str(tmp_path / 'run')!r})" in note for note in e.value.__notes__)
+
+
+def test_resuming_what_is_not_a_run_says_so(tmp_path):
+    with pytest.raises(gouge.Error, match="no such run folder, nothing to resume"):
+        gouge.resume(tmp_path / "absent")
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(gouge.Error, match=r"no config.toml, so no run to resume \(gouge.simulate\(config, "):
+        gouge.resume(tmp_path / "empty")
