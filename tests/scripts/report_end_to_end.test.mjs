@@ -169,3 +169,66 @@ test('a real run: tick labels are their values, no sideways scroll, the network 
   assert.ok(fill.orthographic);
   assert.ok(Math.max(fill.width, fill.height) > 0.7, `network spans ${fill.width} x ${fill.height} of the side view`);
 });
+
+// What the page draws, read back from the drawn SVG and the DOM (docs/report.md): titles, the
+// strain colours, the axes' direction, number formats.
+test('every figure title is drawn inside its figure and clear of the mode bar', async () => {
+  const placed = await page.evaluate(() => Object.entries(window.gougeReport.figures).map(([id, gd]) => {
+    const box = (el) => { const r = el.getBoundingClientRect(); return { l: r.left, r: r.right, t: r.top, b: r.bottom }; };
+    const title = gd.querySelector('.infolayer .gtitle');
+    const bar = gd.querySelector('.modebar');
+    return { id, text: title ? title.textContent : null, title: title && box(title), bar: bar && box(bar), fig: box(gd) };
+  }));
+  assert.ok(placed.length >= 10, `${placed.length} figures`);
+  for (const p of placed) {
+    assert.ok(p.text && p.title && p.bar, `${p.id}: a title and a mode bar`);
+    assert.ok(p.bar.r - p.bar.l > 100, `${p.id}: the mode bar is laid out`);
+    const overlap = p.title.l < p.bar.r && p.bar.l < p.title.r && p.title.t < p.bar.b && p.bar.t < p.title.b;
+    assert.ok(!overlap, `${p.id}: the title "${p.text}" ${JSON.stringify(p.title)} under the mode bar ${JSON.stringify(p.bar)}`);
+    assert.ok(p.title.l >= p.fig.l && p.title.r <= p.fig.r, `${p.id}: the title "${p.text}" wider than its figure`);
+  }
+});
+
+test('K+1 against F_c(rel): every point, the strain-0 one too, is drawn in a grey darker than the page', async () => {
+  const per = readCsv(join(run, 'analysis', 'per_snapshot.csv'));
+  const strain = per.columns.indexOf('shear_strain');
+  assert.equal(Number(per.rows[0][strain]), 0); // the snapshot at the end of compaction
+  const fills = await page.$$eval('#fig-k-vs-fc .scatterlayer path.point', (points) => points.map((p) => getComputedStyle(p).fill));
+  assert.equal(fills.length, per.rows.length);
+  const background = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
+  assert.equal(background, 'rgb(255, 255, 255)');
+  for (const f of fills) {
+    const [r, g, b] = f.match(/\d+/g).map(Number);
+    assert.ok(0.2126 * r + 0.7152 * g + 0.0722 * b < 235, `a point filled ${f} on the white page`);
+  }
+});
+
+test('the percolation curve runs to larger F_t/F_max to the right, as gouge figures draws it', async () => {
+  const ticks = await page.$$eval('#fig-percolation-curve .xaxislayer-above g.xtick > text',
+    (labels) => labels.map((t) => ({ value: Number(t.textContent), x: t.getBoundingClientRect().left })));
+  assert.ok(ticks.length >= 3, `${ticks.length} ticks`);
+  ticks.sort((a, b) => a.x - b.x);
+  for (let k = 1; k < ticks.length; k++) assert.ok(ticks[k].value > ticks[k - 1].value, JSON.stringify(ticks));
+});
+
+test('numbers are short: the inertial number in units of 1e-3, the window fields to 3 digits', async () => {
+  const drawn = await page.evaluate(() => {
+    const gd = document.getElementById('fig-mechanics');
+    return { ticks: [...gd.querySelectorAll('.yaxislayer-above g.y4tick > text')].map((t) => t.textContent),
+      title: gd.querySelector('.g-y4title').textContent,
+      from: document.getElementById('window-from').value, to: document.getElementById('window-to').value,
+      info: document.getElementById('window-info').textContent };
+  });
+  assert.match(drawn.title, /^inertial number I\s*\(×10⁻³\)$/);
+  assert.ok(drawn.ticks.length >= 2, drawn.ticks.join(' '));
+  for (const t of drawn.ticks) assert.ok(t.length <= 6, `inertial number tick "${t}"`);
+  const per = readCsv(join(run, 'analysis', 'per_snapshot.csv'));
+  const strains = per.rows.map((r) => Number(r[per.columns.indexOf('shear_strain')]));
+  const last = Math.max(...strains);
+  assert.ok(last > 0.05 && last < 0.0505, `the last snapshot at ${last}, past 0.05 by a little`);
+  assert.deepEqual([drawn.from, drawn.to], ['0', '0.05']);
+  // The rounded bound still takes in the last snapshot: the whole run is in the window.
+  assert.match(drawn.info, new RegExp(`^${per.rows.length} snapshots in `));
+  const percolation = await traces('fig-percolation-strain');
+  assert.equal(percolation.find((t) => t.name === 'K+1').n, per.rows.length);
+});

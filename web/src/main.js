@@ -1,6 +1,6 @@
 // The report page: reads the data block, draws every figure, and drives the 3D view.
 import { readReportData, decodeNetwork, fmt } from './data.js';
-import { plot, missing, figures, setRunName, toImage, logAxisIfWide, rightAxis } from './plots.js';
+import { plot, missing, figures, setRunName, toImage, logAxisIfWide, rightAxis, powerScaled, STRAIN_GREYS } from './plots.js';
 import { renderTable } from './tables.js';
 import { NetworkView, CLUSTER_COLOURS } from './network_view.js';
 import { drawForceScale } from './force_scale.js';
@@ -33,6 +33,7 @@ function shearSeries(data) {
 function drawMechanics(ts, win) {
   if (!ts || ts.rows === 0) { missing('fig-mechanics', 'No timeseries.csv rows in the shear stage.'); return; }
   const x = ts.shear_strain;
+  const inertial = powerScaled(ts.inertial_number);
   const line = (y, name, axis, extra = {}) => ({ x, y, name, type: 'scatter', mode: 'lines',
     xaxis: 'x', yaxis: axis, hovertemplate: `%{y:.4g}<extra>${name}</extra>`, ...extra });
   const traces = [
@@ -41,7 +42,7 @@ function drawMechanics(ts, win) {
     line(ts.friction, 'friction (mean)', 'y', { line: { width: 1.6, color: '#1b1f24' } }),
     line(ts.normal_stress_pa.map((v) => v * MPA), 'normal stress (MPa)', 'y2', { line: { color: '#b3261e' } }),
     line(ts.thickness_m.map((v) => v * MM), 'thickness (mm)', 'y3', { line: { color: '#3fae5a' } }),
-    line(ts.inertial_number, 'inertial number', 'y4', { line: { color: '#9b59d0' } }),
+    line(inertial.values, `inertial number${inertial.suffix}`, 'y4', { line: { color: '#9b59d0' } }),
   ];
   const band = win ? [{ type: 'rect', xref: 'x', yref: 'paper', x0: win[0], x1: win[1], y0: 0, y1: 1,
     fillcolor: 'rgba(179,38,30,0.08)', line: { color: 'rgba(179,38,30,0.8)', width: 1 } }] : [];
@@ -51,16 +52,25 @@ function drawMechanics(ts, win) {
     yaxis: { title: { text: 'friction τ/σ' }, domain: [0.76, 1] },
     yaxis2: { title: { text: 'σ_n (MPa)' }, domain: [0.51, 0.73] },
     yaxis3: { title: { text: 'thickness (mm)' }, domain: [0.26, 0.48] },
-    yaxis4: logAxisIfWide(ts.inertial_number, { title: { text: 'inertial number I' }, domain: [0, 0.23] }),
+    // (the unit on a second line: one line is taller than the panel and ran into the next title)
+    yaxis4: logAxisIfWide(inertial.values, { title: { text: `inertial number I${inertial.suffix ? `<br>${inertial.suffix.trim()}` : ''}` },
+      domain: [0, 0.23] }),
     shapes: band,
   }, 'mechanics');
 }
 
 // --- Snapshots in the strain window -------------------------------------------------------
+// The window's fields show 3 significant digits (0.5, not 0.500004: the last snapshot's strain);
+// a field still showing the value the page put there stands for that value, unrounded, so
+// that "whole run" keeps the last snapshot.
+const WINDOW_DIGITS = 3;
+function windowText(v) { return Number.isFinite(v) ? String(Number(v.toPrecision(WINDOW_DIGITS))) : ''; }
+function inWindow(strain, win) { return strain >= win[0] && strain <= win[1]; }
+
 function snapshotsIn(data, win) {
   const s = data.snapshots;
   if (!s) return [];
-  return range(s.step.length).filter((k) => s.shear_strain[k] >= win[0] && s.shear_strain[k] <= win[1]);
+  return range(s.step.length).filter((k) => inWindow(s.shear_strain[k], win));
 }
 
 function roseTrace(values, binDeg, colour, name) {
@@ -133,9 +143,11 @@ function drawOrientations(data, idx, win) {
       mode: 'lines+markers', name: 'principal direction (x-z)',
       hovertemplate: 'γ=%{x:.4g}: %{y:.1f}°<extra></extra>',
     }], {
-      title: { text: 'Principal direction of the F-weighted fabric of strong forces, angle to x in x-z' },
+      // gouge's angle (from +x, the top plate's motion); the paper's, seen with the top plate
+      // moving left, is 180 degrees minus it (gouge figures draws that one).
+      title: { text: 'Principal direction of the strong-force fabric in x-z, from +x (the top plate\'s motion); the paper\'s angle to shear is 180° − this' },
       xaxis: { title: { text: 'engineering shear strain' } },
-      yaxis: { title: { text: 'angle to shear direction (°)' } },
+      yaxis: { title: { text: 'angle from +x towards +z (°)' } },
     }, 'fabric-angle');
   }
 }
@@ -147,7 +159,7 @@ function drawPercolationStrain(data, ts, idx, win) {
     missing('fig-percolation-strain', msg); missing('fig-k-vs-fc', msg); missing('fig-forces-strain', msg);
     return;
   }
-  const pk = range(p.step.length).filter((k) => p.shear_strain[k] >= win[0] && p.shear_strain[k] <= win[1]);
+  const pk = range(p.step.length).filter((k) => inWindow(p.shear_strain[k], win));
   const x = pk.map((k) => p.shear_strain[k]);
   const traces = [
     { x, y: pk.map((k) => p.k_plus_1[k]), name: 'K+1', type: 'scatter', mode: 'lines+markers', yaxis: 'y',
@@ -156,7 +168,7 @@ function drawPercolationStrain(data, ts, idx, win) {
       yaxis: 'y2', line: { color: '#3b7ddd' }, hovertemplate: 'γ=%{x:.4g}: F_c/F_max=%{y:.4g}<extra></extra>' },
   ];
   if (ts && ts.rows) {
-    const tk = range(ts.rows).filter((k) => ts.shear_strain[k] >= win[0] && ts.shear_strain[k] <= win[1]);
+    const tk = range(ts.rows).filter((k) => inWindow(ts.shear_strain[k], win));
     traces.push({ x: tk.map((k) => ts.shear_strain[k]), y: tk.map((k) => ts.friction[k]), name: 'friction',
       type: 'scatter', mode: 'lines', yaxis: 'y3', line: { color: '#1b1f24', width: 1 },
       hovertemplate: 'γ=%{x:.4g}: μ=%{y:.4g}<extra></extra>' });
@@ -170,8 +182,8 @@ function drawPercolationStrain(data, ts, idx, win) {
   }, 'percolation-strain');
   plot('fig-k-vs-fc', [{
     x: pk.map((k) => p.f_c_rel[k]), y: pk.map((k) => p.k_plus_1[k]), type: 'scatter', mode: 'markers',
-    marker: { size: 8, color: x, colorscale: 'Greys', reversescale: true, showscale: true,
-      colorbar: { title: { text: 'strain' } }, line: { width: 0.5, color: '#333' } },
+    marker: { size: 8, color: x, colorscale: STRAIN_GREYS, showscale: true,
+      colorbar: { title: { text: 'strain' } }, line: { width: 1, color: '#1b1f24' } },
     text: x.map((v) => `γ=${fmt(v, 4)}`), name: 'snapshots',
     hovertemplate: '%{text}: F_c/F_max=%{x:.4g}, K+1=%{y}<extra></extra>',
   }], {
@@ -220,8 +232,10 @@ function drawSnapshotStatistics(data, k) {
         hovertemplate: 'F_t/F_max=%{x:.4g}: %{y} particles<extra></extra>' },
     ], {
       title: { text: `Percolation curve, step ${s.step[k]}${curve.source ? ` (${curve.source})` : ''}` },
-      xaxis: { title: { text: 'F_t / F_max' }, autorange: 'reversed' },
-      yaxis: { title: { text: 'spanning clusters' } },
+      xaxis: { title: { text: 'F_t / F_max' } }, // increasing to the right, as gouge figures' PNG
+      // a count: whole-number ticks (as the PNG's), not 0.2, 0.4, ...
+      yaxis: { title: { text: 'spanning clusters' }, tickmode: 'linear', tick0: 0,
+        dtick: Math.max(1, Math.ceil(Math.max(0, ...curve.spanning_clusters) / 6)) },
       yaxis2: rightAxis(logAxisIfWide(curve.largest_cluster, { title: { text: 'largest cluster (particles)' } })),
     }, `percolation-curve-${s.step[k]}`);
   } else missing('fig-percolation-curve', 'No percolation curve for this snapshot (no analysis and no embedded network).');
@@ -380,9 +394,12 @@ function main() {
   const full = allStrains.length ? [Math.min(...allStrains), Math.max(...allStrains)] : [0, 1];
   const initial = data.strain_window || full;
   const from = $('window-from'), to = $('window-to');
-  from.value = initial[0]; to.value = initial[1];
+  let shown = initial; // the window the page last put in the fields, unrounded
+  const setWindow = (w) => { shown = w; from.value = windowText(w[0]); to.value = windowText(w[1]); };
+  setWindow(initial);
   const redraw = () => {
-    const win = [+from.value, +to.value];
+    const win = [from.value === windowText(shown[0]) ? shown[0] : +from.value,
+      to.value === windowText(shown[1]) ? shown[1] : +to.value];
     const idx = snapshotsIn(data, win);
     $('window-info').textContent = `${idx.length} snapshot${idx.length === 1 ? '' : 's'} in [${fmt(win[0], 4)}, ${fmt(win[1], 4)}]`;
     drawMechanics(ts, win);
@@ -390,7 +407,7 @@ function main() {
     drawPercolationStrain(data, ts, idx, win);
   };
   from.addEventListener('change', redraw); to.addEventListener('change', redraw);
-  $('window-all').addEventListener('click', () => { from.value = full[0]; to.value = full[1]; redraw(); });
+  $('window-all').addEventListener('click', () => { setWindow(full); redraw(); });
   redraw();
 
   const stat = $('stat-snapshot');

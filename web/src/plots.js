@@ -11,6 +11,9 @@ const svgIcon = {
   path: 'M100 100h800v800h-800z M200 650l200-250 150 180 100-120 150 190z',
 };
 
+// The height of plotly's mode bar (its buttons, top right of every figure) with its margin.
+const MODEBAR_PX = 32;
+
 export function plot(id, traces, layout, figureName) {
   const div = document.getElementById(id);
   if (!div) return null;
@@ -32,6 +35,13 @@ export function plot(id, traces, layout, figureName) {
     font: { family: 'system-ui, sans-serif', size: 12 },
   };
   const full = { ...base, ...layout };
+  // The title below the mode bar, which sits over the figure's top right corner: on a half-width
+  // figure a centred title ran under its buttons. The top margin grows by the bar's height.
+  if (full.title) {
+    const title = typeof full.title === 'string' ? { text: full.title } : full.title;
+    full.title = { yref: 'container', y: 1, yanchor: 'top', pad: { t: MODEBAR_PX }, ...title };
+    full.margin = { ...full.margin, t: (full.margin.t || 0) + MODEBAR_PX };
+  }
   // Long tick labels push the axis title outwards instead of running into it.
   for (const [key, axis] of Object.entries(full)) {
     if (/^[xy]axis\d*$/.test(key) && axis.automargin === undefined) full[key] = { automargin: true, ...axis };
@@ -52,6 +62,25 @@ export function logAxisIfWide(values, props = {}) {
   if (lo < 1e-2 || hi > 1e4) return { type: 'log', tickmode: 'linear', dtick: 1, exponentformat: 'power', ...props };
   return { type: 'log', tickmode: 'linear', dtick: 'D2', minorloglabels: 'complete', exponentformat: 'none', ...props };
 }
+
+// Values on a linear axis far from 1 (an inertial number of 1.000-1.008e-3 gave tick labels
+// such as 0.001008): {values, suffix}, the values in units of a power of ten and the unit as
+// text for the axis title (" (×10⁻³)"); as they are where a log axis will show them (a decade or
+// more) or where they are near 1.
+export function powerScaled(values) {
+  const finite = (values || []).filter((v) => Number.isFinite(v));
+  const positive = finite.filter((v) => v > 0);
+  const top = Math.max(0, ...finite.map(Math.abs));
+  const wide = positive.length > 0 && Math.max(...positive) >= 10 * Math.min(...positive);
+  if (!(top > 0) || wide || (top >= 1e-2 && top < 1e4)) return { values, suffix: '' };
+  const p = Math.floor(Math.log10(top));
+  const sup = String(p).replace('-', '⁻').replace(/\d/g, (d) => '⁰¹²³⁴⁵⁶⁷⁸⁹'[+d]);
+  return { values: values.map((v) => (Number.isFinite(v) ? v / 10 ** p : v)), suffix: ` (×10${sup})` };
+}
+
+// Strain as grey, dark to light (as the paper's Fig. 5 and the roses): never white, the
+// page's background.
+export const STRAIN_GREYS = [[0, 'rgb(30,30,30)'], [1, 'rgb(220,220,220)']];
 
 // A y axis drawn over another one, on the right: its own ticks at round values of its own
 // range (plotly's default for an overlaying axis puts them at the other axis' tick positions,
