@@ -78,7 +78,6 @@ struct LoadingConfig {
 enum class RunKind { shear_cell, wall_compression };
 
 struct RunConfig {
-  RunKind kind = RunKind::shear_cell;
   double shear_strain = 0.5;             // stop at this engineering shear strain
   double timestep_s = 0.0;               // 0 = timestep_safety x Rayleigh time of smallest
                                          // (linear law: or x sqrt(m_min / k_n), if smaller)
@@ -87,6 +86,7 @@ struct RunConfig {
   int threads = 0;                       // 0 = OpenMP default
   double max_overlap_fraction = 0.25;    // stop if an overlap exceeds this x the smaller radius
   bool balance_bricks = true;            // several ranks: move the cuts by the measured times
+  RunKind kind = RunKind::shear_cell;    // (last: the aggregate initialisers of older code stay right)
 };
 
 struct OutputConfig {

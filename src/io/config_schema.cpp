@@ -446,28 +446,44 @@ std::vector<ConfigKey> make_keys() {
                           "positions read"));
   keys.push_back(real_key(GOUGE_FIELD(compression, wall_lo_y_m), "m", any(),
                           "wall_compression: the lower wall's plane y at the start (normal +y)"));
+  // Plausible: a wall within 10 km of the origin (a block's coordinates, in any DEM units).
+  keys.back().plausible = between(-1e4, 1e4);
   keys.push_back(real_key(GOUGE_FIELD(compression, wall_hi_y_m), "m", any(),
                           "wall_compression: the upper wall's plane y at the start (normal -y); above "
                           "wall_lo_y_m"));
+  // Plausible: as compression.wall_lo_y_m.
+  keys.back().plausible = between(-1e4, 1e4);
   keys.push_back(real_key(GOUGE_FIELD(compression, wall_speed_m_per_s), "m/s", above(0),
                           "wall_compression: each wall's speed toward the other after the ramp"));
+  // Plausible: a laboratory press (1e-8 m/s) to ESyS-Particle's scaled loading (0.1 to 10 in
+  // its units); 1e3 is an impact.
+  keys.back().plausible = between(1e-9, 1e2);
   keys.push_back(integer_key(GOUGE_FIELD(compression, wall_ramp_steps), "steps", at_least(0),
                              "wall_compression: the walls' speed grows linearly from 0 over this many "
                              "steps (speed x step / ramp at step n < ramp)"));
   keys.push_back(real_key(GOUGE_FIELD(compression, wall_stiffness_modulus_pa), "Pa", above(0),
                           "wall_compression: K of the elastic frictionless walls, k = pi r K per "
                           "particle (ESyS-Particle's elastic wall, normalK = K)"));
+  // Plausible: as bonds.youngs_modulus_pa (the wall as stiff as the grains).
+  keys.back().plausible = between(1e5, 1e12);
   keys.push_back(integer_key(GOUGE_FIELD(compression, steps), "steps", at_least(1),
                              "wall_compression: the run stops after this many steps"));
   keys.push_back(real_key(GOUGE_FIELD(compression, section_area_m2), "m^2", at_least(0),
                           "wall_compression: the section for the axial stress (mean wall force / "
                           "this); 0 = the block's extent in x times its extent in z"));
+  // Plausible: a block of 1 um^2 to 1 km^2 in section.
+  keys.back().plausible = auto_or(between(1e-12, 1e6));
   keys.push_back(real_key(GOUGE_FIELD(compression, linear_viscosity_per_s), "1/s", at_least(0),
                           "viscous damping of every free particle, F = -c m v (ESyS-Particle's "
                           "LinDampingPrms viscosity); 0 = none"));
+  // Plausible: ESyS-Particle runs use 1e-3 to a few thousand per second; above 1e7 the damping
+  // stops a grain within a typical time step.
+  keys.back().plausible = auto_or(between(1e-6, 1e7));
   keys.push_back(real_key(GOUGE_FIELD(compression, rotational_viscosity_per_s), "1/s", at_least(0),
                           "viscous damping of every free particle's spin, T = -c I omega "
                           "(ESyS-Particle's RotDampingPrms viscosity); 0 = none"));
+  // Plausible: as compression.linear_viscosity_per_s.
+  keys.back().plausible = auto_or(between(1e-6, 1e7));
 
   // Not a field: the parser keeps what was given (every setting adds to the list); what is
   // written is the keys whose values are outside their plausible range, so that a resolved
@@ -645,7 +661,7 @@ const std::vector<ConfigTable>& config_tables() {
       {"output", "what is written to the run folder, and how often"},
       {"grains", "what a grain is: an unbreakable sphere, or a breakable aggregate of bonded particles"},
       {"bonds", "the brittle-beam bonds of breakable grains (ESyS-Particle's BrittleBeamPrms)"},
-      {"compression", "run.kind = wall_compression: a bonded block read from files between two approaching walls"},
+      {"compression", "a run of kind wall_compression: a bonded block read from files between two approaching walls"},
       {"checks", "values outside their plausible range that are meant"},
   };
   return tables;

@@ -568,6 +568,22 @@ folder of the configuration file (relative to the working directory when given w
 When `cell.particles` equals the number of diameters in the file, the particles get exactly
 those diameters. Otherwise each particle's diameter is drawn uniformly, with replacement, from
 the list (with the run's seed): the list is then a sample of the distribution.
+
+## Block files (run.kind = "wall_compression")
+
+`compression.particles_file` holds one particle a line, `id x y z radius tag` (an integer
+id >= 0, each id once; finite coordinates; radius > 0; an integer tag, read and not used), and
+`compression.bonds_file` one bond a line, `id1 id2 tag` (two ids of the particles file, each
+pair once). `#` starts a comment; blank lines are ignored; a bad line is reported as
+`file:line`. Relative paths are taken as for `psd.file`. Every particle's centre must lie
+between `compression.wall_lo_y_m` and `wall_hi_y_m`. The run kind: docs/engine.md, "Wall
+compression".
+
+```
+# id x y z radius tag
+0 -2.8 2.2 -2.8 1.7035579070448876 0
+1 -0.6 5.7925849560819955 -1.5298294077828232 0.6167632065713406 0
+```
 )";
   return out;
 }

@@ -73,6 +73,18 @@ inline void expect_same_config(const SimulationConfig& a, const SimulationConfig
   EXPECT_EQ(a.bonds.tension_cutoff, b.bonds.tension_cutoff);
   EXPECT_EQ(a.bonds.smoothing, b.bonds.smoothing);
   EXPECT_EQ(a.bonds.esys_conventions, b.bonds.esys_conventions);
+  EXPECT_EQ(a.run.kind, b.run.kind);
+  EXPECT_EQ(a.compression.particles_file, b.compression.particles_file);
+  EXPECT_EQ(a.compression.bonds_file, b.compression.bonds_file);
+  EXPECT_EQ(a.compression.wall_lo_y_m, b.compression.wall_lo_y_m);
+  EXPECT_EQ(a.compression.wall_hi_y_m, b.compression.wall_hi_y_m);
+  EXPECT_EQ(a.compression.wall_speed_m_per_s, b.compression.wall_speed_m_per_s);
+  EXPECT_EQ(a.compression.wall_ramp_steps, b.compression.wall_ramp_steps);
+  EXPECT_EQ(a.compression.wall_stiffness_modulus_pa, b.compression.wall_stiffness_modulus_pa);
+  EXPECT_EQ(a.compression.steps, b.compression.steps);
+  EXPECT_EQ(a.compression.section_area_m2, b.compression.section_area_m2);
+  EXPECT_EQ(a.compression.linear_viscosity_per_s, b.compression.linear_viscosity_per_s);
+  EXPECT_EQ(a.compression.rotational_viscosity_per_s, b.compression.rotational_viscosity_per_s);
 }
 
 }  // namespace gouge::test
