@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <optional>
 
 #include "core/atomic_file.h"
 #include "core/error.h"

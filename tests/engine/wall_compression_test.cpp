@@ -99,7 +99,7 @@ TEST(WallCompressionWalls, ElasticWallAndDampingFollowTheirFormulas) {
   fs::create_directories(dir);
   write(dir / "p.txt", "7 0 5 0 0.5 0\n");
   write(dir / "b.txt", "");
-  const double K = 3e4, c = 50.0, dt = 1e-4;
+  const double K = 3e5, c = 50.0, dt = 1e-4;
   SimulationConfig config = block_config(dir / "p.txt", dir / "b.txt",
                                          {"compression.wall_stiffness_modulus_pa=" + std::to_string(K),
                                           "compression.linear_viscosity_per_s=" + std::to_string(c),
