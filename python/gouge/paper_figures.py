@@ -513,7 +513,7 @@ def main(argv=None):
             print(f"gouge figures: warning: {w.message}", file=sys.stderr)
         else:
             warnings.showwarning(w.message, w.category, w.filename, w.lineno)
-    print(f"Wrote {len(paths)} figures to {paths[0].parent if paths else a.output}: "
+    print(f"Wrote {len(paths)} figure{'' if len(paths) == 1 else 's'} to {paths[0].parent if paths else a.output}: "
           + ", ".join(p.name for p in paths))
     if not (Path(a.run_dir) / "figs_s1_s2.csv").is_file():
         note = paper_window_note(a.run_dir)

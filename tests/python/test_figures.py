@@ -266,7 +266,7 @@ def test_a_window_without_snapshots_is_said(tiny_run):
     assert set(figs.missing) == set(paper_figures.ANALYSIS_FIGURES)
     p = gouge_command("figures", tiny_run, "--strain-window", "0.66:0.8", "-o", tiny_run / "windowed")
     assert re.search(r"gouge figures: warning: no snapshot .* strain window 0\.66:0\.8", p.stderr), p.stderr
-    assert "fig5_orientation" in p.stderr and "Wrote 1 figures" in p.stdout
+    assert "fig5_orientation" in p.stderr and "Wrote 1 figure to" in p.stdout
 
 
 def test_gouge_figures_before_gouge_analyze_fails_naming_the_figures(tiny_run, tmp_path):
