@@ -29,6 +29,7 @@ option(GOUGE_BUILD_PYTHON "Build the Python package (needs pybind11-dev)" ${pybi
 
 find_package(OpenMP REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(ZLIB REQUIRED)  # (core/crc32: the checksums of the files gouge writes)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -46,7 +47,7 @@ function(gouge_library name folder)
   target_link_libraries(${name} PUBLIC ${ARGN})
 endfunction()
 
-gouge_library(gouge_core core fmt::fmt OpenMP::OpenMP_CXX)
+gouge_library(gouge_core core fmt::fmt OpenMP::OpenMP_CXX ZLIB::ZLIB)
 gouge_library(gouge_io io gouge_core hdf5::hdf5 nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
 target_include_directories(gouge_io PUBLIC ${HDF5_INCLUDE_DIRS})
 gouge_library(gouge_analysis analysis gouge_core gouge_io Eigen3::Eigen)

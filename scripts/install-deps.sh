@@ -4,7 +4,7 @@
 set -euo pipefail
 SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 BUILD_PKGS=(build-essential cmake ninja-build pkg-config
-  libhdf5-dev hdf5-tools libcli11-dev libtomlplusplus-dev libfmt-dev nlohmann-json3-dev
+  libhdf5-dev zlib1g-dev hdf5-tools libcli11-dev libtomlplusplus-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev libopenmpi-dev
   pybind11-dev python3-dev)
 # python3-numpy, -pandas, -matplotlib: the Python package (docs/python.md) needs them to run.

@@ -146,7 +146,7 @@ void make_tiled_state(const fs::path& prepared_dir, const fs::path& tiled_dir, i
   fs::create_directories(building);
   write_text_atomically(building / "config.toml", config_to_toml(bigger));
   fs::copy_file(prepared_dir / "timeseries.csv", building / "timeseries.csv");
-  write_checkpoint(building / "checkpoint.h5", sim, progress);
+  write_checkpoint(building / "checkpoint.h5", sim, progress, config_to_toml(bigger));
   write_text_atomically(building / kPreparedMarkerName,
                         nlohmann::json{{"tiled", tiled_marker(prepared_dir, copies)}}.dump(2) + "\n");
   fs::remove_all(tiled_dir);

@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "core/error.h"
 #include "engine/communicator.h"
+#include "engine/resume_configuration.h"
 #include "engine/shear_cell_run.h"
 #include "io/config_schema.h"
 #include "io/config_toml.h"
@@ -68,10 +69,15 @@ void execute(const RunArgs& a) {
   fs::path dir;
   if (!a.resume.empty()) {
     dir = a.resume;
-    if (!a.config.empty() || !overrides.empty())
+    if (!a.config.empty())
       throw UsageError("--resume continues with the configuration stored in " + dir.string() +
-                       "/config.toml: give no CONFIG, --set or --allow-implausible with it");
-    const SimulationConfig config = parse_config_toml(dir / "config.toml", {});
+                       "/config.toml: give no CONFIG with it");
+    for (const auto& o : a.overrides)
+      if (const std::string key = o.substr(0, o.find('=')); !may_change_on_resume(key))
+        throw UsageError("--set " + key + " with --resume: a resume continues the run as it was set up; "
+                         "only run.shear_strain (to carry it on), run.threads, run.balance_bricks and the "
+                         "output.* and checks.* keys may change");
+    const SimulationConfig config = parse_config_toml(dir / "config.toml", overrides);
     set_threads(a.threads, config);
     summary = resume_run(config, dir, control);
   } else {
@@ -88,6 +94,10 @@ void execute(const RunArgs& a) {
     if (!a.quiet && world_communicator().is_root()) std::cerr << "gouge run: writing " << dir.string() << "\n";
     summary = start_run(config, dir, control);
   }
+  if (summary.nothing_to_do && world_communicator().is_root())
+    std::cerr << fmt::format("gouge run: {} finished at shear strain {:.4f} (run.shear_strain): nothing to do; "
+                             "carry it on with gouge run --resume {} --set run.shear_strain=LARGER\n",
+                             dir.string(), summary.shear_strain, dir.string());
   if (world_communicator().is_root())
     std::cout << fmt::format("{} {} steps={} shear_strain={:.4f} particle_steps_per_s={:.4g}\n",
                            summary.state, dir.string(), summary.steps, summary.shear_strain,
@@ -116,7 +126,9 @@ void add_run_command(CLI::App& app) {
                   "e.g. loading.normal_stress_pa=15, is refused as a likely unit slip); the same as "
                   "--set checks.allow_implausible=KEY (repeatable)")
       ->allow_extra_args(false);  // one KEY each: `--allow-implausible KEY CONFIG` keeps CONFIG
-  cmd->add_option("--resume", args->resume, "continue the stopped or killed run in this folder from its checkpoint")
+  cmd->add_option("--resume", args->resume, "continue the stopped or killed run in this folder from its checkpoint; "
+                  "with --set run.shear_strain=S, carry a finished run on to strain S (the same bits as a run "
+                  "set to S from the start)")
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--threads", args->threads, "OpenMP threads (default: run.threads, else all cores); results are the same bits for any count")
       ->check(CLI::Range(0, 65536));

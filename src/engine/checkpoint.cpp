@@ -1,5 +1,7 @@
 #include "engine/checkpoint.h"
 
+#include <algorithm>
+
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "engine/whole_state.h"
@@ -21,8 +23,10 @@ namespace {
 
 // 2: particles in a fixed order (gouge, bottom, top, each by id) and pairs oriented by id,
 // whatever the rank count that wrote it. 3: the particles' orientation and grain, the bonds
-// (version 2 is read as a run without bonds).
-constexpr std::int64_t checkpoint_version = 3;
+// (version 2 is read as a run without bonds). 4: the run's configuration (the resolved
+// config.toml it was written under), and the file's checksum in its user block (io/hdf5_file).
+constexpr std::int64_t checkpoint_version = 4;
+constexpr const char* kRunConfigAttribute = "run_config_toml";
 
 std::vector<std::int64_t> widen(const std::vector<std::int32_t>& v) { return {v.begin(), v.end()}; }
 std::vector<std::int32_t> narrow(const std::vector<std::int64_t>& v) { return {v.begin(), v.end()}; }
@@ -86,10 +90,75 @@ void read_fields(const h5::Location& group, Fields& fields) {
   read_fields(group, fields, [&](auto&) { group.fail("a dataset is missing"); });
 }
 
+
+// Every index and count the state uses is checked before it is used: a file that HDF5 reads
+// but that holds numbers no run wrote is refused naming the file and what is wrong in it.
+void check_cell(const h5::Location& f, const ShearCell& c) {
+  const std::size_t count = c.particles.id.size();
+  if (!(c.gouge_count <= c.bottom_begin && c.bottom_begin <= c.bottom_end && c.bottom_end <= c.top_begin &&
+        c.top_begin <= c.top_end && c.top_end <= count))
+    f.fail("/cell/ranges (" + std::to_string(c.gouge_count) + ", " + std::to_string(c.bottom_begin) + ", " +
+           std::to_string(c.bottom_end) + ", " + std::to_string(c.top_begin) + ", " + std::to_string(c.top_end) +
+           ") do not fit " + std::to_string(count) + " particles");
+  std::vector<std::int64_t> ids = c.particles.id;
+  std::sort(ids.begin(), ids.end());
+  if (!ids.empty() && ids.front() < 0) f.fail("/particles/id holds a negative id (" + std::to_string(ids.front()) + ")");
+  if (const auto twice = std::adjacent_find(ids.begin(), ids.end()); twice != ids.end())
+    f.fail("/particles/id holds id " + std::to_string(*twice) + " twice");
+  for (const Role r : c.particles.role)
+    if (static_cast<unsigned>(r) > static_cast<unsigned>(Role::bottom))
+      f.fail("/particles/role holds " + std::to_string(static_cast<unsigned>(r)) + ", not a particle role");
+  if (!(c.box.hi.x > c.box.lo.x && c.box.hi.y > c.box.lo.y && c.box.hi.z > c.box.lo.z))
+    f.fail("/cell/box_lo and box_hi do not span a box");
+  for (std::size_t b = 0; b < c.bonds.size(); ++b)
+    if (!std::binary_search(ids.begin(), ids.end(), c.bonds.id_i[b]) ||
+        !std::binary_search(ids.begin(), ids.end(), c.bonds.id_j[b]) || c.bonds.id_i[b] == c.bonds.id_j[b])
+      f.fail("/bonds: bond " + std::to_string(b) + " joins particles " + std::to_string(c.bonds.id_i[b]) + " and " +
+             std::to_string(c.bonds.id_j[b]) + ", not two particles of the file");
+}
+
+void check_state(const h5::Location& f, const WholeState& whole) {
+  const std::size_t count = whole.cell.particles.id.size();
+  for (std::size_t k = 0; k < whole.pairs.size(); ++k)
+    if (whole.pairs.i[k] < 0 || whole.pairs.j[k] < 0 || static_cast<std::size_t>(whole.pairs.i[k]) >= count ||
+        static_cast<std::size_t>(whole.pairs.j[k]) >= count || whole.pairs.i[k] == whole.pairs.j[k])
+      f.fail("/pairs: pair " + std::to_string(k) + " joins slots " + std::to_string(whole.pairs.i[k]) + " and " +
+             std::to_string(whole.pairs.j[k]) + ", not two of the " + std::to_string(count) + " particles");
+  if (!whole.neighbour_reference_m.empty() && whole.neighbour_reference_m.size() != count)
+    f.fail("/particles/neighbour_reference_position has " + std::to_string(whole.neighbour_reference_m.size()) +
+           " rows for " + std::to_string(count) + " particles");
+  if (!whole.walls.spring_lo_m.empty() && whole.walls.spring_lo_m.size() != count)
+    f.fail("/walls has " + std::to_string(whole.walls.spring_lo_m.size()) + " rows for " + std::to_string(count) +
+           " particles");
+}
+
+template <class Enum>
+Enum enum_attribute(const h5::Location& group, const char* name, Enum last) {
+  const std::int64_t v = group.int64_attribute(name);
+  if (v < 0 || v > static_cast<std::int64_t>(last))
+    group.fail("attribute '" + std::string(name) + "' holds " + std::to_string(v) + ", not one of 0 to " +
+               std::to_string(static_cast<std::int64_t>(last)));
+  return static_cast<Enum>(v);
+}
+
+h5::Location open_checkpoint(const std::filesystem::path& path) {
+  const bool has_checksum = h5::verify_checksum(path);
+  h5::Location f = h5::open_file(path);
+  if (!f.has_attribute("format") || f.string_attribute("format") != "gouge-checkpoint")
+    f.fail("not a gouge checkpoint");
+  const std::int64_t version = f.int64_attribute("format_version");
+  if (version != checkpoint_version && version != 3 && version != 2)
+    f.fail("written by another version of gouge (checkpoint format " + std::to_string(version) +
+           ", this gouge reads 2 to " + std::to_string(checkpoint_version) +
+           "): finish the run with the gouge that started it");
+  if (version >= 4 && !has_checksum) f.fail("damaged: the checksum gouge writes at the file's start is missing");
+  return f;
+}
+
 }  // namespace
 
 void write_checkpoint(const std::filesystem::path& path, const Simulation& sim,
-                      const RunProgress& pr) {
+                      const RunProgress& pr, const std::string& run_config_toml) {
   const WholeState whole = gather_whole_state(sim);
   if (!sim.comm().is_root()) return;
   h5::write_file(path, [&](const h5::Location& f) {
@@ -121,6 +190,7 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim,
       bonds.set_attribute("broke_in_last_step", static_cast<std::int64_t>(whole.bond_broke_in_last_step));
     }
     auto s = f.create_group("state");
+    if (!run_config_toml.empty()) s.set_attribute(kRunConfigAttribute, run_config_toml);
     s.set_attribute("step", sim.step_count());
     s.set_attribute("time_s", sim.time_s());
     s.set_attribute("dt_s", sim.dt_s());
@@ -142,17 +212,21 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim,
     r.set_attribute("shear_start_thickness_m", pr.shear_start_thickness_m);
     r.set_attribute("shear_start_displacement_x_m", pr.shear_start_displacement_x_m);
     r.set_attribute("shear_velocity_m_per_s", pr.shear_velocity_m_per_s);
+    r.set_attribute("timeseries_bytes", pr.timeseries.bytes);
+    r.set_attribute("timeseries_crc32", static_cast<std::int64_t>(pr.timeseries.crc32));
+    r.set_attribute("timeseries_last_row_at", pr.timeseries.last_row_at);
+    r.set_attribute("closing_snapshot_extra", static_cast<std::int64_t>(pr.closing_snapshot_extra));
   });
 }
 
+std::string read_checkpoint_run_config(const std::filesystem::path& path) {
+  const h5::Location f = open_checkpoint(path);
+  const auto s = f.open_group("state");
+  return s.has_attribute(kRunConfigAttribute) ? s.string_attribute(kRunConfigAttribute) : std::string();
+}
+
 ShearCell read_checkpoint_cell(const std::filesystem::path& path) {
-  h5::Location f = h5::open_file(path);
-  if (!f.has_attribute("format") || f.string_attribute("format") != "gouge-checkpoint")
-    f.fail("not a gouge checkpoint");
-  if (f.int64_attribute("format_version") != checkpoint_version && f.int64_attribute("format_version") != 2)
-    f.fail("written by another version of gouge (checkpoint format " +
-           std::to_string(f.int64_attribute("format_version")) + ", this gouge reads " +
-           std::to_string(checkpoint_version) + "): finish the run with the gouge that started it");
+  h5::Location f = open_checkpoint(path);
   ShearCell c;
   auto cell = f.open_group("cell");
   c.box.lo = cell.read_vec3s("box_lo").at(0);
@@ -177,6 +251,7 @@ ShearCell read_checkpoint_cell(const std::filesystem::path& path) {
     if constexpr (std::is_same_v<T, std::int64_t>) v.assign(count, -1);  // (grain: none)
     else v.assign(count, T{});                                            // (orientation: the identity)
   });
+  check_cell(f, c);
   return c;
 }
 
@@ -194,13 +269,14 @@ void read_checkpoint(const std::filesystem::path& path, Simulation& sim, RunProg
   if (whole.pairs.j.size() != whole.pairs.i.size() || whole.pairs.spring_m.size() != whole.pairs.i.size())
     pairs.fail("datasets 'i', 'j' and 'spring' differ in length");
   read_fields(f.open_group("walls"), whole.walls);
+  check_state(f, whole);
   if (f.exists("bonds")) {  // (format 3; read_checkpoint_cell read the list)
     whole.bonds = std::move(whole.cell.bonds);
     whole.bond_broke_in_last_step = f.open_group("bonds").int64_attribute("broke_in_last_step") != 0;
   }
   // (the motion first: restoring decides whether the next step rebuilds, which its plate speed is part of)
   TopPlateMotion motion;
-  motion.vertical = static_cast<VerticalControl>(s.int64_attribute("vertical_control"));
+  motion.vertical = enum_attribute(s, "vertical_control", VerticalControl::servo);
   motion.approach_velocity_m_per_s = s.double_attribute("approach_velocity_m_per_s");
   motion.shear_velocity_m_per_s = s.double_attribute("shear_velocity_m_per_s");
   sim.set_motion(motion);
@@ -214,7 +290,7 @@ void read_checkpoint(const std::filesystem::path& path, Simulation& sim, RunProg
   const auto pf = s.read_vec3s("plate_forces");
   sim.restore(std::move(whole), s.int64_attribute("neighbour_builds"), clock, PlateForces{pf.at(0), pf.at(1)});
   auto r = f.open_group("progress");
-  pr.stage = static_cast<Stage>(r.int64_attribute("stage"));
+  pr.stage = enum_attribute(r, "stage", Stage::finished);
   pr.compaction_chunks = r.int64_attribute("compaction_chunks");
   pr.chunk_start_step = r.int64_attribute("chunk_start_step");
   pr.chunk_samples = r.int64_attribute("chunk_samples");
@@ -224,6 +300,14 @@ void read_checkpoint(const std::filesystem::path& path, Simulation& sim, RunProg
   pr.shear_start_thickness_m = r.double_attribute("shear_start_thickness_m");
   pr.shear_start_displacement_x_m = r.double_attribute("shear_start_displacement_x_m");
   pr.shear_velocity_m_per_s = r.double_attribute("shear_velocity_m_per_s");
+  if (r.has_attribute("timeseries_bytes")) {  // (format 4)
+    pr.timeseries.bytes = r.int64_attribute("timeseries_bytes");
+    pr.timeseries.crc32 = static_cast<std::uint32_t>(r.int64_attribute("timeseries_crc32"));
+    pr.timeseries.last_row_at = r.int64_attribute("timeseries_last_row_at");
+    pr.closing_snapshot_extra = r.int64_attribute("closing_snapshot_extra") != 0;
+    if (pr.timeseries.bytes < -1 || (pr.timeseries.last_row_at >= 0 && pr.timeseries.last_row_at >= pr.timeseries.bytes))
+      r.fail("the timeseries.csv record does not fit itself");
+  }
 }
 
 }  // namespace gouge

@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <string>
 
+#include "io/timeseries_csv.h"
+
 namespace gouge {
 
 enum class Stage : std::int64_t { approach = 0, compaction = 1, shear = 2, finished = 3 };
@@ -21,6 +23,11 @@ struct RunProgress {
   double shear_start_thickness_m = 0.0;
   double shear_start_displacement_x_m = 0.0;
   double shear_velocity_m_per_s = 0.0;
+  // the run folder's outputs as the checkpoint leaves them: what of timeseries.csv was written
+  // (a resume checks the file against it), and whether the run's closing snapshot is one the
+  // snapshot interval did not ask for (a finished run carried on to a larger strain drops it)
+  TimeseriesMark timeseries;
+  bool closing_snapshot_extra = false;
 };
 
 }  // namespace gouge

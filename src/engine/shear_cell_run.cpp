@@ -17,11 +17,14 @@
 #include "core/output_file.h"
 #include "core/snapshot_file_name.h"
 #include "engine/checkpoint.h"
+#include "engine/memory_estimate.h"
 #include "engine/progress_line.h"
 #include "engine/resolved_config.h"
+#include "engine/resume_configuration.h"
 #include "engine/run_progress.h"
 #include "engine/simulation.h"
 #include "engine/state_snapshot.h"
+#include "engine/timestep.h"
 #include "engine/wall_compression_run.h"
 #include "io/bond_breaks_hdf5.h"
 #include "io/config_toml.h"
@@ -235,7 +238,10 @@ class Runner {
     m_previous_strain = strain_now;
     if (m_progress.stage == Stage::finished) {
       sample();
-      if (out.snapshot_every_steps > 0 || out.snapshot_every_strain > 0) snapshot();
+      if (out.snapshot_every_steps > 0 || out.snapshot_every_strain > 0) {
+        m_progress.closing_snapshot_extra = m_last_snapshot_step != step;
+        snapshot();
+      }
     }
     if (out.checkpoint_every_steps > 0 && step % out.checkpoint_every_steps == 0) {
       checkpoint();
@@ -364,6 +370,7 @@ class Runner {
   }
 
   void snapshot() {
+    m_last_snapshot_step = m_sim.step_count();
     const Snapshot s = snapshot_of(m_sim, strain());
     if (!is_root()) return;
     fs::create_directories(m_dir / "snapshots");
@@ -421,9 +428,11 @@ class Runner {
   // The checkpoint, after the breaks up to its step (so the file never lacks one it holds).
   void checkpoint() {
     if (with_bonds(m_config) && is_root()) write_bond_breaks(m_dir / kBondBreaksFile, m_breaks);
-    write_checkpoint(m_dir / "checkpoint.h5", m_sim, m_progress);
+    if (m_timeseries) m_progress.timeseries = m_timeseries->mark();
+    write_checkpoint(m_dir / "checkpoint.h5", m_sim, m_progress, config_to_toml(m_resolved));
   }
   double m_previous_strain = 0.0;  // strain() after the previous step (for snapshot_every_strain)
+  std::int64_t m_last_snapshot_step = -1;
   bool m_stop_asked = false;       // by RunControl::on_progress
   SimulationConfig m_resolved;     // what config.toml says: m_config with the derived values
 };
@@ -487,6 +496,14 @@ RunSummary start_run(const SimulationConfig& config, const fs::path& run_dir,
   if (config.run.kind == RunKind::wall_compression) return start_wall_compression_run(config, run_dir, control);
   Communicator& comm = world_communicator();
   const auto not_empty = [&] {
+    std::string state;
+    try {
+      if (fs::exists(run_dir / "run_status.json")) state = read_run_status(run_dir / "run_status.json").state;
+    } catch (const Error&) {
+    }
+    if (state == "failed")
+      return Error(run_dir.string() + " holds a run that failed (its run_status.json says why): remove the "
+                   "folder to start it again, or choose another -o");
     return Error(run_dir.string() + " already exists and is not empty: choose another -o, or "
                  "continue the run in it with gouge run --resume " + run_dir.string());
   };
@@ -496,8 +513,10 @@ RunSummary start_run(const SimulationConfig& config, const fs::path& run_dir,
   // every rank looks before rank 0 makes the folder (any() waits for all of them)
   if (comm.any(!folder_is_empty_or_absent(run_dir))) throw not_empty();
   // Everything that can fail on bad input happens before the folder is made.
+  check_memory_fits(config, comm.size());
   const auto diameters = sample_diameters(config.psd, config.cell.particles, config.seed);
   ShearCell cell = build_shear_cell(config, diameters, psd_mean_diameter(config.psd));
+  check_timestep_is_stable(config, cell);
   if (with_bonds(config) && comm.is_root() && control.progress) print_aggregates(cell);
   Simulation sim(config, std::move(cell), comm);
   TopPlateMotion approach;
@@ -505,7 +524,6 @@ RunSummary start_run(const SimulationConfig& config, const fs::path& run_dir,
   approach.approach_velocity_m_per_s = config.loading.approach_velocity_m_per_s;
   sim.set_motion(approach);
 
-  const bool created = !fs::exists(run_dir);
   if (comm.is_root()) {
     // Locked before anything is written or could be removed: of two processes started on one
     // folder at once, the second stops here, leaving the first one's folder alone.
@@ -519,12 +537,15 @@ RunSummary start_run(const SimulationConfig& config, const fs::path& run_dir,
     Runner runner(config, run_dir, std::move(sim), RunProgress{}, control);
     return runner.run(comm.is_root() ? std::optional(TimeseriesWriter::create(run_dir / "timeseries.csv", with_bonds(config)))
                                      : std::nullopt);
-  } catch (...) {
-    // A run that failed before its first checkpoint leaves nothing behind.
+  } catch (const Error& e) {
+    // A run that failed before its first checkpoint keeps its folder, with run_status.json
+    // saying why (the error may name a file in it). (After one, the runner wrote it.)
     if (comm.is_root() && !fs::exists(run_dir / "checkpoint.h5")) {
-      std::error_code ignored;
-      if (created) fs::remove_all(run_dir, ignored);
-      else fs::remove(run_dir / kRunLockFile, ignored);  // (an empty folder stays empty)
+      try {
+        write_status(run_dir, dynamic_cast<const StorageError*>(&e) ? "stopped" : "failed", 0, 0.0, e.what());
+      } catch (const Error&) {
+        // (a full disk: the status stays "running" at step 0, which a campaign starts again)
+      }
     }
     throw;
   }
@@ -543,21 +564,43 @@ RunSummary resume_run(const SimulationConfig& config, const fs::path& run_dir,
   if (!fs::exists(checkpoint))
     throw Error(run_dir.string() + ": no checkpoint.h5 to resume from");
   if (comm.is_root() && !lock) lock.emplace(run_folder_lock(run_dir));
+  // (every rank reads the same file: they all refuse alike)
+  // (`config` may leave to be derived what the stored one holds derived: the two run the same)
+  if (const std::string stored = read_checkpoint_run_config(checkpoint); !stored.empty())
+    check_resume_configuration(
+        config_to_toml(undo_derived_values(parse_config_text(stored, checkpoint.string()), config)), checkpoint,
+        config_to_toml(config), run_dir / "config.toml");
   Simulation sim(config, read_checkpoint_cell(checkpoint), comm);
   RunProgress progress;
   read_checkpoint(checkpoint, sim, progress);
-  if (progress.stage == Stage::finished) {
+  const std::int64_t step = sim.step_count();
+  const double strain_reached = shear_strain(sim, progress);
+  // A finished run carried on to a larger strain (--set run.shear_strain): the state after
+  // its last step is the one a longer run had there; only the closing row and snapshot go.
+  const bool carried_on = progress.stage == Stage::finished && config.run.shear_strain > strain_reached;
+  if (progress.stage == Stage::finished && !carried_on) {
     RunSummary s;
     s.state = "finished";
-    s.steps = sim.step_count();
-    s.shear_strain = shear_strain(sim, progress);
+    s.nothing_to_do = true;
+    s.steps = step;
+    s.shear_strain = strain_reached;
     s.particles = sim.particle_count();
     return s;
   }
-  const std::int64_t step = sim.step_count();
-  write_status(run_dir, "running", step, shear_strain(sim, progress));
+  if (carried_on) {
+    progress.stage = Stage::shear;
+    if (progress.closing_snapshot_extra && comm.is_root()) {
+      std::error_code ignored;
+      fs::remove(run_dir / "snapshots" / snapshot_file_name(step), ignored);
+    }
+    progress.closing_snapshot_extra = false;
+  }
+  if (comm.is_root()) write_resolved_config(run_dir, config);  // (with what --set changed)
+  write_status(run_dir, "running", step, strain_reached);
   Runner runner(config, run_dir, std::move(sim), progress, control);
-  return runner.run(comm.is_root() ? std::optional(TimeseriesWriter::resume(run_dir / "timeseries.csv", step, with_bonds(config)))
+  return runner.run(comm.is_root() ? std::optional(TimeseriesWriter::resume(run_dir / "timeseries.csv",
+                                                                            progress.timeseries, step,
+                                                                            with_bonds(config), carried_on))
                                    : std::nullopt);
 }
 

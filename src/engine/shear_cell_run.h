@@ -37,6 +37,7 @@ struct RunControl {
 struct RunSummary {
   std::string state;          // "finished", or "stopped" (checkpointed, resumable)
   bool interrupted = false;   // stopped by request_stop() (Ctrl-C, SIGTERM) on any rank
+  bool nothing_to_do = false; // a resume of a run that had finished at its shear strain
   std::int64_t steps = 0;     // total steps of the run so far
   double shear_strain = 0.0;
   double wall_seconds = 0.0;  // of this call, the closing checkpoint included
@@ -55,7 +56,10 @@ RunSummary start_run(const SimulationConfig& config, const std::filesystem::path
                      const RunControl& control = {});
 
 // Continues the run in `run_dir` from its checkpoint, with the configuration stored there
-// (or the one it was started from: the two run the same). A finished run is left as it is.
+// (or the one it was started from: the two run the same), which may differ from the
+// checkpoint's only where engine/resume_configuration allows. A finished run is left as it is
+// (nothing_to_do), unless `config` asks for a larger shear strain: then it goes on, with the
+// same bits as a run set to that strain from the start.
 RunSummary resume_run(const SimulationConfig& config, const std::filesystem::path& run_dir,
                       const RunControl& control = {});
 

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "engine/run_parameters.h"
 #include "physics/material.h"
 
 namespace gouge {
@@ -34,6 +38,22 @@ double default_timestep_s(const SimulationConfig& config, double min_radius_m, d
       config.run.timestep_safety *
       std::sqrt(min_mass_kg / linear_normal_stiffness_n_per_m(config, mean_radius_m));
   return std::min(rayleigh_step, spring_step);
+}
+
+void check_timestep_is_stable(const SimulationConfig& config, const ShearCell& cell) {
+  if (config.run.timestep_s <= 0.0) return;
+  SimulationConfig at_limit = config;
+  at_limit.run.timestep_s = 0.0;
+  at_limit.run.timestep_safety = 1.0;
+  const double limit_s = derive_run_parameters(at_limit, cell).dt_s;
+  if (config.run.timestep_s <= limit_s) return;
+  throw Error(fmt::format(
+      "run.timestep_s = {:.4g} s is {:.3g} times the stable limit of this cell, {:.4g} s (the Rayleigh time of "
+      "its smallest particle{}): the run would be unstable from its first impacts. Leave run.timestep_s at 0 "
+      "(the default, run.timestep_safety = {} of the limit: {:.4g} s) or set it below {:.4g} s",
+      config.run.timestep_s, config.run.timestep_s / limit_s, limit_s,
+      cell.bonds.size() > 0 ? ", or the bonds' axial period" : "", config.run.timestep_safety,
+      config.run.timestep_safety * limit_s, limit_s));
 }
 
 }  // namespace gouge

@@ -1,6 +1,7 @@
 #pragma once
 // The default time step of a run: from the smallest particle and the stiffness of the law.
 #include "core/simulation_config.h"
+#include "model/shear_cell.h"
 
 namespace gouge {
 
@@ -13,5 +14,12 @@ double linear_normal_stiffness_n_per_m(const SimulationConfig& config, double me
 // own time scale, O'Sullivan & Bray 2004), which a stiff spring makes the smaller one.
 double default_timestep_s(const SimulationConfig& config, double min_radius_m, double min_mass_kg,
                           double mean_radius_m);
+
+// Refuses a run.timestep_s above the stable limit of `cell` (throws gouge::Error naming the
+// key, the value and the limit): the default time step at run.timestep_safety = 1, i.e. the
+// Rayleigh time of the smallest particle (for the linear law at most sqrt(m_min / k_n), with
+// bonds at most the bonds' axial period sqrt(m* / k_r)). Past it the explicit integration
+// overshoots at the first impact and the state blows up.
+void check_timestep_is_stable(const SimulationConfig& config, const ShearCell& cell);
 
 }  // namespace gouge

@@ -1,6 +1,12 @@
 #include "io/hdf5_file.h"
 
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <string_view>
+
 #include "core/atomic_file.h"
+#include "core/crc32.h"
 #include "core/error.h"
 #include "core/large_buffer.h"
 #include "core/output_file.h"
@@ -34,6 +40,17 @@ Handle untimed(hid_t property_class) {
   Handle p(H5Pcreate(property_class), H5Pclose);
   H5Pset_obj_track_times(p.id(), false);
   return p;
+}
+
+// The user block: "gouge-crc32 <8 hex digits> <bytes>\n", then zeros, over the bytes after it.
+constexpr std::size_t kChecksumBlockBytes = 512;  // (HDF5's smallest user block)
+constexpr std::string_view kChecksumMagic = "gouge-crc32 ";
+
+std::string checksum_header(std::uint32_t crc, std::size_t bytes) {
+  char text[64];
+  const int n = std::snprintf(text, sizeof text, "%.*s%08x %zu\n", static_cast<int>(kChecksumMagic.size()),
+                              kChecksumMagic.data(), crc, bytes);
+  return std::string(text, static_cast<std::size_t>(n));
 }
 
 void write_dataset(const Location& loc, const std::string& name, hid_t type, const void* data,
@@ -105,6 +122,36 @@ T scalar_attribute(const Location& loc, const std::string& name) {
 }
 
 }  // namespace
+
+bool verify_checksum(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path.string() + ": cannot open for reading");
+  std::string block(kChecksumBlockBytes, '\0');
+  in.read(block.data(), static_cast<std::streamsize>(block.size()));
+  if (in.gcount() < static_cast<std::streamsize>(kChecksumMagic.size()) ||
+      block.compare(0, kChecksumMagic.size(), kChecksumMagic) != 0)
+    return false;  // (not written by gouge, or before gouge kept checksums)
+  unsigned stored_crc = 0;
+  std::size_t stored_bytes = 0;
+  if (std::sscanf(block.c_str() + kChecksumMagic.size(), "%8x %zu", &stored_crc, &stored_bytes) != 2)
+    throw Error(path.string() + ": damaged: its checksum record is unreadable");
+  std::uint32_t crc = 0;
+  std::size_t bytes = 0;
+  std::string buffer(std::size_t{1} << 20, '\0');
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    crc = crc32_of(buffer.data(), got, crc);
+    bytes += got;
+  }
+  if (bytes != stored_bytes)
+    throw Error(path.string() + ": damaged or truncated: " + std::to_string(bytes + kChecksumBlockBytes) +
+                " bytes where gouge wrote " + std::to_string(stored_bytes + kChecksumBlockBytes));
+  if (crc != stored_crc)
+    throw Error(path.string() + ": damaged: its content does not match the checksum gouge wrote with it "
+                "(a flipped bit on the disk or an edit)");
+  return true;
+}
 
 Handle& Handle::operator=(Handle&& o) noexcept {
   if (this != &o) {
@@ -236,8 +283,12 @@ void write_file(const std::filesystem::path& path, const std::function<void(cons
     // Grown 8 MiB at a time (realloc: a large block moves by remapping, not copying).
     if (fapl.id() < 0 || H5Pset_fapl_core(fapl.id(), std::size_t{8} << 20, false) < 0)
       throw Error(path.string() + ": cannot set up an HDF5 file in memory");
+    // The user block holds the checksum of the rest (filled in once the image is taken).
+    const Handle fcpl = untimed(H5P_FILE_CREATE);
+    if (fcpl.id() < 0 || H5Pset_userblock(fcpl.id(), kChecksumBlockBytes) < 0)
+      throw Error(path.string() + ": cannot set up an HDF5 file in memory");
     // (the name only names it: nothing is created on disk)
-    Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id()), H5Fclose);
+    Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.id(), fapl.id()), H5Fclose);
     if (f.id() < 0) throw Error("cannot create HDF5 file " + path.string() + " (in memory)");
     const Location root(std::move(f), path.string(), "/");
     fill(root);
@@ -248,15 +299,20 @@ void write_file(const std::filesystem::path& path, const std::function<void(cons
     if (size > 0 && H5Fget_file_image(root.id(), image.data(), image.size()) != size)
       root.fail("cannot take the file's image");
   }  // (the file in memory is closed here, before its image is written)
+  // (the image starts at the superblock, whose addresses count from the user block's end)
+  std::string header = checksum_header(crc32_of(image.data(), image.size()), image.size());
+  header.resize(kChecksumBlockBytes, '\0');
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     OutputFile out(tmp, OutputFile::Mode::truncate);
-    out.write(image, static_cast<std::int64_t>(image.size()));
+    out.write(header, static_cast<std::int64_t>(header.size() + image.size()));
+    out.write(image, static_cast<std::int64_t>(header.size() + image.size()));
     out.close();
   });
 }
 
 Location open_file(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw Error(path.string() + ": no such file");
+  verify_checksum(path);
   Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (f.id() < 0) throw Error(path.string() + ": not a readable HDF5 file");
   return Location(std::move(f), path.string(), "/");

@@ -73,10 +73,17 @@ class Location {
 // core driver, no backing store: HDF5 itself never writes to disk, so no failing disk can leave
 // it with a half-closed file); the whole image is then written to a temporary name and renamed
 // (core/atomic_file), every write checked (core/output_file: a full disk throws StorageError
-// naming the file, the free space and the size it needed). Every HDF5 id is closed on every
+// naming the file, the free space and the size it needed). The image carries a checksum of its
+// bytes (verify_checksum). Every HDF5 id is closed on every
 // path, exceptions included. Costs the file's size in memory twice while the image is taken.
 void write_file(const std::filesystem::path& path, const std::function<void(const Location& root)>& fill);
 
-Location open_file(const std::filesystem::path& path);  // read-only
+// Read-only. A file gouge wrote is checked against its checksum first (verify_checksum).
+Location open_file(const std::filesystem::path& path);
+
+// gouge's HDF5 files carry a CRC-32 of their bytes in HDF5's user block (the first 512 bytes,
+// which HDF5 readers such as h5py skip). Returns whether `path` has one (false for files other
+// programs wrote); throws naming the file when the bytes do not match it.
+bool verify_checksum(const std::filesystem::path& path);
 
 }  // namespace gouge::h5

@@ -2,10 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "core/crc32.h"
 #include "core/error.h"
 
 namespace gouge {
@@ -34,34 +37,99 @@ std::string header_line(bool with_bonds) {
 }
 }  // namespace
 
-TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path, bool with_bonds)
-    : m_out(path, OutputFile::Mode::append), m_with_bonds(with_bonds) {}
+TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path, bool with_bonds, const TimeseriesMark& mark)
+    : m_out(path, OutputFile::Mode::append), m_with_bonds(with_bonds), m_mark(mark) {}
 
 TimeseriesWriter TimeseriesWriter::create(const std::filesystem::path& path, bool with_bonds) {
-  write_text_atomically(path, header_line(with_bonds));
-  return TimeseriesWriter(path, with_bonds);
+  const std::string header = header_line(with_bonds);
+  write_text_atomically(path, header);
+  return TimeseriesWriter(path, with_bonds,
+                          {static_cast<std::int64_t>(header.size()), crc32_of(header.data(), header.size()), -1});
 }
 
-TimeseriesWriter TimeseriesWriter::resume(const std::filesystem::path& path,
-                                          std::int64_t keep_up_to_step, bool with_bonds) {
-  std::ifstream in(path);
+namespace {
+
+std::string read_whole(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path.string() + ": missing: cannot resume the time series");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The first row of `text` (line 2 on) with a cell that is not a number where one belongs, as
+// "line N, column NAME: 'CELL' ..." (empty when every cell reads).
+std::string first_unreadable_cell(const std::string& text, std::size_t columns) {
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (in.eof() && !text.ends_with('\n')) break;  // (a torn last line is cut off anyway)
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (cells.size() != columns)
+      return fmt::format("line {}: {} cells where the header has {}", number, cells.size(), columns);
+    for (std::size_t c = 0; c < columns; ++c) {
+      if (c == 2) {
+        if (cells[c] != "compaction" && cells[c] != "shear")
+          return fmt::format("line {}, column stage: '{}' is neither compaction nor shear", number, cells[c]);
+        continue;
+      }
+      char* end = nullptr;
+      std::strtod(cells[c].c_str(), &end);
+      if (cells[c].empty() || *end != '\0')
+        return fmt::format("line {}, column {}: '{}' is not a number", number, c + 1, cells[c]);
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+TimeseriesWriter TimeseriesWriter::resume(const std::filesystem::path& path, const TimeseriesMark& mark,
+                                          std::int64_t keep_up_to_step, bool with_bonds, bool drop_last_row) {
+  const std::string text = read_whole(path);
+  const std::size_t columns = timeseries_columns().size() + (with_bonds ? bond_timeseries_columns().size() : 0);
+  if (mark.bytes >= 0) {
+    const auto marked = static_cast<std::size_t>(mark.bytes);
+    const auto unreadable = [&] {
+      const std::string where = first_unreadable_cell(text.substr(0, std::min(text.size(), marked)), columns);
+      return where.empty() ? std::string() : " (" + where + ")";
+    };
+    if (text.size() < marked)
+      throw Error(fmt::format("{}: {} bytes, but the run had written {} by its checkpoint: rows are missing (the "
+                              "file was cut or edited){}. Restore it, or start the run again",
+                              path.string(), text.size(), marked, unreadable()));
+    if (crc32_of(text.data(), marked) != mark.crc32)
+      throw Error(fmt::format("{}: its rows up to the checkpoint differ from those the run wrote (the file was "
+                              "edited or damaged){}. Restore it, or start the run again",
+                              path.string(), unreadable()));
+    TimeseriesMark kept = mark;
+    if (drop_last_row && mark.last_row_at >= 0) {
+      kept.bytes = mark.last_row_at;
+      kept.crc32 = crc32_of(text.data(), static_cast<std::size_t>(kept.bytes));
+      kept.last_row_at = -1;  // (unknown, and not needed again: the next row sets it)
+    }
+    write_text_atomically(path, text.substr(0, static_cast<std::size_t>(kept.bytes)));
+    return TimeseriesWriter(path, with_bonds, kept);
+  }
+  if (const std::string where = first_unreadable_cell(text, columns); !where.empty())
+    throw Error(path.string() + ": " + where + ": cannot resume the time series");
+  std::istringstream in(text);
   std::string line, kept = header_line(with_bonds);
   std::getline(in, line);  // header
+  std::int64_t last_row_at = -1;
   while (std::getline(in, line)) {
-    if (in.eof()) break;  // a last line without its newline: torn by a crash or a full disk
+    if (in.eof() && !text.ends_with('\n')) break;  // a last line without its newline: torn by a crash or a full disk
     if (line.empty()) continue;
-    const auto comma = line.find(',');
-    try {
-      if (std::stoll(line.substr(0, comma)) > keep_up_to_step) break;
-    } catch (const std::exception&) {
-      break;  // a torn last line from a crash
-    }
+    if (std::stoll(line.substr(0, line.find(','))) > keep_up_to_step) break;
+    last_row_at = static_cast<std::int64_t>(kept.size());
     kept += line + "\n";
   }
-  in.close();
+  if (drop_last_row && last_row_at >= 0) kept.resize(static_cast<std::size_t>(last_row_at));
   write_text_atomically(path, kept);
-  return TimeseriesWriter(path, with_bonds);
+  return TimeseriesWriter(path, with_bonds, {static_cast<std::int64_t>(kept.size()), crc32_of(kept.data(), kept.size()), -1});
 }
 
 void TimeseriesWriter::append(const TimeseriesRow& r) {
@@ -82,6 +150,9 @@ void TimeseriesWriter::append(const TimeseriesRow& r) {
     m_out.truncate_to(before);  // (a resume then finds the file as it was before this row)
     throw;
   }
+  m_mark.last_row_at = m_mark.bytes;
+  m_mark.bytes += static_cast<std::int64_t>(text.size());
+  m_mark.crc32 = crc32_of(text.data(), text.size(), m_mark.crc32);
 }
 
 }  // namespace gouge

@@ -100,7 +100,7 @@ TEST_F(CommandLine, TheSameKindOfMistakeHasTheSameExitStatus) {
                      "gouge analyze", "no file matches");
   fs::create_directories(dir / "run");
   expect_usage_error("run --resume " + (dir / "run").string() + " --set seed=3", "gouge run",
-                     "give no CONFIG, --set or --allow-implausible with it");
+                     "--set seed with --resume: a resume continues the run as it was set up");
 }
 
 TEST_F(CommandLine, ImplausibleValueIsAnInputErrorWithWhatWasMeant) {

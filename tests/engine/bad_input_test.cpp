@@ -64,8 +64,9 @@ TEST_F(BadConfig, missing_config_and_missing_psd_file_are_named) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
-TEST_F(BadConfig, unstable_run_says_what_to_change_and_leaves_no_folder) {
-  // A time step of four Rayleigh times: the first impacts overshoot.
+TEST_F(BadConfig, unstable_time_step_is_refused_with_what_to_change_and_leaves_no_folder) {
+  // A time step of four Rayleigh times (the first impacts would overshoot) is refused before
+  // the run is built; one just below the limit is taken.
   const auto r = run_gouge("run -q -o " + (dir / "out").string() +
                            " --set cell.particles=200 --set cell.length_x_diameters=6"
                            " --set cell.width_y_diameters=4 --set run.timestep_s=1e-6");
@@ -73,7 +74,25 @@ TEST_F(BadConfig, unstable_run_says_what_to_change_and_leaves_no_folder) {
   EXPECT_NE(r.output.find("unstable"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("run.timestep_safety"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("Rayleigh"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("stable limit"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out"));
+  // The limit is the Rayleigh time pi r sqrt(rho / G) / (0.1631 nu + 0.8766) of the smallest
+  // particle: for d = 500 +- 44 um truncated at 2 sigma, r_min >= 206 um gives 2.448e-7 s, and
+  // r_min < r_mean = 250 um gives less than 2.971e-7 s. So 2.4e-7 runs and 3.0e-7 is refused.
+  const std::string cell = " --set cell.particles=200 --set cell.length_x_diameters=6 --set cell.width_y_diameters=4";
+  EXPECT_EQ(run_gouge("run -q -o " + (dir / "below").string() + cell + " --set run.timestep_s=2.4e-7 --stop-after-steps 10").exit_code, 0);
+  EXPECT_EQ(run_gouge("run -q -o " + (dir / "above").string() + cell + " --set run.timestep_s=3.0e-7 --stop-after-steps 10").exit_code, 1);
+}
+
+TEST_F(BadConfig, a_cell_too_big_for_the_memory_is_refused_with_the_estimate) {
+  for (const std::string set : {"cell.particles=10000000000", "cell.particles=2147483648"}) {
+    const auto r = run_gouge("run -q -o " + (dir / "out").string() + " --set " + set);
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("would need about"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("this machine has"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("bad_alloc"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out"));
+  }
 }
 
 TEST_F(BadConfig, existing_run_folder_is_not_overwritten) {

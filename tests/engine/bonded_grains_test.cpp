@@ -22,6 +22,7 @@
 #include "io/snapshot_hdf5.h"
 #include "io/config_toml.h"
 #include "model/psd.h"
+#include "../restamp_checksum.h"
 #include "small_run.h"
 
 namespace gouge {
@@ -313,6 +314,7 @@ TEST(BondedGrains, a_checkpoint_with_arrays_of_unequal_length_is_refused) {
     H5Dclose(d);
     H5Sclose(space);
     H5Fclose(f);
+    testing::restamp_checksum(path);  // (as if gouge wrote it so: the length check is tested)
   }
   try {
     (void)read_checkpoint_cell(path);

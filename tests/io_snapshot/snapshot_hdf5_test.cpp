@@ -1,4 +1,6 @@
 #include <gtest/gtest.h>
+
+#include "../restamp_checksum.h"
 #include <hdf5.h>
 
 #include <filesystem>
@@ -183,6 +185,10 @@ TEST(SnapshotHdf5, MissingDatasetIsNamedInTheError) {
     ASSERT_GE(H5Ldelete(f, "/contacts/force_tangential", H5P_DEFAULT), 0);
     H5Fclose(f);
   }
+  // Edited after gouge wrote it: refused by its checksum; stamped again (as a writer that
+  // keeps gouge's checksum would), refused naming the dataset.
+  expect_error_naming(file, "damaged");
+  testing::restamp_checksum(file);
   expect_error_naming(file, "force_tangential");
 }
 
