@@ -13,8 +13,17 @@ namespace gouge {
 
 FileBlock build_file_block(const SimulationConfig& config) {
   const CompressionConfig& c = config.compression;
-  const auto rows = read_block_particles(c.particles_file);
-  const auto bond_rows = c.bonds_file.empty() ? std::vector<BlockBondRow>{} : read_block_bonds(c.bonds_file);
+  // (the key that named the file, before what is wrong in it)
+  const auto named = [](const char* key, auto read) {
+    try {
+      return read();
+    } catch (const Error& e) {
+      throw Error(fmt::format("{}: {}", key, e.what()));
+    }
+  };
+  const auto rows = named("compression.particles_file", [&] { return read_block_particles(c.particles_file); });
+  const auto bond_rows = c.bonds_file.empty() ? std::vector<BlockBondRow>{}
+                                              : named("compression.bonds_file", [&] { return read_block_bonds(c.bonds_file); });
 
   constexpr double inf = std::numeric_limits<double>::infinity();
   Vec3 lo{inf, inf, inf}, hi{-inf, -inf, -inf};
