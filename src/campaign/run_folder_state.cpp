@@ -53,7 +53,7 @@ namespace {
 void remove_run_folder(const fs::path& run_dir, const char* why) {
   // What gouge run writes, and its temporary names (core/atomic_file: NAME.tmp...).
   static const std::set<std::string> known{"config.toml", "timeseries.csv", "run_status.json",
-                                           "checkpoint.h5", "snapshots", "analysis", "report.html",
+                                           "checkpoint.h5", "bond_breaks.h5", "snapshots", "analysis", "report.html",
                                            "vtk", kRunFolderLockFile};
   for (const auto& entry : fs::directory_iterator(run_dir)) {
     const std::string name = entry.path().filename().string();

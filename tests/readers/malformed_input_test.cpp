@@ -126,5 +126,37 @@ TEST(MalformedInput, MercuryFstatWithAWrongRowNamesFileAndLine) {
   expect_error_mentions([&] { readers::read_mercury_fstat(path); }, {"bad.fstat:5:", "expected 16 values"});
 }
 
+// A force file cut in the middle of its last row (no line end, the last value shorter than any
+// before it) is refused with the line; whole rows, and a last row without its line end but with
+// all its digits, are read.
+TEST(MalformedInput, EsysForceFileCutMidRowIsRefusedWithTheLine) {
+  test::ScratchFolder dir;
+  const std::string rows = "1 2 0.1 0.2 0.3 -0.880445\n3 4 0.1 0.2 0.3 0.0124937\n5 6 0.1 0.2 0.3 0\n";
+  const auto read = [](const std::filesystem::path& p) {
+    return readers::read_esys_field(p, readers::EsysFieldFormat::raw_with_id, nullptr, std::nullopt, 0);
+  };
+  for (const std::string cut : {"7 8 0.1 0.2 0.3 -0", "7 8 0.1 0.2 0.3 -0.88", "7 8 0.1 0.2 0.3 0."}) {
+    const auto path = dir.write("force_cut.dat", rows + cut);
+    expect_error_mentions([&] { read(path); }, {"force_cut.dat:4:", "ends in the middle of this row"});
+  }
+  EXPECT_EQ(read(dir.write("force_whole.dat", rows + "7 8 0.1 0.2 0.3 -0.880445")).rows.size(), 4u);
+  EXPECT_EQ(read(dir.write("force_zero.dat", rows + "7 8 0.1 0.2 0.3 0")).rows.size(), 4u);
+  EXPECT_EQ(read(dir.write("force_ended.dat", rows + "7 8 0.1 0.2 0.3 -0.88\n")).rows.size(), 4u);
+}
+
+// A message that echoes input prints its control bytes escaped, not raw to the terminal.
+TEST(MalformedInput, ControlBytesOfTheInputAreEscapedInMessages) {
+  test::ScratchFolder dir;
+  const auto path = dir.write("force_ctrl.dat", std::string("1 2 0 0 0 1\n1 2 0 \x1b[31m\x07 0 1\n"));
+  try {
+    readers::read_esys_field(path, readers::EsysFieldFormat::raw_with_id, nullptr, std::nullopt, 0);
+    ADD_FAILURE() << "read";
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("\\x1b[31m\\x07"), std::string::npos) << what;
+    for (const char c : what) EXPECT_FALSE(static_cast<unsigned char>(c) < 0x20) << what;
+  }
+}
+
 }  // namespace
 }  // namespace gouge

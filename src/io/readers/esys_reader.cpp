@@ -308,8 +308,10 @@ RawContacts read_esys_field(const fs::path& path, EsysFieldFormat format, const 
   }
   std::size_t width = 0;
   std::string_view line;
+  CutRowCheck cut_rows;
   while (file.next_line(line)) {
     if (trim(line).empty()) continue;
+    cut_rows.check(file, line);
     const auto t = split_whitespace(line);
     if (width == 0) {
       width = t.size();

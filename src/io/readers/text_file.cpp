@@ -48,7 +48,55 @@ void TextFile::unread_line() {
 void TextFile::fail(const std::string& what) const { fail_at(m_line_number, what); }
 
 void TextFile::fail_at(std::size_t line, const std::string& what) const {
-  throw Error(fmt::format("{}:{}: {}", m_name, line, what));
+  throw Error(fmt::format("{}:{}: {}", m_name, line, escape_control_bytes(what)));
+}
+
+std::string escape_control_bytes(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
+    const auto b = static_cast<unsigned char>(ch);
+    if (b == '\t') out += "\\t";
+    else if (b == '\r') out += "\\r";
+    else if (b == '\n') out += "\\n";
+    else if (b < 0x20 || b == 0x7f) out += fmt::format("\\x{:02x}", b);
+    else out += ch;
+  }
+  return out;
+}
+
+namespace {
+std::size_t digit_count(std::string_view token) {
+  std::size_t n = 0;
+  for (const char ch : token) n += ch >= '0' && ch <= '9';
+  return n;
+}
+}  // namespace
+
+void CutRowCheck::check(const TextFile& file, std::string_view row) {
+  const auto tokens = split_whitespace(row);
+  if (tokens.empty()) return;
+  const std::string_view last = tokens.back();
+  const std::size_t digits = digit_count(last);
+  const bool zero = last.find_first_of("123456789") == std::string_view::npos ||
+                    last.find_first_of("123456789") > last.find_first_of("eE");
+  if (!file.last_line_terminated()) {
+    // "-0", "0." or "-": no writer prints a zero so; a nonzero value with fewer digits than
+    // every nonzero value of its column before it lost its end
+    const bool cut_zero = zero && last != "0";
+    const bool cut_value = !zero && m_rows > 0 && digits < m_fewest_digits;
+    if (cut_zero || cut_value)
+      file.fail(fmt::format("the file ends in the middle of this row: it has no line end, and its last value '{}' "
+                            "{}. It was cut (a run still writing it, a full disk, a copy that stopped): read it "
+                            "again once it is whole",
+                            last, cut_zero ? "is no number a writer prints"
+                                           : fmt::format("has {} digits where every earlier row's has at least {}",
+                                                         digits, m_fewest_digits)));
+  }
+  if (!zero) {
+    m_fewest_digits = m_rows == 0 ? digits : std::min(m_fewest_digits, digits);
+    ++m_rows;
+  }
 }
 
 std::string_view trim(std::string_view s) {

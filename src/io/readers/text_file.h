@@ -41,6 +41,25 @@ class TextFile {
   std::size_t m_last_start = 0;
 };
 
+// `text` with its control bytes (tab, line ends, other bytes below 0x20, DEL) written as \t,
+// \r, \n, \xNN: what a message echoes from an input file prints as it is, whatever the file
+// holds (TextFile::fail escapes its messages so).
+std::string escape_control_bytes(std::string_view text);
+
+// Refuses (TextFile::fail) a last row that looks cut mid-row: the file ends without a line end
+// after it and its last value is a zero no writer prints ("-0", "0.") or has fewer digits than
+// every earlier nonzero value of the last column (a writer that prints a fixed number of
+// significant digits, as ESyS-Particle's savers do, never writes fewer but for zeros). Rows
+// go through check() in order.
+class CutRowCheck {
+ public:
+  void check(const TextFile& file, std::string_view row);
+
+ private:
+  std::size_t m_fewest_digits = 0;  // of the last column's nonzero values so far
+  std::size_t m_rows = 0;           // rows with a nonzero last value so far
+};
+
 std::vector<std::string_view> split_whitespace(std::string_view line);
 // The one CSV splitter of gouge: fields separated by commas, each trimmed of white space (a
 // "\r" of a CRLF line end too); a field in double quotes may hold commas and is returned
