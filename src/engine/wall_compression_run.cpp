@@ -86,7 +86,6 @@ RunSummary start_wall_compression_run(const SimulationConfig& config, const fs::
   SimulationConfig resolved = resolved_config(config, sim);
   resolved.compression.section_area_m2 = block.section_area_m2;
 
-  const bool created = !fs::exists(run_dir);
   fs::create_directories(run_dir);
   FolderLock lock(run_dir, kRunFolderLockFile, "another gouge run", "let it end before running in this folder");
   std::vector<BondBreakRecord> breaks;
@@ -170,13 +169,10 @@ RunSummary start_wall_compression_run(const SimulationConfig& config, const fs::
           static_cast<double>(summary.steps) * static_cast<double>(summary.particles) / summary.wall_seconds;
     return summary;
   } catch (const Error& e) {
+    // (the folder stays, as a shear cell's does, with run_status.json saying why)
     try {
       write_run_status(run_dir / "run_status.json", RunStatus{"failed", sim.step_count(), 0.0, e.what()});
-    } catch (...) {
-    }
-    if (created && sim.step_count() == 0) {
-      std::error_code ignored;
-      fs::remove_all(run_dir, ignored);
+    } catch (const Error&) {
     }
     throw;
   }
