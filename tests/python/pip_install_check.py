@@ -66,7 +66,7 @@ def main():
                               env=env, capture_output=True, text=True, check=True).stdout.strip()
         work = tmp / "work-venv"
         work.mkdir()
-        run([venv / "bin" / "python", "-c", CHECK, site, version], env=env, cwd=work)
+        run([venv / "bin" / "python", "-X", "faulthandler", "-c", CHECK, site, version], env=env, cwd=work)
 
         user_env = dict(env, PYTHONUSERBASE=str(tmp / "user"))
         run([python, "-m", "pip", "install", "--user", "--break-system-packages", *pip_quiet, source],
@@ -75,9 +75,12 @@ def main():
                                    env=user_env, capture_output=True, text=True, check=True).stdout.strip()
         work = tmp / "work-user"
         work.mkdir()
-        run([python, "-c", CHECK, user_site, version], env=user_env, cwd=work)
+        run([python, "-X", "faulthandler", "-c", CHECK, user_site, version], env=user_env, cwd=work)
         print(f"pip install test: {time.monotonic() - t0:.0f} s in all")
-    finally:
+    except BaseException:
+        print(f"(left {tmp} as it was, to look at)")
+        raise
+    else:
         shutil.rmtree(tmp, ignore_errors=True)
     # pip builds in the source tree: nothing of it may stay there (build-pip/ only when
     # GOUGE_BUILD_DIR is unset, which this test never leaves it)
