@@ -2,50 +2,14 @@
 
 #include <cmath>
 #include <string>
-#include <unordered_map>
 
+#include "analysis/particle_index.h"
 #include "core/error.h"
 #include "core/large_buffer.h"
 
 namespace gouge::analysis {
 
 namespace {
-
-// Particle ids of our own files are dense; foreign ids may not be. A table when the id range
-// is small, a hash map otherwise.
-class ParticleIndex {
- public:
-  explicit ParticleIndex(const std::vector<std::int64_t>& ids, std::int64_t step) {
-    std::int64_t max_id = -1;
-    for (std::int64_t id : ids) {
-      if (id < 0)
-        throw Error("snapshot step " + std::to_string(step) + ": negative particle id " +
-                    std::to_string(id));
-      max_id = std::max(max_id, id);
-    }
-    m_dense = max_id < std::int64_t(4 * ids.size() + 1024);
-    if (m_dense) m_table.assign(std::size_t(max_id + 1), -1);
-    for (std::size_t k = 0; k < ids.size(); ++k) {
-      const bool fresh = m_dense ? m_table[std::size_t(ids[k])] < 0
-                                 : m_map.try_emplace(ids[k], std::int64_t(k)).second;
-      if (!fresh)
-        throw Error("snapshot step " + std::to_string(step) + ": particle id " +
-                    std::to_string(ids[k]) + " appears twice");
-      if (m_dense) m_table[std::size_t(ids[k])] = std::int64_t(k);
-    }
-  }
-  std::int64_t find(std::int64_t id) const {
-    if (id < 0) return -1;
-    if (m_dense) return id < std::int64_t(m_table.size()) ? m_table[std::size_t(id)] : -1;
-    auto it = m_map.find(id);
-    return it == m_map.end() ? -1 : it->second;
-  }
-
- private:
-  bool m_dense = true;
-  std::vector<std::int64_t> m_table;
-  std::unordered_map<std::int64_t, std::int64_t> m_map;
-};
 
 enum class End : std::uint8_t { gouge, top, bottom, ignored };
 

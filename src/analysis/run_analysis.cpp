@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/memory_reuse.h"
 #include "core/snapshot_file_name.h"
+#include "io/bond_breaks_hdf5.h"
 #include "io/snapshot_hdf5.h"
 
 namespace gouge::analysis {
@@ -24,6 +25,8 @@ SnapshotSource hdf5_snapshot_source(const fs::path& path, const std::string& nam
 }
 
 std::string network_file_name(std::int64_t step) { return snapshot_file_stem(step) + ".json"; }
+
+std::string fragment_table_file_name(std::int64_t step) { return snapshot_file_stem(step) + ".csv"; }
 
 namespace {
 
@@ -170,6 +173,19 @@ AnalysedSnapshot analyze_run_snapshot(const Snapshot& snapshot, const std::strin
   if (network_dir)
     write_text_atomically(*network_dir / network_file_name(snapshot.step),
                           network_json(snapshot, r.analysis, options.network_max_contacts));
+  if (has_fragments(snapshot, options.fragments)) {
+    try {
+      const FragmentSet set = find_fragments(snapshot, options.fragments.breaks.get());
+      r.fragments = summarize_fragments(set, options.fragments);
+      if (network_dir) {
+        const fs::path dir = network_dir->parent_path() / "fragments";
+        fs::create_directories(dir);
+        write_text_atomically(dir / fragment_table_file_name(snapshot.step), fragment_table_csv(set));
+      }
+    } catch (const Error& e) {
+      throw Error(name + ": " + e.what());
+    }
+  }
   r.analysis.release_per_contact_data();
   return out;
 }
@@ -244,12 +260,16 @@ RunAnalysis analyze_run(const fs::path& run_dir, const RunOptions& options) {
     sources.push_back(hdf5_snapshot_source(f, (fs::path("snapshots") / f.filename()).string()));
   std::optional<FrictionSeries> timeseries;
   if (fs::exists(run_dir / "timeseries.csv")) timeseries = FrictionSeries::read(run_dir / "timeseries.csv");
+  RunOptions run_options = options;
+  if (fs::exists(run_dir / "bond_breaks.h5") && !run_options.fragments.breaks)
+    run_options.fragments.breaks =
+        std::make_shared<const BreakGrains>(read_bond_breaks(run_dir / "bond_breaks.h5"));
   const fs::path out_dir = run_dir / "analysis";
   fs::create_directories(out_dir / "network");
   const fs::path absolute = fs::absolute(run_dir).lexically_normal();
   const std::string run_name = (absolute.has_filename() ? absolute : absolute.parent_path()).filename().string();
-  RunAnalysis run = analyze_snapshots(sources, timeseries, options, run_name, out_dir / "network");
-  write_run_files(out_dir, run, options);
+  RunAnalysis run = analyze_snapshots(sources, timeseries, run_options, run_name, out_dir / "network");
+  write_run_files(out_dir, run, run_options);
   return run;
 }
 
@@ -341,6 +361,33 @@ void write_run_files(const fs::path& dir, const RunAnalysis& run, const RunOptio
                          cell(d.sign_test_p), d.increments.n, cell(d.increments.r),
                          cell(d.increments.p_value));
   write_text_atomically(dir / "friction_drops.csv", drops);
+
+  // Breakable grains only: a run without bonds gets no new file.
+  if (std::any_of(run.snapshots.begin(), run.snapshots.end(), [](const auto& r) { return r.fragments.has_value(); })) {
+    std::string fragments =
+        "step,time_s,shear_strain,gouge_particles,intact_bonds,fragments,largest_fragment_particles,"
+        "largest_fragment_mass_fraction,D,D_error,x_min_m,n_tail,ks_distance,D_lsq,lognormal_mu,"
+        "lognormal_sigma,loglik_ratio,vuong_z,vuong_p,grains,broken_grains,splitting_grains,"
+        "abrasion_grains,splitting_share,file\n";
+    for (const auto& r : run.snapshots) {
+      if (!r.fragments) continue;
+      const FragmentSummary& f = *r.fragments;
+      const PowerLawFit& pl = f.fit.power_law;
+      const LognormalComparison& ln = f.fit.lognormal;
+      const GrainBreakage& g = f.breakage;
+      fragments += fmt::format("{},{},{},{},{},{},{},{},", r.analysis.step, cell(r.analysis.time_s),
+                               cell(r.analysis.shear_strain), f.gouge_particles, f.intact_bonds,
+                               f.fragments, f.largest_fragment_particles,
+                               cell(f.largest_fragment_mass_fraction));
+      fragments += fmt::format("{},{},{},{},{},{},{},{},{},{},{},", cell(pl.D), cell(pl.D_error),
+                               cell(pl.x_min), pl.n_tail, cell(pl.ks_distance), cell(f.fit.D_lsq),
+                               cell(ln.mu), cell(ln.sigma), cell(ln.log_likelihood_ratio),
+                               cell(ln.vuong_z), cell(ln.p_value));
+      fragments += fmt::format("{},{},{},{},{},{}\n", g.grains, g.broken_grains, g.splitting,
+                               g.abrasion, cell(g.splitting_share), r.file);
+    }
+    write_text_atomically(dir / "fragments.csv", fragments);
+  }
 }
 
 }  // namespace gouge::analysis

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "analysis/correlation.h"
+#include "analysis/fragment_analysis.h"
 #include "analysis/friction_drops.h"
 #include "analysis/snapshot_analysis.h"
 #include "analysis/friction_series.h"
@@ -30,6 +31,9 @@ struct RunOptions {
   double min_strain = 0.0;            // summary and correlations: only snapshots at >= this strain
   int network_every = 1;              // write a network file for every k-th snapshot (0: none)
   std::size_t network_max_contacts = 200000;
+  // Breakable grains: what the fragments of a snapshot with bonds are measured with (analyze_run
+  // fills `breaks` from RUN_DIR/bond_breaks.h5).
+  FragmentOptions fragments;
   // Called from one thread; total is 0 while it is not known (StreamedRunAnalysis).
   std::function<void(std::size_t done, std::size_t total)> progress;
 };
@@ -39,6 +43,7 @@ struct SnapshotRecord {
   std::string file;
   SnapshotAnalysis analysis;            // after release_per_contact_data
   std::optional<FrictionSample> timeseries;
+  std::optional<FragmentSummary> fragments;  // snapshots of breakable grains only
   bool selected = true;                 // in the summary and the correlations
 };
 
@@ -74,7 +79,8 @@ RunAnalysis analyze_snapshots(const std::vector<SnapshotSource>& sources,
 
 // The two halves of analyze_snapshots, for callers that get their snapshots another way (a
 // stream of foreign dumps: StreamedRunAnalysis). analyze_run_snapshot: one snapshot's record
-// and snapshots.jsonl line, writing its network file into network_dir when given.
+// and snapshots.jsonl line, writing its network file into network_dir when given (and, for
+// breakable grains, its fragment table into the fragments/ folder beside it).
 // summarize_run: the run, in step order, with Table 2 and the correlations.
 struct AnalysedSnapshot {
   SnapshotRecord record;
@@ -93,11 +99,12 @@ RunAnalysis summarize_run(std::vector<AnalysedSnapshot> snapshots, const RunOpti
 RunAnalysis analyze_run(const std::filesystem::path& run_dir, const RunOptions& options);
 
 // Writes per_snapshot.csv, snapshots.jsonl, summary_table2.{csv,md}, correlations.csv,
-// friction_drops.csv.
+// friction_drops.csv, and fragments.csv when a snapshot had bonds.
 void write_run_files(const std::filesystem::path& analysis_dir, const RunAnalysis& run,
                      const RunOptions& options);
 
-// The file name of a snapshot's network file.
+// The file name of a snapshot's network file, and of its fragment table.
 std::string network_file_name(std::int64_t step);
+std::string fragment_table_file_name(std::int64_t step);
 
 }  // namespace gouge::analysis

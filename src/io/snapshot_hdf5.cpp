@@ -173,7 +173,7 @@ Snapshot read_snapshot_hdf5(const std::filesystem::path& path, SnapshotContent c
     c.overlap_m = contacts.read_doubles("overlap");
     expect_rows(contacts, "overlap", c.overlap_m, m, "id_i");
   }
-  if (everything && root.exists("bonds")) {
+  if (root.exists("bonds")) {
     const h5::Location bonds = root.open_group("bonds");
     auto& b = s.bonds;
     b.id_i = bonds.read_int64s("id_i");
@@ -182,6 +182,11 @@ Snapshot read_snapshot_hdf5(const std::filesystem::path& path, SnapshotContent c
     expect_rows(bonds, "id_j", b.id_j, nb, "id_i");
     b.grain = bonds.read_int64s("grain");
     expect_rows(bonds, "grain", b.grain, nb, "id_i");
+  }
+  if (everything && root.exists("bonds")) {
+    const h5::Location bonds = root.open_group("bonds");
+    auto& b = s.bonds;
+    const std::size_t nb = b.id_i.size();
     b.force_on_i_n = bonds.read_vec3s("force_on_i");
     expect_rows(bonds, "force_on_i", b.force_on_i_n, nb, "id_i");
     const std::pair<const char*, std::vector<double>*> scalars[] = {

@@ -15,7 +15,8 @@ void write_snapshot_hdf5(const std::filesystem::path& path, const Snapshot& snap
 
 // What read_snapshot_hdf5 fills. `analysis`: what the analysis reads, no more: no velocities,
 // no overlaps, and contact points only when a contact touches the top or bottom wall (the
-// network files draw those contacts to their contact point); the arrays left out are empty.
+// network files draw those contacts to their contact point), of the bonds only their ids and
+// grains (the fragments); the arrays left out are empty.
 // On a million-grain snapshot that is a third of the file not read.
 enum class SnapshotContent { everything, analysis };
 

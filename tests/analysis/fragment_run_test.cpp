@@ -1,0 +1,133 @@
+// `gouge analyze RUN_DIR` on a run of breakable grains: fragments.csv and the fragment tables,
+// the grains of detached particles from bond_breaks.h5; a run without bonds gets neither.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "analysis/run_analysis.h"
+#include "bonded_lattice.h"
+#include "io/bond_breaks_hdf5.h"
+#include "io/snapshot_hdf5.h"
+#include "network_builder.h"
+
+namespace gouge::analysis {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("gouge_fragments_" + std::to_string(::getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir / "snapshots");
+  return dir;
+}
+
+std::vector<std::string> lines_of(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> out;
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+// A bonded lattice with a contact network (a column of contacts from wall to wall).
+Snapshot bonded_snapshot(std::int64_t step, double intact) {
+  Snapshot s = testing::bonded_lattice(8, 4, intact, std::uint64_t(step));
+  s.step = step;
+  s.shear_strain = 1e-4 * double(step);
+  auto& c = s.contacts;
+  const auto add = [&](std::int64_t i, std::int64_t j) {
+    c.id_i.push_back(i);
+    c.id_j.push_back(j);
+    c.contact_point_m.push_back({});
+    c.force_normal_n.push_back({0, 0, 1});
+    c.force_tangential_n.push_back({});
+    c.branch_m.push_back({0, 0, 1});
+    c.overlap_m.push_back(1e-3);
+  };
+  add(0, wall_id::bottom);
+  for (std::int64_t z = 0; z + 1 < 8; ++z) add(z * 64, (z + 1) * 64);
+  add(7 * 64, wall_id::top);
+  s.particles.velocity_m_per_s.assign(s.particles.size(), {});
+  s.particles.angular_velocity_rad_per_s.assign(s.particles.size(), {});
+  const std::size_t nb = s.bonds.size();
+  s.bonds.force_on_i_n.assign(nb, {});
+  for (auto* v : {&s.bonds.normal_force_n, &s.bonds.shear_force_n, &s.bonds.bending_moment_nm,
+                  &s.bonds.twisting_moment_nm, &s.bonds.normal_term, &s.bonds.shear_term})
+    v->assign(nb, 0.0);
+  return s;
+}
+
+TEST(FragmentRun, BondedRunGetsFragmentsCsvAndTables) {
+  const fs::path run = scratch("bonded");
+  const Snapshot a = bonded_snapshot(1000, 1.0), b = bonded_snapshot(2000, 0.6);
+  write_snapshot_hdf5(run / "snapshots" / "snapshot_000000001000.h5", a);
+  write_snapshot_hdf5(run / "snapshots" / "snapshot_000000002000.h5", b);
+  // Every bond of the full lattice that the second snapshot lacks broke in between.
+  std::vector<BondBreakRecord> breaks;
+  std::set<std::pair<std::int64_t, std::int64_t>> kept;
+  for (std::size_t k = 0; k < b.bonds.size(); ++k) kept.emplace(b.bonds.id_i[k], b.bonds.id_j[k]);
+  for (std::size_t k = 0; k < a.bonds.size(); ++k)
+    if (!kept.count({a.bonds.id_i[k], a.bonds.id_j[k]})) {
+      BondBreakRecord r;
+      r.step = 1500;
+      r.id_i = a.bonds.id_i[k];
+      r.id_j = a.bonds.id_j[k];
+      r.grain = a.bonds.grain[k];
+      r.mode = 1;
+      breaks.push_back(r);
+    }
+  write_bond_breaks(run / "bond_breaks.h5", breaks);
+  RunOptions options;
+  options.threads = 2;
+  const RunAnalysis result = analyze_run(run, options);
+  ASSERT_EQ(result.snapshots.size(), 2u);
+  ASSERT_TRUE(result.snapshots[0].fragments && result.snapshots[1].fragments);
+  const FragmentSummary& whole = *result.snapshots[0].fragments;
+  EXPECT_EQ(whole.fragments, 8u);  // 8 grains of 4^3, none broken
+  EXPECT_EQ(whole.breakage.grains, 8u);
+  EXPECT_EQ(whole.breakage.broken_grains, 0u);
+  const FragmentSummary& broken = *result.snapshots[1].fragments;
+  EXPECT_GT(broken.fragments, 8u);
+  EXPECT_EQ(broken.gouge_particles, 512u);
+  EXPECT_EQ(broken.breakage.grains, 8u);  // detached particles keep their grain (bond_breaks.h5)
+  EXPECT_GT(broken.breakage.broken_grains, 0u);
+  EXPECT_EQ(broken.breakage.splitting + broken.breakage.abrasion, broken.breakage.broken_grains);
+
+  const auto csv = lines_of(run / "analysis" / "fragments.csv");
+  ASSERT_EQ(csv.size(), 3u);
+  EXPECT_EQ(csv[0].substr(0, 36), "step,time_s,shear_strain,gouge_parti");
+  EXPECT_EQ(csv[1].substr(0, 5), "1000,");
+  EXPECT_NE(csv[2].find("snapshots/snapshot_000000002000.h5"), std::string::npos);
+  const auto table = lines_of(run / "analysis" / "fragments" / "snapshot_000000002000.csv");
+  EXPECT_EQ(table.size(), broken.fragments + 1);
+  EXPECT_EQ(table[0].substr(0, 28), "rank,particles,volume_m3,dia");
+  EXPECT_TRUE(fs::exists(run / "analysis" / "fragments" / "snapshot_000000001000.csv"));
+  // The same bytes on one thread.
+  const std::string first = [&] { std::ifstream in(run / "analysis" / "fragments.csv"); std::stringstream s; s << in.rdbuf(); return s.str(); }();
+  options.threads = 1;
+  analyze_run(run, options);
+  std::ifstream again(run / "analysis" / "fragments.csv");
+  std::stringstream second;
+  second << again.rdbuf();
+  EXPECT_EQ(second.str(), first);
+}
+
+TEST(FragmentRun, RunWithoutBondsGetsNoFragmentFiles) {
+  const fs::path run = scratch("plain");
+  Snapshot s = bonded_snapshot(1000, 1.0);
+  s.bonds = {};
+  write_snapshot_hdf5(run / "snapshots" / "snapshot_000000001000.h5", s);
+  const RunAnalysis result = analyze_run(run, RunOptions{});
+  EXPECT_FALSE(result.snapshots[0].fragments);
+  EXPECT_FALSE(fs::exists(run / "analysis" / "fragments.csv"));
+  EXPECT_FALSE(fs::exists(run / "analysis" / "fragments"));
+}
+
+}  // namespace
+}  // namespace gouge::analysis
