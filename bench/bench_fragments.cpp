@@ -1,8 +1,10 @@
 // The fragments of a bonded snapshot on one thread (analysis/fragments: one union-find pass
 // over the intact bonds, unwrapping as it joins; the per-fragment moments and shapes), the
 // size-distribution fits and the splitting/abrasion count, on the synthetic bonded lattice of
-// tests/analysis/bonded_lattice.h: 100^3 = 1M particles in grains of 5^3, 80 % of the bonds
-// intact (about 2.3M bonds), grains straddling the periodic seam (bench/RESULTS-analysis.md).
+// tests/analysis/bonded_lattice.h: 100^3 = 1M particles in grains of 5^3 (8000 grains),
+// 80 % or 50 % of their bonds intact (1.9M or 1.2M bonds), grains straddling the periodic seam
+// (bench/RESULTS-analysis.md). (The lattice's fragment sizes are a few discrete values: the
+// fits' numbers mean nothing here, only their cost.)
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -47,17 +49,15 @@ void BM_FindFragments(benchmark::State& state) {
 void BM_FragmentAnalysis(benchmark::State& state) {
   const gouge::Snapshot& s = lattice(double(state.range(0)) / 100.0);
   std::size_t fragments = 0;
-  double D = 0;
   for (auto _ : state) {
     const FragmentSet set = find_fragments(s);
     const FragmentSummary summary = summarize_fragments(set, FragmentOptions{});
     const std::string table = fragment_table_csv(set);
     fragments = set.fragments.size();
-    D = summary.fit.power_law.D;
+    benchmark::DoNotOptimize(summary.fit.power_law.D);
     benchmark::DoNotOptimize(table.data());
   }
   report(state, s, fragments);
-  state.counters["D"] = D;
 }
 
 }  // namespace

@@ -129,9 +129,12 @@ PowerLawFit fit_power_law(const std::vector<double>& sizes, const SizeFitOptions
   std::vector<std::size_t> candidates;
   for (std::size_t k = 0; k + min_tail <= n; ++k)
     if (k == 0 || x[k] != x[k - 1]) candidates.push_back(k);
-  if (candidates.size() > options.max_candidates && options.max_candidates > 1) {
+  // Each candidate costs a pass over its tail: on a million fragments, fewer candidates.
+  const std::size_t most = std::max<std::size_t>(
+      2, std::min(options.max_candidates, std::max<std::size_t>(50, options.max_work / n)));
+  if (candidates.size() > most) {
     std::vector<std::size_t> spread;
-    const std::size_t c = candidates.size(), m = options.max_candidates;
+    const std::size_t c = candidates.size(), m = most;
     for (std::size_t j = 0; j < m; ++j) spread.push_back(candidates[j * (c - 1) / (m - 1)]);
     spread.erase(std::unique(spread.begin(), spread.end()), spread.end());
     candidates = std::move(spread);

@@ -29,7 +29,10 @@ struct LognormalComparison {
 
 struct SizeFitOptions {
   std::size_t min_tail = 10;        // x_min leaves at least this many sizes in the tail
-  std::size_t max_candidates = 1000;  // distinct sizes tried as x_min (evenly spread in rank beyond)
+  // Distinct sizes tried as x_min, evenly spread in rank when there are more: at most
+  // max_candidates, and at most max_work / n (but 50) on n sizes, each costing a pass.
+  std::size_t max_candidates = 1000;
+  std::size_t max_work = 200'000'000;
 };
 
 struct SizeDistributionFit {

@@ -2,6 +2,7 @@
 // code's dumps read as a stream (--format, the options of `gouge convert`).
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -161,9 +162,24 @@ void print_run(const RunAnalysis& run, const AnalyzeArgs& args, const std::optio
     fmt::print("  {:<26} rises {:>3}  falls {:>3} of {:>3} drops  p = {:<9}  increments r = {:>7}  p = {}\n",
                d.metric, d.rises, d.falls, d.drops, num(d.sign_test_p, "{:.2g}"),
                num(d.increments.r, "{:.3f}"), num(d.increments.p_value, "{:.2g}"));
+  // Breakable grains only (other runs print what they did before).
+  const auto bonded = std::find_if(run.snapshots.rbegin(), run.snapshots.rend(),
+                                   [](const auto& r) { return r.fragments.has_value(); });
+  if (bonded != run.snapshots.rend()) {
+    const auto& f = *bonded->fragments;
+    fmt::print("Fragments at the last snapshot (strain {}): {} fragments, D = {} +- {} above {} m "
+               "({} fragments; least squares {}), power law vs log-normal R = {} (p = {}), "
+               "{} of {} grains broken, splitting share {}\n",
+               num(bonded->analysis.shear_strain, "{:.4g}"), f.fragments, num(f.fit.power_law.D, "{:.3f}"),
+               num(f.fit.power_law.D_error, "{:.3f}"), num(f.fit.power_law.x_min, "{:.3g}"),
+               f.fit.power_law.n_tail, num(f.fit.D_lsq, "{:.3f}"),
+               num(f.fit.lognormal.log_likelihood_ratio, "{:.3g}"), num(f.fit.lognormal.p_value, "{:.2g}"),
+               f.breakage.broken_grains, f.breakage.grains, num(f.breakage.splitting_share, "{:.3f}"));
+  }
   if (written)
     fmt::print("Wrote {}/analysis/ (per_snapshot.csv, snapshots.jsonl, network/, summary_table2.csv/.md, "
-               "correlations.csv, friction_drops.csv)\n", written->string());
+               "correlations.csv, friction_drops.csv{})\n", written->string(),
+               bonded != run.snapshots.rend() ? ", fragments.csv, fragments/" : "");
   else
     fmt::print("No files written (-o DIR writes DIR/snapshots/ and DIR/analysis/).\n");
 }
