@@ -22,7 +22,16 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("gouge_fragments_" + std::to_string(::getpid())) / name;
+  // One folder per test process, removed when the process ends.
+  struct Root {
+    fs::path dir = fs::temp_directory_path() / ("gouge_fragments_" + std::to_string(::getpid()));
+    ~Root() {
+      std::error_code ignored;
+      fs::remove_all(dir, ignored);
+    }
+  };
+  static const Root root;
+  const fs::path dir = root.dir / name;
   fs::remove_all(dir);
   fs::create_directories(dir / "snapshots");
   return dir;
