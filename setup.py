@@ -104,6 +104,9 @@ atexit.register(shutil.rmtree, staging, ignore_errors=True)
 
 setup(
     version=project_version(),
+    package_dir={"": "python"},
+    packages=["gouge"],
+    package_data={"gouge": ["py.typed"]},
     ext_modules=[Extension("gouge._gouge", sources=[])],
     cmdclass={"build_ext": CMakeBuild},
     options={"build": {"build_base": str(staging / "build")}, "egg_info": {"egg_base": str(staging)}},

@@ -16,7 +16,7 @@ endforeach()
 add_test(NAME python_pip_install
          COMMAND ${GOUGE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pip_install_check.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(python_pip_install PROPERTIES LABELS "python" TIMEOUT 600
-  ENVIRONMENT "GOUGE_BUILD_DIR=${PROJECT_BINARY_DIR};GOUGE_BUILD_JOBS=2;GOUGE_PYTHON=${GOUGE_PYTHON}")
+  ENVIRONMENT "GOUGE_BUILD_DIR=${PROJECT_BINARY_DIR};GOUGE_BUILD_JOBS=1;GOUGE_PYTHON=${GOUGE_PYTHON}")
 
 # examples/first_hour.ipynb executed in a Jupyter kernel (nbclient + ipykernel), as a user runs it.
 add_test(NAME python_notebook_first_hour
