@@ -51,7 +51,7 @@ void BM_FragmentAnalysis(benchmark::State& state) {
   std::size_t fragments = 0;
   for (auto _ : state) {
     const FragmentSet set = find_fragments(s);
-    const FragmentSummary summary = summarize_fragments(set, FragmentOptions{});
+    const FragmentSummary summary = summarize_fragments(s, set, FragmentOptions{});
     const std::string table = fragment_table_csv(set);
     fragments = set.fragments.size();
     benchmark::DoNotOptimize(summary.fit.power_law.D);

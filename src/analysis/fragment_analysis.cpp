@@ -16,7 +16,8 @@ bool has_fragments(const Snapshot& snapshot, const FragmentOptions& options) {
   return snapshot.bonds.size() > 0 || (options.breaks && !options.breaks->empty());
 }
 
-FragmentSummary summarize_fragments(const FragmentSet& set, const FragmentOptions& options) {
+FragmentSummary summarize_fragments(const Snapshot& snapshot, const FragmentSet& set,
+                                    const FragmentOptions& options) {
   FragmentSummary s;
   s.intact_bonds = set.intact_bonds;
   s.fragments = set.fragments.size();
@@ -33,7 +34,7 @@ FragmentSummary summarize_fragments(const FragmentSet& set, const FragmentOption
     if (total > 0) s.largest_fragment_mass_fraction = set.fragments.front().volume_m3 / total;
   }
   s.fit = fit_size_distribution(diameters, options.fit);
-  s.breakage = grain_breakage(set, options.abrasion_ratio);
+  s.breakage = grain_breakage(set, options.abrasion_ratio, &snapshot, options.breaks.get());
   return s;
 }
 

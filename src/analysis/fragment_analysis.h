@@ -29,7 +29,8 @@ struct FragmentSummary {
 // Whether a snapshot has fragments to analyse: it holds bonds, or the run has broken some.
 bool has_fragments(const Snapshot& snapshot, const FragmentOptions& options);
 
-FragmentSummary summarize_fragments(const FragmentSet& set, const FragmentOptions& options);
+FragmentSummary summarize_fragments(const Snapshot& snapshot, const FragmentSet& set,
+                                    const FragmentOptions& options);
 
 // The fragment table (analysis/fragments/snapshot_<step>.csv): one row a fragment, largest first.
 std::string fragment_table_csv(const FragmentSet& set);

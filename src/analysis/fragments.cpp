@@ -14,10 +14,14 @@ namespace gouge::analysis {
 
 BreakGrains::BreakGrains(const std::vector<BondBreakRecord>& breaks) {
   m_grain.reserve(2 * breaks.size());
+  m_breaks.reserve(breaks.size());
   for (const auto& b : breaks) {
     m_grain.emplace_back(b.id_i, b.grain);
     m_grain.emplace_back(b.id_j, b.grain);
+    m_breaks.push_back({b.step, b.id_i, b.id_j, b.grain});
   }
+  std::stable_sort(m_breaks.begin(), m_breaks.end(),
+                   [](const Break& a, const Break& b) { return a.step < b.step; });
   std::sort(m_grain.begin(), m_grain.end());
   m_grain.erase(std::unique(m_grain.begin(), m_grain.end(),
                             [](const auto& a, const auto& b) { return a.first == b.first; }),

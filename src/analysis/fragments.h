@@ -35,15 +35,21 @@ struct FragmentSet {
 
 // The grain of the particles whose bonds have all broken, which a snapshot's intact bonds no
 // longer tell: from every break of the run (bond_breaks.h5), by particle id.
+// It keeps the breaks too (step, ids, grain), for the new surface of each grain.
 class BreakGrains {
  public:
+  struct Break {
+    std::int64_t step, id_i, id_j, grain;
+  };
   BreakGrains() = default;
   explicit BreakGrains(const std::vector<BondBreakRecord>& breaks);
   std::int64_t find(std::int64_t particle_id) const;  // -1 when no break names it
   bool empty() const { return m_grain.empty(); }
+  const std::vector<Break>& breaks() const { return m_breaks; }  // in step order
 
  private:
   std::vector<std::pair<std::int64_t, std::int64_t>> m_grain;  // (particle id, grain), sorted
+  std::vector<Break> m_breaks;
 };
 
 // One union-find pass over the intact bonds, each bond's two centres joined by the minimum

@@ -15,9 +15,15 @@ struct GrainBreakage {
   std::size_t splitting = 0;      // broken, largest daughter / parent mass <= abrasion_ratio
   std::size_t abrasion = 0;       // broken, above it
   double splitting_share = NAN;   // splitting / broken_grains (NaN: none broke)
+  // ESyS-Particle's measure: the new surface of the split grains over that of all broken
+  // grains, each bond broken up to the snapshot's step counting (pi/4) rbar^2, rbar the mean
+  // of its two radii (NaN without the breaks, or none in a broken grain).
+  double splitting_area_share = NAN;
 };
 
-// A grain's mass is that of its fragments (the fragments whose parent it is).
-GrainBreakage grain_breakage(const FragmentSet& set, double abrasion_ratio);
+// A grain's mass is that of its fragments (the fragments whose parent it is). With the
+// snapshot and the run's breaks, also the area share.
+GrainBreakage grain_breakage(const FragmentSet& set, double abrasion_ratio,
+                             const Snapshot* snapshot = nullptr, const BreakGrains* breaks = nullptr);
 
 }  // namespace gouge::analysis

@@ -176,7 +176,7 @@ AnalysedSnapshot analyze_run_snapshot(const Snapshot& snapshot, const std::strin
   if (has_fragments(snapshot, options.fragments)) {
     try {
       const FragmentSet set = find_fragments(snapshot, options.fragments.breaks.get());
-      r.fragments = summarize_fragments(set, options.fragments);
+      r.fragments = summarize_fragments(snapshot, set, options.fragments);
       if (network_dir) {
         const fs::path dir = network_dir->parent_path() / "fragments";
         fs::create_directories(dir);
@@ -368,7 +368,7 @@ void write_run_files(const fs::path& dir, const RunAnalysis& run, const RunOptio
         "step,time_s,shear_strain,gouge_particles,intact_bonds,fragments,largest_fragment_particles,"
         "largest_fragment_mass_fraction,D,D_error,x_min_m,n_tail,ks_distance,D_lsq,lognormal_mu,"
         "lognormal_sigma,loglik_ratio,vuong_z,vuong_p,grains,broken_grains,splitting_grains,"
-        "abrasion_grains,splitting_share,file\n";
+        "abrasion_grains,splitting_share,splitting_area_share,file\n";
     for (const auto& r : run.snapshots) {
       if (!r.fragments) continue;
       const FragmentSummary& f = *r.fragments;
@@ -383,8 +383,9 @@ void write_run_files(const fs::path& dir, const RunAnalysis& run, const RunOptio
                                cell(pl.x_min), pl.n_tail, cell(pl.ks_distance), cell(f.fit.D_lsq),
                                cell(ln.mu), cell(ln.sigma), cell(ln.log_likelihood_ratio),
                                cell(ln.vuong_z), cell(ln.p_value));
-      fragments += fmt::format("{},{},{},{},{},{}\n", g.grains, g.broken_grains, g.splitting,
-                               g.abrasion, cell(g.splitting_share), r.file);
+      fragments += fmt::format("{},{},{},{},{},{},{}\n", g.grains, g.broken_grains, g.splitting,
+                               g.abrasion, cell(g.splitting_share), cell(g.splitting_area_share),
+                               r.file);
     }
     write_text_atomically(dir / "fragments.csv", fragments);
   }

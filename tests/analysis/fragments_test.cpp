@@ -146,12 +146,22 @@ TEST(Fragments, SplittingAgainstAbrasion) {
   row(2, 10, 1, 5);
   row(4, 10, 2, 9);
   row(6, 4, 3, -1);
-  // The lone particle of grain 2 keeps its grain through the breaks.
-  BondBreakRecord broke;
-  broke.id_i = b.snapshot.particles.id[18];
-  broke.id_j = b.snapshot.particles.id[19];
-  broke.grain = 2;
-  const BreakGrains breaks({broke});
+  b.snapshot.step = 1000;
+  const auto& id = b.snapshot.particles.id;
+  const auto broke = [](std::int64_t step, std::int64_t i, std::int64_t j, std::int64_t grain) {
+    BondBreakRecord r;
+    r.step = step;
+    r.id_i = i;
+    r.id_j = j;
+    r.grain = grain;
+    return r;
+  };
+  // The lone particle of grain 2 keeps its grain through the breaks. New surface: two breaks
+  // in grain 1 (split), one in grain 2 (abraded) up to the snapshot's step; one in the whole
+  // grain 3 and one after the snapshot do not count.
+  const BreakGrains breaks({broke(500, id[4], id[5], 1), broke(600, id[1], id[11], 1),
+                            broke(800, id[20], id[21], 3), broke(900, id[18], id[19], 2),
+                            broke(2000, id[2], id[3], 1)});
   const FragmentSet set = find_fragments(b.snapshot, &breaks);
   EXPECT_EQ(set.fragments.size(), 5u);
   const GrainBreakage g = grain_breakage(set, 0.5);
@@ -160,6 +170,8 @@ TEST(Fragments, SplittingAgainstAbrasion) {
   EXPECT_EQ(g.splitting, 1u);
   EXPECT_EQ(g.abrasion, 1u);
   EXPECT_DOUBLE_EQ(g.splitting_share, 0.5);
+  EXPECT_TRUE(std::isnan(g.splitting_area_share));  // no breaks given
+  EXPECT_NEAR(grain_breakage(set, 0.5, &b.snapshot, &breaks).splitting_area_share, 2.0 / 3.0, 1e-12);
   const GrainBreakage strict = grain_breakage(set, 0.95);  // 0.9 is then splitting too
   EXPECT_EQ(strict.splitting, 2u);
 }
