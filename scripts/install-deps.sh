@@ -12,7 +12,8 @@ BUILD_PKGS=(build-essential cmake ninja-build pkg-config
 # python3-tqdm: the progress bar of gouge.simulate; python3-nbclient, -ipykernel: the notebook test.
 TEST_PKGS=(python3 python3-h5py python3-numpy python3-pandas python3-matplotlib python3-pytest
   python3-venv python3-pip python3-setuptools python3-wheel python3-tqdm python3-nbclient python3-ipykernel
-  python3-vtk9 chromium liggghts lammps openmpi-bin slurmctld slurmd slurm-client)
+  python3-vtk9 chromium liggghts lammps openmpi-bin slurmctld slurmd slurm-client
+  clang-14 libclang-rt-14-dev)  # (clang-14, libclang-rt-14-dev: libFuzzer for tests/fuzz)
 want=("${BUILD_PKGS[@]}")
 [ "${GOUGE_BUILD_ONLY:-0}" = 1 ] || want+=("${TEST_PKGS[@]}")
 # Node.js may come from elsewhere (it is preinstalled on some images); only ask Debian when absent.

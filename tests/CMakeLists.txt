@@ -10,7 +10,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GOUGE_ESYS_REAL
 # One test executable per folder of tests/, named after it; every *.cpp in it is globbed.
 file(GLOB test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${test_dirs})
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir} AND NOT dir STREQUAL "fuzz")  # (fuzz: its own project, below)
     file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
     if(srcs)
       add_executable(test_${dir} ${srcs})
@@ -24,6 +24,12 @@ foreach(dir ${test_dirs})
     endif()
   endif()
 endforeach()
+# The fuzz targets (libFuzzer, clang-14) of the readers and the configuration parser, built as a
+# project of their own (tests/fuzz) and run for a fixed number of inputs each (~4 min on 2 cores).
+add_test(NAME fuzz_readers_and_config
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${CMAKE_BINARY_DIR}/fuzz 3000)
+set_tests_properties(fuzz_readers_and_config PROPERTIES LABELS "fuzz;readers" SKIP_RETURN_CODE 77 TIMEOUT 1200
+  ENVIRONMENT "GOUGE_FUZZ_JOBS=1")
 # The Python package's pytest files (tests/python), when the package is built.
 if(GOUGE_BUILD_PYTHON)
   add_subdirectory(python)

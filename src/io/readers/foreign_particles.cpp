@@ -113,7 +113,11 @@ ForeignParticles read_lammps_data_file(const std::filesystem::path& path) {
                      fmt::format("the Atoms section has {} rows, the header says {} atoms "
                                  "(truncated file?)", rows.size(), natoms));
       }
-      for (auto& [lineno, t] : rows) {
+      for (auto& row : rows) {
+        // (named references, not a structured binding: clang 14, which builds the fuzz
+        // targets, cannot capture a binding in the lambda below)
+        const std::size_t lineno = row.first;
+        const auto& t = row.second;
         if (t.size() != 7 && t.size() != 10) {
           file.fail_at(lineno, fmt::format("Atoms (sphere): expected 7 or 10 values (id type "
                                            "diameter density x y z [ix iy iz]), got {}", t.size()));
@@ -140,7 +144,11 @@ ForeignParticles read_lammps_data_file(const std::filesystem::path& path) {
       out.angular_velocity_rad_per_s.assign(out.id.size(), Vec3{});
       std::unordered_map<std::int64_t, std::size_t> index;
       for (std::size_t k = 0; k < out.id.size(); ++k) index[out.id[k]] = k;
-      for (auto& [lineno, t] : rows) {
+      for (auto& row : rows) {
+        // (named references, not a structured binding: clang 14, which builds the fuzz
+        // targets, cannot capture a binding in the lambda below)
+        const std::size_t lineno = row.first;
+        const auto& t = row.second;
         if (t.size() != 7) {
           file.fail_at(lineno, fmt::format("Velocities (sphere): expected 7 values (id vx vy vz "
                                            "wx wy wz), got {}", t.size()));
