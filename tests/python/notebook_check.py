@@ -31,7 +31,8 @@ def main():
         images = [o for o in outputs if "image/png" in o.get("data", {})]
         assert len(images) >= 3, f"{len(images)} figures shown"
         streams = "".join(o.get("text", "") for o in outputs if o.output_type == "stream")
-        assert "shear: 100%" in streams, "no progress bar"
+        widgets = [o for o in outputs if "application/vnd.jupyter.widget-view+json" in o.get("data", {})]
+        assert "shear: 100%" in streams or widgets, "no progress bar"  # (a widget where ipywidgets is there)
         assert "Traceback" not in streams
         assert (tmp / "first_hour_run" / "figures" / "fig4_friction.png").is_file()
         print(f"{notebook.name}: {len(nb.cells)} cells, {len(images)} figures")
