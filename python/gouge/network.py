@@ -82,6 +82,13 @@ def _array(value: Any, name: str, dtype: Any, shape_text: str, ndim: tuple[int, 
     return np.ascontiguousarray(a, dtype=dtype)
 
 
+def _threshold_list(thresholds: Sequence[str] | str | None) -> list[str] | None:
+    """thresholds=["0.9Fc", "2Fmean"]; one given alone ("0.9Fc") is a list of one, not of letters."""
+    if thresholds is None:
+        return None
+    return [thresholds] if isinstance(thresholds, str) else [str(t) for t in thresholds]
+
+
 def _roles(n: int, roles: ArrayLike | None, top: ArrayLike | None, bottom: ArrayLike | None) -> np.ndarray:
     if roles is not None:
         r = _array(roles, "roles", np.int64, f"({n},)", (1,))
@@ -112,7 +119,7 @@ def analyze(snapshot: Snapshot | None = None, *, ends: ArrayLike | None = None, 
             n_particles: int | None = None, particle_ids: ArrayLike | None = None,
             positions: ArrayLike | None = None, radii: ArrayLike | None = None, branches: ArrayLike | None = None,
             box: tuple[ArrayLike, ArrayLike] | None = None, periodic: Sequence[bool] = (False, False, False),
-            shear_axis: int = 0, normal_axis: int = 2, thresholds: Sequence[str] | None = None,
+            shear_axis: int = 0, normal_axis: int = 2, thresholds: Sequence[str] | str | None = None,
             force: Literal["total", "normal"] = "total") -> NetworkAnalysis:
     """The force-network measures of one snapshot, as `gouge analyze` computes them.
 
@@ -133,7 +140,7 @@ def analyze(snapshot: Snapshot | None = None, *, ends: ArrayLike | None = None, 
         if not isinstance(snapshot, Snapshot):
             raise Error(f"analyze: expected a gouge.Snapshot, got {type(snapshot).__name__} "
                         "(or give the network as ends=..., forces=...)")
-        return NetworkAnalysis(_gouge.analyze_snapshot(snapshot, None if thresholds is None else list(thresholds), force))
+        return NetworkAnalysis(_gouge.analyze_snapshot(snapshot, _threshold_list(thresholds), force))
     if ends is None or forces is None:
         raise Error("analyze: give a gouge.Snapshot, or the network as ends=(C, 2) and forces=(C,) or (C, 3)")
     ends = _array(ends, "ends", np.int64, "(C, 2)", (2,))
@@ -174,7 +181,7 @@ def analyze(snapshot: Snapshot | None = None, *, ends: ArrayLike | None = None, 
         _gouge.make_snapshot(ids, _roles(n, roles, top, bottom), rad, pos, ends[:, 0].copy(), ends[:, 1].copy(),
                              f, np.zeros((c, 3)), br, np.zeros((c, 3)), lo, hi, [bool(p) for p in periodic],
                              int(shear_axis), int(normal_axis), 0, 0.0, 0.0, "numpy"),
-        None if thresholds is None else list(thresholds), force)
+        _threshold_list(thresholds), force)
     if not (has_positions or branches is not None):
         for t in result["thresholds"]:
             t["spanning"] = [{k: s[k] for k in _TOPOLOGY_KEYS if k in s} for s in t["spanning"]]

@@ -97,3 +97,10 @@ def test_a_python_without_numpy_is_told_what_to_do(tmp_path):
     message = "\n".join(last[-4:])
     assert "ImportError: gouge: this Python has no numpy" in message, p.stderr
     assert str(bare) in message and "--system-site-packages" in message and "python3-numpy" in message
+
+
+def test_one_threshold_given_alone_is_a_list_of_one():
+    ends, forces = [[0, -1], [0, 1], [1, -2]], [3.0, 2.0, 4.0]
+    one = gouge.analyze(ends=ends, forces=forces, thresholds="0.5Fc")
+    assert [t["name"] for t in one["thresholds"]] == ["1Fc", "0.5Fc"]
+    assert one.threshold("0.5Fc")["spanning_clusters"] == 1
