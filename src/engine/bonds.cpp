@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 #include <string>
+#include <tuple>
 
 #include "core/error.h"
 #include "engine/parallel.h"
@@ -33,15 +34,23 @@ void Bonds::remap(const ParticleStore& ps, std::size_t local_count) {
     m_pending_removal = 0;
   }
   const std::size_t nb = m_list.size();
-  const SlotsById slots(ps.id);
+  const SlotsById slots(ps.id);  // (a local slot before a ghost of the same id)
+  const auto local = [&](std::int32_t s) { return s >= 0 && static_cast<std::size_t>(s) < local_count; };
+  m_local_count = local_count;
   m_slot_i.resize(nb);
   m_slot_j.resize(nb);
   for (std::size_t k = 0; k < nb; ++k) {
-    m_slot_i[k] = slots.find(m_list.id_i[k]);
-    m_slot_j[k] = slots.find(m_list.id_j[k]);
-    if (m_slot_i[k] < 0 || m_slot_j[k] < 0)
-      throw Error("internal: bond " + std::to_string(m_list.id_i[k]) + "-" + std::to_string(m_list.id_j[k]) +
-                  " names a particle this process does not hold");
+    std::int32_t a = slots.find(m_list.id_i[k]), b = slots.find(m_list.id_j[k]);
+    if (!local(a) && !local(b)) {
+      a = b = -1;  // another rank's bond
+    } else if (a < 0 || b < 0) {
+      throw Error("bond " + std::to_string(m_list.id_i[k]) + "-" + std::to_string(m_list.id_j[k]) +
+                  " has particle " + std::to_string(a < 0 ? m_list.id_i[k] : m_list.id_j[k]) +
+                  " beyond this rank's ghosts: the bond is stretched past the ghost reach (the run is "
+                  "unstable, or use fewer ranks)");
+    }
+    m_slot_i[k] = a;
+    m_slot_j[k] = b;
   }
   m_intact.assign(nb, 1);
   m_force.assign(nb, physics::BondForce{});
@@ -49,6 +58,7 @@ void Bonds::remap(const ParticleStore& ps, std::size_t local_count) {
   const std::size_t slots_total = ps.size();
   std::vector<std::int32_t> count(slots_total + 1, 0);
   for (std::size_t k = 0; k < nb; ++k) {
+    if (m_slot_i[k] < 0) continue;
     ++count[static_cast<std::size_t>(m_slot_i[k]) + 1];
     ++count[static_cast<std::size_t>(m_slot_j[k]) + 1];
   }
@@ -60,11 +70,13 @@ void Bonds::remap(const ParticleStore& ps, std::size_t local_count) {
   // (as j first, then as i: with the list sorted by (id_i, id_j), each particle's bonds as j
   // come in the order of id_i, those as i in the order of id_j, and every id_i < id_j)
   for (std::size_t k = 0; k < nb; ++k) {
+    if (m_slot_j[k] < 0) continue;
     const auto j = static_cast<std::size_t>(m_slot_j[k]);
     bond_of[static_cast<std::size_t>(fill[j])] = static_cast<std::int32_t>(k);
     m_partner_slots[static_cast<std::size_t>(fill[j]++)] = m_slot_i[k];
   }
   for (std::size_t k = 0; k < nb; ++k) {
+    if (m_slot_i[k] < 0) continue;
     const auto i = static_cast<std::size_t>(m_slot_i[k]);
     bond_of[static_cast<std::size_t>(fill[i])] = static_cast<std::int32_t>(k);
     m_partner_slots[static_cast<std::size_t>(fill[i]++)] = m_slot_j[k];
@@ -101,7 +113,7 @@ void Bonds::prepare(const ParticleStore& ps, std::size_t, std::uint64_t) {
   // every intact bond independently (so any thread count gives the same bits)
   const auto evaluate = [&](std::size_t first, std::size_t end) {
     for (std::size_t k = first; k < end; ++k) {
-      if (!m_intact[k]) continue;
+      if (!m_intact[k] || m_slot_i[k] < 0) continue;
       const physics::BondReference ref{m_list.rest_length_m[k], m_list.direction[k], m_list.orientation_i[k],
                                        m_list.orientation_j[k]};
       m_force[k] = physics::brittle_beam_bond_force(m_params, ref, state_of(ps, m_box, m_slot_i[k], m_slot_j[k]));
@@ -111,12 +123,18 @@ void Bonds::prepare(const ParticleStore& ps, std::size_t, std::uint64_t) {
   any_of_ranges(nb, nb, evaluate);
   // the breaks, in list order (the ids' order): recorded, and from now on no force
   if (!m_breaking) return;
-  m_broke_in_last_pass = false;
+  m_broke_in_last_pass = m_broke_here = false;
+  m_reported_from = m_new_breaks.size();
   for (std::size_t k = 0; k < nb; ++k) {
-    if (!m_intact[k]) continue;
+    if (!m_intact[k] || m_slot_i[k] < 0) continue;
     const physics::BondForce& f = m_force[k];
     const physics::BondBreak mode = physics::break_mode(f);
     if (mode == physics::BondBreak::intact) continue;
+    m_intact[k] = 0;
+    m_force[k] = physics::BondForce{};
+    ++m_pending_removal;
+    m_broke_here = m_broke_in_last_pass = true;
+    if (!reports(k)) continue;  // (the rank of its first particle records it)
     BondBreakRecord r;
     r.step = m_step;
     r.time_s = m_time_s;
@@ -135,10 +153,42 @@ void Bonds::prepare(const ParticleStore& ps, std::size_t, std::uint64_t) {
     r.mode = static_cast<std::int32_t>(mode);
     r.elastic_energy_j = f.elastic_energy_j;
     m_new_breaks.push_back(r);
-    m_intact[k] = 0;
-    m_force[k] = physics::BondForce{};
-    ++m_pending_removal;
-    m_broke_in_last_pass = true;
+  }
+}
+
+void Bonds::sync_breaks(Communicator& comm, bool any) {
+  m_broke_in_last_pass = any;
+  if (comm.size() == 1 || !any) return;
+  // this pass's records of every rank, to every rank (a break is reported by one rank only)
+  Bytes mine;
+  append_pod(mine, m_new_breaks.data() + m_reported_from, m_new_breaks.size() - m_reported_from);
+  m_new_breaks.resize(m_reported_from);
+  Bytes all;
+  if (comm.is_root())
+    for (const Bytes& part : comm.gather_to_root(mine)) all.insert(all.end(), part.begin(), part.end());
+  else
+    comm.gather_to_root(mine);
+  std::vector<BondBreakRecord> got = pods_of<BondBreakRecord>(comm.broadcast_from_root(all));
+  // in the order of one rank: the list's, which is that of the ids
+  std::sort(got.begin(), got.end(), [](const BondBreakRecord& a, const BondBreakRecord& b) {
+    return std::tuple(a.step, a.id_i, a.id_j) < std::tuple(b.step, b.id_i, b.id_j);
+  });
+  for (const BondBreakRecord& r : got) {
+    // the list is sorted by (id_i, id_j) (make_bonds; removals keep the order)
+    std::size_t lo = 0, hi = m_list.size();
+    while (lo < hi) {
+      const std::size_t mid = (lo + hi) / 2;
+      if (std::pair(m_list.id_i[mid], m_list.id_j[mid]) < std::pair(r.id_i, r.id_j)) lo = mid + 1; else hi = mid;
+    }
+    if (lo == m_list.size() || m_list.id_i[lo] != r.id_i || m_list.id_j[lo] != r.id_j)
+      throw Error("internal: a rank broke bond " + std::to_string(r.id_i) + "-" + std::to_string(r.id_j) +
+                  ", which is not in this rank's list");
+    if (m_intact[lo]) {  // (a bond this rank does not evaluate)
+      m_intact[lo] = 0;
+      m_force[lo] = physics::BondForce{};
+      ++m_pending_removal;
+    }
+    m_new_breaks.push_back(r);
   }
 }
 

@@ -151,6 +151,7 @@ void Halo::build_ghosts(ShearCell& cell, double reach_m) {
 
 void Halo::forward(ParticleStore& ps) {
   // The routes of one direction (up and down) at once; y after x, since y passes x ghosts on.
+  const std::size_t bytes = sizeof(ForwardState) + (m_forward_orientation ? sizeof(physics::Quaternion) : 0);
   m_exchanges.resize(2);
   m_received.resize(2);
   for (std::size_t first = 0; first < m_routes.size(); first += 2) {
@@ -158,32 +159,34 @@ void Halo::forward(ParticleStore& ps) {
     for (std::size_t r = 0; r < count; ++r) {
       const Route& route = m_routes[first + r];
       Communicator::Exchange& e = m_exchanges[r];
-      e.message.resize(route.send_slots.size() * sizeof(ForwardState));
+      e.message.resize(route.send_slots.size() * bytes);
       std::byte* at = e.message.data();
       for (std::int32_t p : route.send_slots) {
         const ForwardState s{ps.position_m[p], ps.velocity_m_per_s[p], ps.angular_velocity_rad_per_s[p]};
         std::memcpy(at, &s, sizeof s);
-        at += sizeof s;
+        if (m_forward_orientation) std::memcpy(at + sizeof s, &ps.orientation[p], sizeof(physics::Quaternion));
+        at += bytes;
       }
       e.to = route.to;
       e.from = route.from;
-      e.expected_bytes = (route.receive_end - route.receive_begin) * sizeof(ForwardState);
+      e.expected_bytes = (route.receive_end - route.receive_begin) * bytes;
     }
     m_comm->send_receive_all(std::span(m_exchanges.data(), count), std::span(m_received.data(), count));
     for (std::size_t r = 0; r < count; ++r) {
       const Route& route = m_routes[first + r];
       const Bytes& got = m_received[r];
       const std::size_t expected = route.receive_end - route.receive_begin;
-      if (got.size() != expected * sizeof(ForwardState))
-        throw Error("internal: a ghost exchange received " + std::to_string(got.size() / sizeof(ForwardState)) +
+      if (got.size() != expected * bytes)
+        throw Error("internal: a ghost exchange received " + std::to_string(got.size() / bytes) +
                     " particles where it expected " + std::to_string(expected));
       const std::byte* at = got.data();
-      for (std::size_t g = route.receive_begin; g < route.receive_end; ++g, at += sizeof(ForwardState)) {
+      for (std::size_t g = route.receive_begin; g < route.receive_end; ++g, at += bytes) {
         ForwardState s;
         std::memcpy(&s, at, sizeof s);
         ps.position_m[g] = s.position_m;
         ps.velocity_m_per_s[g] = s.velocity_m_per_s;
         ps.angular_velocity_rad_per_s[g] = s.angular_velocity_rad_per_s;
+        if (m_forward_orientation) std::memcpy(&ps.orientation[g], at + sizeof s, sizeof(physics::Quaternion));
       }
     }
   }

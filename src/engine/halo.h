@@ -33,8 +33,11 @@ class Halo {
   // Appends the ghosts: every particle of another brick within `reach_m` of this one. Called
   // right after keep_own or migrate (no ghosts present).
   void build_ghosts(ShearCell& cell, double reach_m);
-  // Positions and velocities of the ghosts from their owners (the particle count is unchanged).
+  // Positions and velocities of the ghosts from their owners (the particle count is unchanged),
+  // and their orientations when set_forward_orientation (bonds read them; a run of spheres
+  // integrates none).
   void forward(ParticleStore& particles);
+  void set_forward_orientation(bool on) { m_forward_orientation = on; }
   // Where the neighbour grid places each slot (a ghost across the periodic x boundary sits
   // beside the brick, not at its wrapped position); empty when nothing is decomposed.
   const std::vector<Vec3>& bin_positions() const { return m_bin; }
@@ -54,6 +57,7 @@ class Halo {
   std::vector<Bytes> m_received;
   std::vector<Vec3> m_bin;
   std::size_t m_local_count = 0;
+  bool m_forward_orientation = false;
 };
 
 }  // namespace gouge

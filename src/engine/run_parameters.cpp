@@ -126,6 +126,10 @@ RunParameters derive_run_parameters(const SimulationConfig& config, const ShearC
   for (double r : ps.radius_m) r_max = std::max(r_max, r);
   p.sort_cell_size_m = 2.0 * r_max + p.neighbour_skin_m;
   p.ghost_reach_m = 2.0 * r_max + p.neighbour_skin_m;
+  // On several ranks a bond's far end must be a ghost wherever its near end is local: the reach
+  // covers the longest bond stretched by half (an intact bond is stretched far less: it breaks in
+  // tension at F_n,max / k_r; a longer one stops the run with a message, Bonds::remap).
+  for (double rest : cell.bonds.rest_length_m) p.ghost_reach_m = std::max(p.ghost_reach_m, 1.5 * rest);
 
   const double area = cell.box.length().x * cell.box.length().y;
   p.servo_layer_modulus_pa = servo_layer_modulus_pa(config.loading);

@@ -18,7 +18,7 @@ struct RunParameters {
   double servo_layer_modulus_pa = 0.0;
   ServoParams servo;
   double neighbour_skin_m = 0.0;
-  double ghost_reach_m = 0.0;     // twice the largest radius plus the skin
+  double ghost_reach_m = 0.0;     // twice the largest radius plus the skin (or 1.5 x the longest bond)
   double sort_cell_size_m = 0.0;  // the spatial sort's grid (the same as the reach)
   double max_overlap_fraction_limit = 0.25;
   bool balance_bricks = true;

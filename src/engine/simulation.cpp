@@ -39,9 +39,6 @@ Simulation::Simulation(const SimulationConfig& config, ShearCell shear_cell, Com
   m_bonds = Bonds(std::move(m_cell.bonds), m_parameters.bond_law);
   m_damping = ViscousDamping(config.compression.linear_viscosity_per_s, config.compression.rotational_viscosity_per_s);
   m_cell.bonds = BondList{};
-  if (!m_bonds.empty() && comm.size() > 1)
-    throw Error("a cell with bonded (breakable) grains runs on one MPI rank in this version: run it "
-                "without mpirun, on threads (OMP_NUM_THREADS)");
 
   const Vec3 len = m_cell.box.length();
   const double min_box = m_cell.box.periodic[1] ? std::min(len.x, len.y) : len.x;
@@ -57,6 +54,7 @@ Simulation::Simulation(const SimulationConfig& config, ShearCell shear_cell, Com
     // A brick twice the reach wide keeps a ghost from being sent back to where it came from
     // within a stage and leaves room for the grains to move between builds.
     m_halo = Halo(choose_brick_grid(comm.size(), m_cell.box, m_parameters.ghost_reach_m), comm);
+    m_halo.set_forward_orientation(!m_bonds.empty());  // (the bond law reads the ghosts' too)
     m_halo.keep_own(m_cell, m_walls);
     m_halo.build_ghosts(m_cell, m_parameters.ghost_reach_m);
   }
@@ -116,12 +114,16 @@ void Simulation::reduce_plates(double* max_overlap_fraction) {
       std::ilogb(std::max({std::abs(m_cell.box.lo.z), std::abs(m_cell.box.hi.z), 1e-300})) + 1;
   const int exponents[8] = {force_exponent, force_exponent, force_exponent, force_exponent,
                             force_exponent, force_exponent, height_exponent, height_exponent};
-  // (both flags are summed: > 0 when a rank raised one)
-  std::int64_t flags[2] = {max_overlap_fraction && *max_overlap_fraction > m_parameters.max_overlap_fraction_limit,
+  // (the flags are summed: > 0 when a rank raised one; the third, whether a bond broke, only
+  // in runs with bonds)
+  std::int64_t flags[3] = {max_overlap_fraction && *max_overlap_fraction > m_parameters.max_overlap_fraction_limit,
                            m_neighbours.will_need_rebuild(
                                integration_data(), std::exchange(m_gouge_will_move, std::nullopt), ps,
-                               m_cell.box, local_count(), top_plate_speed_bound_m_per_s(m_motion, m_parameters.servo) * m_parameters.dt_s)};
-  const std::vector<double> sum = exact_sums_at(*m_comm, std::span(m_plate_terms), exponents, flags);
+                               m_cell.box, local_count(), top_plate_speed_bound_m_per_s(m_motion, m_parameters.servo) * m_parameters.dt_s),
+                           m_bonds.broke_here_in_last_pass()};
+  const std::vector<double> sum =
+      exact_sums_at(*m_comm, std::span(m_plate_terms), exponents, std::span(flags, m_bonds.empty() ? 2 : 3));
+  m_bond_broke_anywhere = !m_bonds.empty() && flags[2] > 0;
   if (flags[0] > 0) m_comm->max_in_place({max_overlap_fraction, 1});  // for the message
   m_next_step_rebuilds = flags[1] > 0;
   m_rebuild_decided = true;
@@ -355,8 +357,12 @@ void Simulation::step() {
   integrate_second_half();
   m_busy_s += seconds_since(start);
   reduce_plates(&m_last_max_overlap_fraction);  // (all ranks learn whether one passed the limit)
-  // a broken bond's pair becomes a contact: in the list built at the next step
-  if (m_bonds.broke_in_last_pass()) m_next_step_rebuilds = true;
+  if (!m_bonds.empty()) {
+    // every rank learns every break (the lists stay the same); a broken bond's pair becomes a
+    // contact: in the list built at the next step, on every rank
+    m_bonds.sync_breaks(*m_comm, m_bond_broke_anywhere);
+    if (m_bonds.broke_in_last_pass()) m_next_step_rebuilds = true;
+  }
   ++m_step_count;
   m_time_s += m_parameters.dt_s;
   check_overlap(m_last_max_overlap_fraction);

@@ -175,6 +175,7 @@ class Simulation {
   // each used once by the check it stands for (none: that check reads the particles itself)
   std::optional<bool> m_gouge_moved, m_gouge_will_move;
   bool m_sort_at_next_build = false;
+  bool m_bond_broke_anywhere = false;  // (the last reduce_plates: a bond broke on some rank)
   ThreadShares m_force_thread_shares;  // the force pass's split among threads
   std::int64_t m_unforeseen_rebuilds = 0;
   // Seconds this rank computed (not waited) since the bricks were last balanced.

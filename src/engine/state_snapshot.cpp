@@ -40,15 +40,13 @@ Snapshot snapshot_of(const Simulation& sim, double shear_strain) {
     c.branch_m.push_back(branch);
     c.overlap_m.push_back(overlap);
   }
-  // the intact bonds with their loads (breakable grains run on one rank: its list is the whole)
-  const auto& bonds = sim.bonds();
-  for (std::size_t k = 0; k < bonds.list().size(); ++k) {
-    if (k >= bonds.intact_flags().size() || !bonds.intact_flags()[k]) continue;
-    const auto& f = bonds.last_forces()[k];
+  // the intact bonds with their loads (gathered from the ranks)
+  for (std::size_t k = 0; k < whole.bonds.size(); ++k) {
+    const auto& f = whole.bond_forces[k];
     auto& b = s.bonds;
-    b.id_i.push_back(bonds.list().id_i[k]);
-    b.id_j.push_back(bonds.list().id_j[k]);
-    b.grain.push_back(bonds.list().grain[k]);
+    b.id_i.push_back(whole.bonds.id_i[k]);
+    b.id_j.push_back(whole.bonds.id_j[k]);
+    b.grain.push_back(whole.bonds.grain[k]);
     b.force_on_i_n.push_back(f.force_i);
     b.normal_force_n.push_back(f.normal_force_n);
     b.shear_force_n.push_back(f.shear_force_n);

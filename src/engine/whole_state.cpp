@@ -40,9 +40,19 @@ WholeState gather_whole_state(const Simulation& sim) {
   const auto& pl = sim.pairs();
   std::uint64_t pair_count = 0;
   for (std::size_t k = 0; k < pl.size(); ++k) pair_count += static_cast<std::size_t>(pl.i[k]) < n;
+  // the intact bonds' last forces, each from the rank that holds its first particle (every rank
+  // holds the whole list, the same one)
+  const Bonds& bonds = sim.bonds();
+  std::vector<std::uint64_t> bond_index;
+  std::vector<physics::BondForce> bond_force;
+  for (std::size_t k = 0; k < bonds.intact_flags().size(); ++k)
+    if (bonds.intact_flags()[k] && bonds.reports(k)) {
+      bond_index.push_back(k);
+      bond_force.push_back(bonds.last_forces()[k]);
+    }
   Bytes message;
-  const std::uint64_t counts[3] = {n, pair_count, with_reference ? 1u : 0u};
-  append_pod(message, counts, 3);
+  const std::uint64_t counts[4] = {n, pair_count, with_reference ? 1u : 0u, bond_index.size()};
+  append_pod(message, counts, 4);
   message.reserve(message.size() + n * particle_record_bytes() + pair_count * pair_record_bytes());
   for (std::size_t p = 0; p < n; ++p)
     append_particle_record(message, ps, &sim.walls(), p, with_reference ? reference[p] : ps.position_m[p]);
@@ -53,26 +63,42 @@ WholeState gather_whole_state(const Simulation& sim) {
     append_pod(message, &ps.id[b], 1);
     for_each_field([&](const char*, const auto& v) { append_pod(message, &v[k], 1); }, pl);
   }
+  append_pod(message, bond_index.data(), bond_index.size());
+  append_pod(message, bond_force.data(), bond_force.size());
   const std::vector<Bytes> parts = sim.comm().gather_to_root(message);
 
   WholeState whole;
   if (!sim.comm().is_root()) return whole;
   ShearCell& c = whole.cell;
   auto& all = c.particles;
-  // (bonds run on one rank: its list is the whole one)
-  whole.bonds = sim.bonds().intact_list();
-  whole.bond_broke_in_last_step = sim.bonds().broke_in_last_pass();
+  // (every rank's list is the whole one)
+  whole.bonds = bonds.intact_list();
+  whole.bond_broke_in_last_step = bonds.broke_in_last_pass();
+  // bond k of the list is bond intact_before[k] of the intact ones
+  std::vector<std::size_t> intact_before(bonds.intact_flags().size(), 0);
+  for (std::size_t k = 0, c = 0; k < intact_before.size(); ++k) {
+    intact_before[k] = c;
+    c += bonds.intact_flags()[k];
+  }
+  whole.bond_forces.assign(whole.bonds.size(), physics::BondForce{});
   WallHistory* walls = sim.walls().present ? &whole.walls : nullptr;
   std::vector<Vec3> bins;
   std::vector<const std::byte*> pair_records;
   bool all_reference = true;
   for (const Bytes& part : parts) {
-    std::uint64_t count[3];
+    std::uint64_t count[4];
     std::memcpy(count, part.data(), sizeof count);
     const std::byte* at = part.data() + sizeof count;
     for (std::uint64_t p = 0; p < count[0]; ++p, at += particle_record_bytes())
       bins.push_back(append_from_record(at, all, walls));
     for (std::uint64_t k = 0; k < count[1]; ++k, at += pair_record_bytes()) pair_records.push_back(at);
+    const std::byte* forces = at + count[3] * sizeof(std::uint64_t);
+    for (std::uint64_t b = 0; b < count[3]; ++b) {
+      std::uint64_t k;
+      std::memcpy(&k, at + b * sizeof k, sizeof k);
+      if (k >= intact_before.size()) throw Error("internal: a rank sent the force of bond " + std::to_string(k) + ", which the list lacks");
+      std::memcpy(&whole.bond_forces[intact_before[k]], forces + b * sizeof(physics::BondForce), sizeof(physics::BondForce));
+    }
     all_reference = all_reference && count[2] == 1;
   }
   // Spatial order within each group (the order of the spatial sort, ids within a cell): what

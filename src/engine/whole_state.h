@@ -9,6 +9,7 @@
 #include "engine/pair_list.h"
 #include "model/bond_list.h"
 #include "model/shear_cell.h"
+#include "physics/brittle_beam_bond.h"
 
 namespace gouge {
 
@@ -19,6 +20,7 @@ struct WholeState {
   PairList pairs;     // i, j and the fields of for_each_field (pair_list.h)
   WallHistory walls;  // empty when the box has no side walls
   BondList bonds;     // the intact bonds of breakable grains
+  std::vector<physics::BondForce> bond_forces;  // per bond of `bonds`: its last pass's (snapshots)
   bool bond_broke_in_last_step = false;  // (then the next step builds the Verlet list)
   std::vector<Vec3> neighbour_reference_m;  // empty when the next step rebuilds anyway
 };

@@ -2,7 +2,8 @@
 # One run on 1, 2 and 4 MPI ranks (bricks 2 x 1 and 2 x 2) gives the same bits: timeseries.csv
 # byte for byte, checkpoint.h5 and every snapshot equal to h5diff; a run stopped on 2 ranks
 # and resumed on 3 (and one stopped on 1 and resumed on 2) too; too many ranks for the cell
-# is a clear error. Exit 77 (skipped) when gouge was built without MPI.
+# is a clear error; a cell of breakable grains (bonds) the same on 1, 2 and 4 ranks and
+# resumed on another count. Exit 77 (skipped) when gouge was built without MPI.
 set -euo pipefail
 G=${GOUGE_BINARY:?}
 if ! "$G" --version | grep -q "with MPI"; then echo "gouge built without MPI: skipped"; exit 77; fi
@@ -57,9 +58,35 @@ if "${MPI[@]}" -np 5 "$G" run -q --set cell.particles=100 --set cell.length_x_di
 fi
 grep -q "too small for 5 ranks" r5.err || { cat r5.err; echo "no clear error for 5 ranks"; exit 1; }
 [ ! -e r5 ] || { echo "a refused run left its folder"; exit 1; }
-# breakable grains run on one rank in this version: several are refused with a clear message
-if "${MPI[@]}" -np 2 "$G" run -q --set grains.kind=aggregate --set cell.particles=20 -o rb 2> rb.err; then
-  echo "a bonded cell on 2 ranks should have been refused"; exit 1
-fi
-grep -q "runs on one MPI rank" rb.err || { cat rb.err; echo "no clear error for a bonded cell on 2 ranks"; exit 1; }
+# breakable grains: weak aggregates (bonds break within the first steps) on 1, 2 and 4 ranks give
+# the same bits, the same breaks (step, ids, loads: bond_breaks.h5) and the same checkpoint, and
+# so does a run stopped on 2 ranks and resumed on 4, and one stopped on 4 and resumed on 1
+BONDED=(--set grains.kind=aggregate --set cell.particles=24 --set cell.length_x_diameters=6
+        --set cell.width_y_diameters=6 --set cell.initial_solid_fraction=0.5 --set bonds.cohesion_pa=1e4
+        --set loading.approach_velocity_m_per_s=10 --set output.timeseries_every_steps=100
+        --set output.checkpoint_every_steps=1000)
+BSTEPS=${GOUGE_MPI_BONDED_STEPS:-3000}
+same_bonded() {  # same_bonded <reference run> <run>
+  cmp "$1/timeseries.csv" "$2/timeseries.csv"
+  cmp "$1/checkpoint.h5" "$2/checkpoint.h5"
+  h5diff "$1/bond_breaks.h5" "$2/bond_breaks.h5"
+  echo "same bits and breaks: $2"
+}
+"$G" run -q "${BONDED[@]}" -o b1 --stop-after-steps "$BSTEPS"
+breaks=$(awk -F, 'NR == 1 { for (c = 1; c <= NF; ++c) if ($c ~ /^broken_bonds/) k[c] = 1 }
+                  END { n = 0; for (c in k) n += $c; print n }' b1/timeseries.csv)
+echo "bonded cell: $breaks bonds broke in $BSTEPS steps"
+[ "$breaks" -gt 0 ] || { echo "no bond broke: the bonded comparison tests nothing"; exit 1; }
+for np in 2 4; do
+  "${MPI[@]}" -np $np "$G" run "${BONDED[@]}" -o b$np --stop-after-steps "$BSTEPS" 2> b$np.err
+  cat b$np.err
+  same_bonded b1 b$np
+done
+grep -q "4 ranks, the box cut into 2 x 2 bricks" b4.err || { echo "the bonded cell on 4 ranks did not cut y"; exit 1; }
+"${MPI[@]}" -np 2 "$G" run -q "${BONDED[@]}" -o bs24 --stop-after-steps $((BSTEPS / 2))
+"${MPI[@]}" -np 4 "$G" run -q --resume bs24 --stop-after-steps $((BSTEPS - BSTEPS / 2))
+same_bonded b1 bs24
+"${MPI[@]}" -np 4 "$G" run -q "${BONDED[@]}" -o bs41 --stop-after-steps $((BSTEPS / 3))
+"$G" run -q --resume bs41 --stop-after-steps $((BSTEPS - BSTEPS / 3))
+same_bonded b1 bs41
 echo "all rank counts agree"
