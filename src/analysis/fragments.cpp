@@ -29,7 +29,8 @@ BreakGrains::BreakGrains(const std::vector<BondBreakRecord>& breaks) {
 }
 
 std::int64_t BreakGrains::find(std::int64_t particle_id) const {
-  const auto it = std::lower_bound(m_grain.begin(), m_grain.end(), std::pair{particle_id, std::int64_t(-1) << 62});
+  const auto it = std::lower_bound(m_grain.begin(), m_grain.end(), particle_id,
+                                   [](const auto& entry, std::int64_t id) { return entry.first < id; });
   return it != m_grain.end() && it->first == particle_id ? it->second : -1;
 }
 
