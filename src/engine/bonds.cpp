@@ -127,7 +127,7 @@ void Bonds::prepare(const ParticleStore& ps, std::size_t, std::uint64_t) {
   m_reported_from = m_new_breaks.size();
   for (std::size_t k = 0; k < nb; ++k) {
     if (!m_intact[k] || m_slot_i[k] < 0) continue;
-    const physics::BondForce& f = m_force[k];
+    const physics::BondForce f = m_force[k];
     const physics::BondBreak mode = physics::break_mode(f);
     if (mode == physics::BondBreak::intact) continue;
     m_intact[k] = 0;
