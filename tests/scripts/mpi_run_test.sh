@@ -69,7 +69,7 @@ BSTEPS=${GOUGE_MPI_BONDED_STEPS:-3000}
 same_bonded() {  # same_bonded <reference run> <run>
   cmp "$1/timeseries.csv" "$2/timeseries.csv"
   cmp "$1/checkpoint.h5" "$2/checkpoint.h5"
-  h5diff "$1/bond_breaks.h5" "$2/bond_breaks.h5"
+  cmp "$1/bond_breaks.h5" "$2/bond_breaks.h5"
   echo "same bits and breaks: $2"
 }
 "$G" run -q "${BONDED[@]}" -o b1 --stop-after-steps "$BSTEPS"
@@ -83,6 +83,8 @@ for np in 2 4; do
   same_bonded b1 b$np
 done
 grep -q "4 ranks, the box cut into 2 x 2 bricks" b4.err || { echo "the bonded cell on 4 ranks did not cut y"; exit 1; }
+OMP_NUM_THREADS=2 "${MPI[@]}" -np 2 "$G" run -q "${BONDED[@]}" -o b2t2 --stop-after-steps "$BSTEPS"
+same_bonded b1 b2t2
 "${MPI[@]}" -np 2 "$G" run -q "${BONDED[@]}" -o bs24 --stop-after-steps $((BSTEPS / 2))
 "${MPI[@]}" -np 4 "$G" run -q --resume bs24 --stop-after-steps $((BSTEPS - BSTEPS / 2))
 same_bonded b1 bs24
