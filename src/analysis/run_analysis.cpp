@@ -204,7 +204,10 @@ RunAnalysis summarize_run(std::vector<AnalysedSnapshot> snapshots, const RunOpti
   for (auto& s : snapshots) {
     SnapshotRecord& r = s.record;
     const bool shear_stage = !r.timeseries || r.timeseries->stage.empty() || r.timeseries->stage == "shear";
-    r.selected = shear_stage && !(r.analysis.shear_strain < options.min_strain);
+    // The snapshot gouge writes at the end of compaction (strain 0) is not of the shear stage,
+    // though the nearest row of timeseries.csv may already say "shear".
+    const bool compaction_end = r.analysis.source == "gouge" && r.analysis.shear_strain == 0.0;
+    r.selected = shear_stage && !compaction_end && !(r.analysis.shear_strain < options.min_strain);
     run.snapshots.push_back(std::move(r));
     run.json_lines.push_back(std::move(s.json_line));
   }

@@ -102,6 +102,9 @@ void execute(const RunArgs& a) {
     std::cout << fmt::format("{} {} steps={} shear_strain={:.4f} particle_steps_per_s={:.4g}\n",
                            summary.state, dir.string(), summary.steps, summary.shear_strain,
                            summary.particle_steps_per_second);
+  if (summary.state == "finished" && !summary.nothing_to_do && !a.quiet && world_communicator().is_root())
+    std::cerr << fmt::format("gouge run: next: gouge analyze {0} && gouge report {0} (and gouge figures {0})\n",
+                             dir.string());
   if (summary.interrupted) throw CLI::RuntimeError(kExitInterrupted);
 }
 
@@ -112,9 +115,12 @@ void add_run_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "run",
       "Simulate a sheared granular layer: loose packing between rough plates, servo compaction "
-      "to the target normal stress, then shear at constant velocity. Writes a run folder "
+      "to the target normal stress, then shear at a constant plate velocity (the one that gives "
+      "loading.inertial_number, unless loading.shear_velocity_m_per_s is set). Writes a run folder "
       "(config.toml, timeseries.csv, snapshots/, checkpoint.h5). Without CONFIG, runs the "
       "built-in default (the paper's om015 cell: gaussian d = 500 +- 44 um, 15 MPa, I = 1e-3). "
+      "The progress line's particle-steps/s is the rate since its previous line, the closing "
+      "line's particle_steps_per_s that of the whole call (compaction and output included). "
       "Exit status: 0 finished or stopped by --stop-after-steps, 1 error, 2 usage error, "
       "130 stopped by Ctrl-C / SIGTERM (resumable).");
   cmd->add_option("config", args->config, "TOML configuration file (keys: gouge run --print-config-reference)")

@@ -11,8 +11,8 @@ ProgressLine::ProgressLine(bool enabled)
     : m_enabled(enabled), m_tty(::isatty(STDERR_FILENO) != 0),
       m_start(std::chrono::steady_clock::now()), m_last_print(m_start), m_last_rate(m_start) {}
 
-void ProgressLine::update(const std::string& text, std::int64_t step, std::size_t particles,
-                          double fraction_done, bool force) {
+void ProgressLine::update(const std::string& text, std::int64_t step, std::size_t particles, std::int64_t steps_left,
+                          bool estimated, bool force) {
   if (!m_enabled) return;
   const auto now = std::chrono::steady_clock::now();
   const double since_print = std::chrono::duration<double>(now - m_last_print).count();
@@ -26,18 +26,14 @@ void ProgressLine::update(const std::string& text, std::int64_t step, std::size_
   m_last_rate = now;
   m_last_print = now;
   std::string eta = "--:--";
-  const double elapsed = std::chrono::duration<double>(now - m_start).count();
-  if (m_fraction_at_start < 0 && fraction_done >= 0) {
-    m_fraction_at_start = fraction_done;
-    m_start = now;
-  } else if (fraction_done > m_fraction_at_start && m_fraction_at_start >= 0 && elapsed > 1) {
-    const double left = elapsed * (1.0 - fraction_done) / (fraction_done - m_fraction_at_start);
-    const int s = static_cast<int>(left);
-    eta = s >= 3600 ? fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60)
-                    : fmt::format("{}:{:02d}", s / 60, s % 60);
+  if (steps_left >= 0 && m_rate > 0) {
+    const int s = static_cast<int>(static_cast<double>(steps_left) * static_cast<double>(particles) / m_rate);
+    eta = (estimated ? "~" : "") + (s >= 3600 ? fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60)
+                                              : fmt::format("{}:{:02d}", s / 60, s % 60));
   }
-  const std::string line =
-      fmt::format("{}  step {}  {:.3g} particle-steps/s  left {}", text, step, m_rate, eta);
+  // (no rate before two lines have been printed: "--", not 0)
+  const std::string rate = m_rate > 0 ? fmt::format("{:.3g}", m_rate) : std::string("--");
+  const std::string line = fmt::format("{}  step {}  {} particle-steps/s  left {}", text, step, rate, eta);
   if (m_tty) std::fprintf(stderr, "\r\033[K%s", line.c_str()); else std::fprintf(stderr, "%s\n", line.c_str());
   std::fflush(stderr);
 }

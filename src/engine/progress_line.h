@@ -10,9 +10,11 @@ namespace gouge {
 class ProgressLine {
  public:
   explicit ProgressLine(bool enabled);
-  // `fraction_done` of the current stage in [0, 1], or < 0 when unknown.
-  void update(const std::string& text, std::int64_t step, std::size_t particles,
-              double fraction_done, bool force = false);
+  // `steps_left`: the run's steps still to go, estimated (< 0: unknown); `estimated`: a rough
+  // guess (before shear: how long compaction takes is not known ahead), shown as "~".
+  // The rate shown is the stepping rate since the previous line (the output written included).
+  void update(const std::string& text, std::int64_t step, std::size_t particles, std::int64_t steps_left,
+              bool estimated, bool force = false);
   void finish(const std::string& text);
 
  private:
@@ -20,7 +22,6 @@ class ProgressLine {
   std::chrono::steady_clock::time_point m_start, m_last_print, m_last_rate;
   std::int64_t m_last_step = -1;
   double m_rate = 0.0;  // particle-steps per second, smoothed
-  double m_fraction_at_start = -1.0;
 };
 
 }  // namespace gouge

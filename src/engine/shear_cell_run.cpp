@@ -406,10 +406,38 @@ class Runner {
                          m_sim.plate_forces().top_n.z / m_sim.area_m2() * 1e-6,
                          m_config.loading.normal_stress_pa * 1e-6);
     }
-    m_line.update(text, m_sim.step_count(), m_sim.particle_count(), fraction);
+    const auto [steps_left, estimated] = steps_left_estimate();
+    m_line.update(text, m_sim.step_count(), m_sim.particle_count(), steps_left, estimated);
     if (m_control.on_progress &&
         !m_control.on_progress({stage_name(m_progress.stage), m_sim.step_count(), strain(), fraction, text}))
       m_stop_asked = true;
+  }
+
+  // The steps still to go, and whether that is a rough guess. In shear: from the strain per
+  // step (exact at constant plate speed). Before: the shear steps at the inertial number's
+  // speed, strain x d sqrt(rho / sigma) / (I dt) (the layer's thickness cancels), after the
+  // approach and compaction, guessed at 22 compaction chunks in all (what the om015 cell takes).
+  std::pair<std::int64_t, bool> steps_left_estimate() const {
+    const std::int64_t step = m_sim.step_count();
+    const double target = m_config.run.shear_strain;
+    const double dt = m_sim.dt_s();
+    if (m_progress.stage == Stage::shear) {
+      const double v = m_progress.shear_velocity_m_per_s, h = m_progress.shear_start_thickness_m;
+      if (!(v > 0 && h > 0)) return {-1, false};
+      return {static_cast<std::int64_t>(std::max(0.0, target - strain()) * h / (v * dt)), false};
+    }
+    const auto& load = m_config.loading;
+    double shear_steps = -1.0;
+    if (load.shear_velocity_m_per_s > 0) {
+      shear_steps = target * m_sim.thickness_m() / (load.shear_velocity_m_per_s * dt);  // (an upper bound)
+    } else if (load.inertial_number > 0) {
+      shear_steps = target * m_sim.cell().mean_diameter_m *
+                    std::sqrt(m_config.material.density_kg_m3 / load.normal_stress_pa) / (load.inertial_number * dt);
+    }
+    if (shear_steps < 0) return {-1, false};
+    const double before_shear = std::max<double>(
+        0.0, 22.0 * static_cast<double>(load.compaction_chunk_steps) - static_cast<double>(step));
+    return {static_cast<std::int64_t>(before_shear + shear_steps), true};
   }
 
   const SimulationConfig& m_config;

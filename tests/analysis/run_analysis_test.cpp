@@ -154,6 +154,27 @@ TEST(RunAnalysis, RunFolderGivesEveryFileWithKnownNumbers) {
   EXPECT_EQ(slurp(out / "snapshots.jsonl"), jsonl_two_threads);
 }
 
+// The snapshot gouge writes when compaction ends is at strain 0, where the nearest row of
+// timeseries.csv may already say "shear" (with output.snapshot_every_strain): it is not one of
+// Table 2's shear-stage snapshots.
+TEST(RunAnalysis, TheCompactionEndSnapshotIsLeftOutOfTable2) {
+  const fs::path run = scratch("compaction_end");
+  fs::create_directories(run / "snapshots");
+  for (int k = 0; k < 3; ++k) {
+    Snapshot s = chain_snapshot(k * 1000, 5, 4.0);
+    s.source = "gouge";  // (another code's snapshot at strain 0 may be of its shear stage)
+    write_snapshot_hdf5(run / "snapshots" / fmt::format("snapshot_{:012d}.h5", k * 1000), s);
+  }
+  std::ofstream(run / "timeseries.csv") << "step,time_s,stage,shear_strain,friction,friction_top,friction_bottom\n"
+                                        << "0,0,shear,0,0.1,0.1,0.1\n1000,1,shear,0.01,0.40,0.4,0.4\n"
+                                        << "2000,2,shear,0.02,0.38,0.38,0.38\n";
+  const RunAnalysis result = analyze_run(run, RunOptions{});
+  ASSERT_EQ(result.snapshots.size(), 3u);
+  EXPECT_FALSE(result.snapshots[0].selected);
+  EXPECT_TRUE(result.snapshots[1].selected);
+  EXPECT_TRUE(result.snapshots[2].selected);
+}
+
 TEST(RunAnalysis, BadSnapshotIsNamedInTheError) {
   const fs::path run = scratch("bad");
   fs::create_directories(run / "snapshots");

@@ -99,6 +99,22 @@ TEST(EsysRealOutput, WithoutTheMasterTheMissingPeriodicityIsAnErrorNotASilentDro
 // Every row is a contact or counted by reason, and the counts match the file's own text: a row
 // with an all-zero force is a listed pair that does not touch; a row of two tag-2/3 particles is
 // boundary-boundary; the rest are contacts (this slab has no duplicate and no untouching force).
+// The slab's walls are types 2 and 3 across y. Named plates split along the wrong axis (z, the
+// default) would give plausible wrong numbers: refused, naming the axis where they are layered.
+// A boundary type no particle has is refused, not read as no boundary.
+TEST(EsysRealOutput, PlatesAcrossAnotherAxisOrAMissingTypeAreRefused) {
+  ForeignInput in = slab_input(ForeignFormat::esys_raw_with_id, "force_id.0.dat", "129000");
+  in.assembly.boundaries = {};
+  in.assembly.boundaries.plate_types = {2, 3};
+  in.assembly.normal_axis = 2;
+  test::expect_error_mentions([&] { read_foreign(in); }, {"snap_t=129000_0.txt", "do not lie in two layers across z",
+                                                           "--normal-axis y"});
+  in.assembly.normal_axis = 1;
+  EXPECT_EQ(read_foreign(in).size(), 1u);
+  in.assembly.boundaries.plate_types = {3, 7};
+  test::expect_error_mentions([&] { read_foreign(in); }, {"no particle has type 7", "2, 3"});
+}
+
 TEST(EsysRealOutput, EveryRowIsAContactOrCountedByReason) {
   const auto particles = readers::read_esys_checkpoint({real("snap_t=129000_0.txt")});
   std::map<std::int64_t, int> tag;

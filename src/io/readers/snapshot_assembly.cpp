@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <set>
 #include <unordered_set>
 
 #include "core/error.h"
@@ -129,6 +130,63 @@ AssemblyReport& AssemblyReport::operator+=(const AssemblyReport& o) {
   return *this;
 }
 
+namespace {
+
+const char* axis_name(int a) { return a == 0 ? "x" : a == 1 ? "y" : "z"; }
+
+// The share of `plates` in the middle third of their range along `axis`: about 0 for two plates
+// across that axis, about a third when the axis runs along them.
+double middle_share(const ForeignParticles& particles, const std::vector<std::size_t>& plates, int axis) {
+  double lo = std::numeric_limits<double>::max(), hi = -lo;
+  for (std::size_t k : plates) {
+    lo = std::min(lo, particles.position_m[k][axis]);
+    hi = std::max(hi, particles.position_m[k][axis]);
+  }
+  if (!(hi > lo)) return 1.0;
+  std::size_t middle = 0;
+  for (std::size_t k : plates) {
+    const double u = (particles.position_m[k][axis] - lo) / (hi - lo);
+    middle += u > 1.0 / 3.0 && u < 2.0 / 3.0;
+  }
+  return static_cast<double>(middle) / static_cast<double>(plates.size());
+}
+
+// Plate particles split at the middle of their range along the normal axis are two plates only
+// if they lie in two layers across it; along a wrong axis the split gives plausible wrong
+// numbers. Refused when another axis shows the two layers.
+void refuse_plates_not_layered(const ForeignParticles& particles, const std::vector<std::size_t>& plates,
+                               int normal_axis) {
+  constexpr double kLayered = 0.02;  // (a few plate particles of a rough plate may stick out)
+  const double along_normal = middle_share(particles, plates, normal_axis);
+  if (along_normal <= kLayered) return;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (axis == normal_axis || middle_share(particles, plates, axis) > kLayered) continue;
+    throw Error(fmt::format(
+        "{}: the plate particles do not lie in two layers across {} (the normal axis: {:.0f} % of them are in "
+        "the middle third of their {} range), but they do across {}: give the layer's normal axis "
+        "(--normal-axis {}, or normal_axis=\"{}\" in Python)",
+        particles.file, axis_name(normal_axis), 100.0 * along_normal, axis_name(normal_axis), axis_name(axis),
+        axis_name(axis), axis_name(axis)));
+  }
+}
+
+// A boundary type that no particle has is a slip (a type count from 0, another file), not a
+// cell without that boundary.
+void refuse_missing_boundary_types(const ForeignParticles& particles, const BoundarySpec& b) {
+  std::set<int> present(particles.type.begin(), particles.type.end());
+  for (const auto* types : {&b.plate_types, &b.top_types, &b.bottom_types}) {
+    for (const int t : *types) {
+      if (present.count(t)) continue;
+      std::string listed;
+      for (const int p : present) listed += (listed.empty() ? "" : ", ") + std::to_string(p);
+      throw Error(fmt::format("{}: no particle has type {}, named a boundary type (its particles' types: {})",
+                              particles.file, t, listed.empty() ? "none" : listed));
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<Role> assign_roles(const ForeignParticles& particles, const AssemblyOptions& options) {
   const BoundarySpec& b = options.boundaries;
   const std::size_t n = particles.size();
@@ -151,7 +209,9 @@ std::vector<Role> assign_roles(const ForeignParticles& particles, const Assembly
     else if (bottom) role[k] = Role::bottom;
     else if (b.plate_types.count(type) > 0) plates.push_back(k);
   }
+  refuse_missing_boundary_types(particles, b);
   if (!plates.empty()) {
+    refuse_plates_not_layered(particles, plates, options.normal_axis);
     // Two plates, one at each end of the layer: split at the middle of their heights.
     const int a = options.normal_axis;
     double lo = std::numeric_limits<double>::max(), hi = -lo;
