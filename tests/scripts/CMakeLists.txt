@@ -47,7 +47,8 @@ add_test(NAME slurm_campaign
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm_campaign_test.py)
 set_tests_properties(slurm_campaign PROPERTIES LABELS "scripts;campaign;slurm" SKIP_RETURN_CODE 77
   TIMEOUT 240 RUN_SERIAL TRUE ENVIRONMENT "GOUGE_SOURCE_DIR=${PROJECT_SOURCE_DIR};GOUGE_BINARY=$<TARGET_FILE:gouge>")
-# One run on 1, 2, 4 MPI ranks and resumed on another rank count: the same bits (~30 s).
+# One run on 1, 2, 4 MPI ranks and resumed on another rank count: the same bits, a cell of
+# breakable grains too (~60 s; 110 s on 2 busy cores).
 add_test(NAME mpi_runs_agree_bit_for_bit
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_run_test.sh)
 set_tests_properties(mpi_runs_agree_bit_for_bit PROPERTIES LABELS "scripts;engine;mpi" SKIP_RETURN_CODE 77

@@ -91,4 +91,20 @@ same_bonded b1 bs24
 "${MPI[@]}" -np 4 "$G" run -q "${BONDED[@]}" -o bs41 --stop-after-steps $((BSTEPS / 3))
 "$G" run -q --resume bs41 --stop-after-steps $((BSTEPS - BSTEPS / 3))
 same_bonded b1 bs41
+# stronger bonds through compaction into shear: snapshots that hold intact bonds (their loads
+# gathered from the ranks) are the same on 2 ranks as on 1
+SNAP=(--set grains.kind=aggregate --set cell.particles=24 --set cell.length_x_diameters=6
+      --set cell.width_y_diameters=6 --set cell.initial_solid_fraction=0.5 --set bonds.cohesion_pa=3e6
+      --set loading.normal_stress_pa=1e6 --set loading.approach_velocity_m_per_s=2
+      --set loading.servo_max_velocity_m_per_s=0.5 --set loading.servo_time_constant_steps=2000
+      --set loading.compaction_tolerance=0.2 --set run.shear_strain=0.0003 --set output.snapshot_every_steps=3000
+      --set output.checkpoint_every_steps=200000 --set output.timeseries_every_steps=1000)
+"$G" run -q "${SNAP[@]}" -o c1
+"${MPI[@]}" -np 2 "$G" run -q "${SNAP[@]}" -o c2
+same_bonded c1 c2
+n=0
+for f in c1/snapshots/*.h5; do cmp "$f" "c2/snapshots/$(basename "$f")"; n=$((n + 1)); done
+[ "$n" -ge 2 ] || { echo "only $n bonded snapshots to compare"; exit 1; }
+h5ls "$f" | grep -q "^bonds" || { echo "the last bonded snapshot holds no intact bond"; exit 1; }
+echo "same bonded snapshots: c2"
 echo "all rank counts agree"
