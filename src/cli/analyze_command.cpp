@@ -277,14 +277,18 @@ void add_analyze_command(CLI::App& app) {
       "analyze",
       "Find and measure the strong force networks of snapshots by percolation.\n"
       "  gouge analyze RUN_DIR          analyse RUN_DIR/snapshots/*.h5 joined with timeseries.csv;\n"
-      "                                 writes RUN_DIR/analysis/ (docs/analysis-files.md) and prints a summary\n"
-      "  gouge analyze SNAPSHOT.h5 ...  analyse single snapshot files and print one line (or --json object) each\n"
-      "  gouge analyze --format liggghts --contacts 'dump/contacts_*.dump' --columns 'id force contactPoint'\n"
-      "                --particles atoms.dump --plate-types 2 [--plate-forces FILE] [-o DIR]\n"
-      "                                 analyse another code's dumps as they are read (the options of gouge\n"
-      "                                 convert, docs/readers.md) and print the same summary; with -o DIR also\n"
-      "                                 write DIR/snapshots/*.h5 and DIR/timeseries.csv (as gouge convert does)\n"
-      "                                 and DIR/analysis/, so that `gouge report DIR` works later");
+      "                                 writes RUN_DIR/analysis/ (docs/analysis-files.md) and prints\n"
+      "                                 a summary\n"
+      "  gouge analyze SNAPSHOT.h5 ...  analyse single snapshot files and print one line (or --json\n"
+      "                                 object) each\n"
+      "  gouge analyze --format liggghts --contacts 'dump/contacts_*.dump'\n"
+      "                --columns 'id force contactPoint' --particles atoms.dump --plate-types 2\n"
+      "                [--plate-forces FILE] [-o DIR]\n"
+      "                                 analyse another code's dumps as they are read (the options of\n"
+      "                                 gouge convert, docs/readers.md) and print the same summary;\n"
+      "                                 with -o DIR also write DIR/snapshots/*.h5 and\n"
+      "                                 DIR/timeseries.csv (as gouge convert does) and DIR/analysis/,\n"
+      "                                 so that `gouge report DIR` works later");
   // Required, so that `-t 0.9Fc RUN_DIR` leaves RUN_DIR to the paths (CLI11 keeps arguments for
   // required positionals only), unless --format, -o or another single-valued foreign-input option
   // is given: then the files come from --contacts and --particles, or the callback says why not.

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/help_formatter.h"
 #include "core/error.h"
 #include "core/memory_reuse.h"
 #include "engine/communicator.h"
@@ -117,6 +118,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "gouge: simulate sheared granular layers with the discrete element method and measure\n"
       "their strong force networks by percolation (Mair, Jettestuen & Abe, 2019)."};
+  app.formatter(std::make_shared<gouge::cli::WrappingFormatter>());  // (before the subcommands: they copy it)
   app.require_subcommand(1);
   app.set_version_flag("--version", [] {
     return std::string("gouge 0.1.0") + (gouge::built_with_mpi() ? " (with MPI" : " (without MPI") +

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -131,6 +132,33 @@ TEST_F(CommandLine, AllowImplausibleTakesTheValue) {
   EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 0) << out;
   EXPECT_THAT(out, AllOf(HasSubstr("normal_stress_pa = 15.0 "),
                          HasSubstr("allow_implausible = \"loading.normal_stress_pa\"")));
+}
+
+
+// Every --help is wrapped at 100 columns (CLI11 prints each text as one long line), and says
+// all of its text: the words of run's description survive the wrapping in order.
+TEST(Help, EveryCommandsHelpIsWrappedAtOneHundredColumns) {
+  for (const std::string command : {"", "run", "analyze", "report", "export-vtk", "bench", "demo", "campaign",
+                                    "convert", "figures"}) {
+    const std::string cmd = std::string(GOUGE_BINARY) + " " + command + " --help 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    std::string out;
+    char buf[512];
+    while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+    EXPECT_EQ(pclose(pipe), 0) << command;
+    std::istringstream lines(out);
+    std::size_t count = 0;
+    std::string line;
+    for (; std::getline(lines, line); ++count) EXPECT_LE(line.size(), 100u) << "gouge " << command << " --help: " << line;
+    EXPECT_GT(count, 3u) << out;
+    if (command == "run") {
+      std::string words;
+      for (std::istringstream w(out); w >> line;) words += line + " ";
+      EXPECT_NE(words.find("then shear at a constant plate velocity (the one that gives loading.inertial_number,"),
+                std::string::npos)
+          << out;
+    }
+  }
 }
 
 }  // namespace
