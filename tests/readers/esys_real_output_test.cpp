@@ -3,6 +3,7 @@
 // files hold is counted here from their text, independently of the reader.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -110,7 +111,9 @@ TEST(EsysRealOutput, PlatesAcrossAnotherAxisOrAMissingTypeAreRefused) {
   test::expect_error_mentions([&] { read_foreign(in); }, {"snap_t=129000_0.txt", "do not lie in two layers across z",
                                                            "--normal-axis y"});
   in.assembly.normal_axis = 1;
-  EXPECT_EQ(read_foreign(in).size(), 1u);
+  const auto read = read_foreign(in);
+  ASSERT_EQ(read.size(), 1u);
+  EXPECT_TRUE(std::isnan(read[0].shear_strain));  // (no plate forces given: the strain is unknown, not 0)
   in.assembly.boundaries.plate_types = {3, 7};
   test::expect_error_mentions([&] { read_foreign(in); }, {"no particle has type 7", "2, 3"});
 }

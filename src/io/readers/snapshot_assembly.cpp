@@ -234,6 +234,9 @@ Snapshot assemble_snapshot(const ForeignParticles& particles, const RawContacts&
   else if (particles.time_s >= 0.0) s.time_s = particles.time_s;
   else if (options.timestep_s > 0.0) s.time_s = static_cast<double>(s.step) * options.timestep_s;
   s.box = resolve_box(particles, contacts, options);
+  // Another code's dumps do not say the strain: unknown (NaN, "-" in tables) unless a plate-force
+  // file gives it (cli/foreign_input_options), never a plausible 0.
+  s.shear_strain = std::numeric_limits<double>::quiet_NaN();
   s.shear_axis = options.shear_axis;
   s.normal_axis = options.normal_axis;
   s.source = options.source;

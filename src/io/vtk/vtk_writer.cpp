@@ -1,5 +1,7 @@
 #include "io/vtk/vtk_writer.h"
 
+#include <cmath>
+
 #include <bit>
 #include <fstream>
 #include <unordered_map>
@@ -89,7 +91,7 @@ TimeAxis parse_time_axis(const std::string& name) {
 
 double time_value(const Snapshot& s, TimeAxis axis) {
   switch (axis) {
-    case TimeAxis::shear_strain: return s.shear_strain;
+    case TimeAxis::shear_strain: return std::isfinite(s.shear_strain) ? s.shear_strain : double(s.step);  // (unknown: by step)
     case TimeAxis::step: return double(s.step);
     case TimeAxis::time_s: return s.time_s;
   }
