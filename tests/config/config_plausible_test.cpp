@@ -261,7 +261,9 @@ TEST(ConfigPlausible, EveryExampleIsPlausible) {
       ASSERT_NO_THROW(config = parse_config_toml(entry.path()));
       // (ESyS-Particle's rot_compress is in its dimensionless units: its values outside the SI
       // ranges are named in its checks.allow_implausible, or it would not have parsed)
-      if (name != "esys_rot_compress.toml") EXPECT_TRUE(implausible_keys(config).empty());
+      if (name != "esys_rot_compress.toml") {
+        EXPECT_TRUE(implausible_keys(config).empty()) << name;
+      }
       ++configs;
     }
   }
