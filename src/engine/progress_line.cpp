@@ -28,8 +28,9 @@ void ProgressLine::update(const std::string& text, std::int64_t step, std::size_
   std::string eta = "--:--";
   if (steps_left >= 0 && m_rate > 0) {
     const int s = static_cast<int>(static_cast<double>(steps_left) * static_cast<double>(particles) / m_rate);
-    eta = (estimated ? "~" : "") + (s >= 3600 ? fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60)
-                                              : fmt::format("{}:{:02d}", s / 60, s % 60));
+    const std::string time = s >= 3600 ? fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60)
+                                       : fmt::format("{}:{:02d}", s / 60, s % 60);
+    eta = fmt::format("{}{}", estimated ? "~" : "", time);
   }
   // (no rate before two lines have been printed: "--", not 0)
   const std::string rate = m_rate > 0 ? fmt::format("{:.3g}", m_rate) : std::string("--");
