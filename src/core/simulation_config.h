@@ -129,7 +129,13 @@ struct BondsConfig {
 // toward the other at a speed ramped linearly from 0 to wall_speed_m_per_s over
 // wall_ramp_steps steps. The walls are elastic and frictionless: per particle k = pi r K, K =
 // wall_stiffness_modulus_pa (ESyS-Particle's elastic wall, NRotElasticWallPrms normalK = K).
+enum class CompressionBlock { files, aggregate_grain };
+
 struct CompressionConfig {
+  // files: particles_file and bonds_file; aggregate_grain: one grain sphere of grain_diameter_m
+  // filled with bonded particles ([grains] sizes, [bonds], the seed), centred between the walls.
+  CompressionBlock block = CompressionBlock::files;
+  double grain_diameter_m = 0.0;            // aggregate_grain: the grain sphere's diameter
   std::string particles_file;               // "id x y z radius tag" a line (# comments)
   std::string bonds_file;                   // "id1 id2 tag" a line; may be empty (no bonds)
   double wall_lo_y_m = 0.0, wall_hi_y_m = 0.0;
@@ -137,7 +143,7 @@ struct CompressionConfig {
   std::int64_t wall_ramp_steps = 0;
   double wall_stiffness_modulus_pa = 1e10;  // K
   std::int64_t steps = 100000;
-  double section_area_m2 = 0.0;             // for the axial stress; 0 = the block's x-z extent
+  double section_area_m2 = 0.0;             // for the axial stress; 0 = the block's x-z extent (a grain: d^2)
   // Viscous damping of every particle, F = -c m v and T = -c I omega (ESyS-Particle's
   // LinDampingPrms and RotDampingPrms viscosity); 0 = none.
   double linear_viscosity_per_s = 0.0;

@@ -79,9 +79,10 @@ RunSummary start_wall_compression_run(const SimulationConfig& config, const fs::
   FileBlock block = build_file_block(config);
   const bool talk = control.progress && config.output.progress;
   if (talk)
-    fmt::print(stderr, "gouge run: wall compression of {} particles, {} bonds, between y = {} and {}; section {:g}\n",
-               block.cell.particles.size(), block.cell.bonds.size(), config.compression.wall_lo_y_m,
-               config.compression.wall_hi_y_m, block.section_area_m2);
+    fmt::print(stderr, "gouge run: wall compression of {}{} particles, {} bonds, between y = {} and {}; section {:g}\n",
+               config.compression.block == CompressionBlock::aggregate_grain ? "one aggregate grain of " : "",
+               block.cell.particles.size(), block.cell.bonds.size(), block.wall_lo_y_m, block.wall_hi_y_m,
+               block.section_area_m2);
   Simulation sim(config, std::move(block.cell));
   SimulationConfig resolved = resolved_config(config, sim);
   resolved.compression.section_area_m2 = block.section_area_m2;
@@ -99,8 +100,10 @@ RunSummary start_wall_compression_run(const SimulationConfig& config, const fs::
 
     const CompressionConfig& c = config.compression;
     const double dt = sim.dt_s();
-    const double gap0 = c.wall_hi_y_m - c.wall_lo_y_m;
-    double lo = c.wall_lo_y_m, hi = c.wall_hi_y_m;
+    // (a grain's walls start at its surface, not at the configured planes: file_block.h)
+    const double lo0 = block.wall_lo_y_m, hi0 = block.wall_hi_y_m;
+    const double gap0 = hi0 - lo0;
+    double lo = lo0, hi = hi0;
     std::int64_t tension = 0, shear = 0;
     const auto sample = [&] {
       const auto [f_lo, f_hi] = sim.side_wall_forces_n();
@@ -109,7 +112,7 @@ RunSummary start_wall_compression_run(const SimulationConfig& config, const fs::
       s.time_s = sim.time_s();
       s.wall_lo_m = lo;
       s.wall_hi_m = hi;
-      s.closure_m = (lo - c.wall_lo_y_m) + (c.wall_hi_y_m - hi);
+      s.closure_m = (lo - lo0) + (hi0 - hi);
       s.strain = s.closure_m / gap0;
       s.force_lo_n = f_lo;
       s.force_hi_n = f_hi;
@@ -139,7 +142,7 @@ RunSummary start_wall_compression_run(const SimulationConfig& config, const fs::
       sim.step();
       for (BondBreakRecord& r : sim.take_bond_breaks()) {
         (r.mode == 1 ? tension : shear) += 1;
-        r.shear_strain = (lo - c.wall_lo_y_m + c.wall_hi_y_m - hi) / gap0;  // (the axial strain here)
+        r.shear_strain = (lo - lo0 + hi0 - hi) / gap0;  // (the axial strain here)
         breaks.push_back(r);
       }
       if (sim.step_count() % every == 0 || sim.step_count() == c.steps) {

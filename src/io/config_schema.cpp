@@ -437,6 +437,19 @@ std::vector<ConfigKey> make_keys() {
                              "length r_i + r_j, the shear force at the radius-ratio point; in a "
                              "wall_compression run also the particle mass density x r^3 (no 4 pi / 3)"));
 
+  keys.push_back(choice_key<CompressionBlock>(
+      GOUGE_FIELD(compression, block),
+      {{"files", CompressionBlock::files}, {"aggregate_grain", CompressionBlock::aggregate_grain}},
+      "wall_compression: files: the block of particles_file and bonds_file; aggregate_grain: one "
+      "grain sphere of compression.grain_diameter_m filled with bonded particles (grains."
+      "particle_diameter_fraction and spread, [bonds], the seed), centred between the walls "
+      "(single-grain crushing)"));
+  keys.push_back(real_key(GOUGE_FIELD(compression, grain_diameter_m), "m", at_least(0),
+                          "wall_compression with block = \"aggregate_grain\": the grain sphere's "
+                          "diameter d (at most the walls' gap); the axial stress is then F / d^2 "
+                          "unless section_area_m2 is set"));
+  // Plausible: as compression.wall_lo_y_m (a grain in any DEM units, sand's 1e-5 to 1e-2 m included).
+  keys.back().plausible = auto_or(between(1e-9, 1e4));
   keys.push_back(text_key(GOUGE_FIELD(compression, particles_file),
                           "wall_compression: the block's particles, one \"id x y z radius tag\" a line "
                           "(# comments; relative to the configuration file's folder)"));
@@ -470,7 +483,8 @@ std::vector<ConfigKey> make_keys() {
                              "wall_compression: the run stops after this many steps"));
   keys.push_back(real_key(GOUGE_FIELD(compression, section_area_m2), "m^2", at_least(0),
                           "wall_compression: the section for the axial stress (mean wall force / "
-                          "this); 0 = the block's extent in x times its extent in z"));
+                          "this); 0 = the block's extent in x times its extent in z (an "
+                          "aggregate_grain: d^2, Jaeger's characteristic stress F / d^2)"));
   // Plausible: a block of 1 um^2 to 1 km^2 in section.
   keys.back().plausible = auto_or(between(1e-12, 1e6));
   keys.push_back(real_key(GOUGE_FIELD(compression, linear_viscosity_per_s), "1/s", at_least(0),
@@ -661,7 +675,7 @@ const std::vector<ConfigTable>& config_tables() {
       {"output", "what is written to the run folder, and how often"},
       {"grains", "what a grain is: an unbreakable sphere, or a breakable aggregate of bonded particles"},
       {"bonds", "the brittle-beam bonds of breakable grains (ESyS-Particle's BrittleBeamPrms)"},
-      {"compression", "a run of kind wall_compression: a bonded block read from files between two approaching walls"},
+      {"compression", "a run of kind wall_compression: a bonded block (read from files, or one aggregate grain) between two approaching walls"},
       {"checks", "values outside their plausible range that are meant"},
   };
   return tables;

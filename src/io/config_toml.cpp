@@ -163,9 +163,23 @@ class ConfigBuilder {
   void check_consistency() {
     if (config_.run.kind == RunKind::wall_compression) {
       const CompressionConfig& c = config_.compression;
-      if (c.particles_file.empty())
+      if (c.block == CompressionBlock::files && c.particles_file.empty())
         fail({"compression.particles_file", "run.kind"},
              "run.kind = \"wall_compression\" needs compression.particles_file, the block's particles");
+      if (c.block == CompressionBlock::aggregate_grain) {
+        if (!(c.grain_diameter_m > 0.0))
+          fail({"compression.grain_diameter_m", "compression.block"},
+               "compression.block = \"aggregate_grain\" needs compression.grain_diameter_m > 0");
+        else if (c.grain_diameter_m > c.wall_hi_y_m - c.wall_lo_y_m)
+          fail({"compression.grain_diameter_m", "compression.wall_hi_y_m", "compression.wall_lo_y_m"},
+               fmt::format("compression.grain_diameter_m = {} does not fit between the walls ({} apart)",
+                           format_toml_value(c.grain_diameter_m),
+                           format_toml_value(c.wall_hi_y_m - c.wall_lo_y_m)));
+        if (!c.particles_file.empty() || !c.bonds_file.empty())
+          fail({"compression.particles_file", "compression.bonds_file", "compression.block"},
+               "compression.block = \"aggregate_grain\" makes its own particles and bonds: "
+               "leave compression.particles_file and bonds_file out");
+      }
       if (!(c.wall_hi_y_m > c.wall_lo_y_m))
         fail({"compression.wall_hi_y_m", "compression.wall_lo_y_m", "run.kind"},
              fmt::format("compression.wall_hi_y_m = {} must be above compression.wall_lo_y_m = {}",
@@ -576,8 +590,11 @@ id >= 0, each id once; finite coordinates; radius > 0; an integer tag, read and 
 `compression.bonds_file` one bond a line, `id1 id2 tag` (two ids of the particles file, each
 pair once). `#` starts a comment; blank lines are ignored; a bad line is reported as
 `file:line`. Relative paths are taken as for `psd.file`. Every particle's centre must lie
-between `compression.wall_lo_y_m` and `wall_hi_y_m`. The run kind: docs/engine.md, "Wall
-compression".
+between `compression.wall_lo_y_m` and `wall_hi_y_m`. With `compression.block =
+"aggregate_grain"` there are no files: one grain sphere of `compression.grain_diameter_m` is
+filled with bonded particles (`grains.particle_diameter_fraction` and `particle_diameter_spread`,
+`[bonds]`, the seed) between the walls, for single-grain crushing. The run kind: docs/engine.md,
+"Wall compression".
 
 ```
 # id x y z radius tag

@@ -8,22 +8,56 @@
 
 #include "core/error.h"
 #include "io/block_files.h"
+#include "model/aggregate_grains.h"
 
 namespace gouge {
 
+namespace {
+
+// One grain sphere of compression.grain_diameter_m, centred between the walls at x = z = 0,
+// filled as the shear cell fills its aggregate grains (the same filler and keys): the particles
+// as rows (ids from 1, tag 0) and the bonds as pairs of rows.
+void fill_one_grain(const SimulationConfig& config, std::vector<BlockParticleRow>& rows,
+                    std::vector<std::pair<std::int32_t, std::int32_t>>& pairs) {
+  const CompressionConfig& c = config.compression;
+  AggregateOptions options;
+  options.particle_diameter_m = config.grains.particle_diameter_fraction * c.grain_diameter_m;
+  options.diameter_spread = config.grains.particle_diameter_spread;
+  options.seed = config.seed;
+  const Vec3 centre{0.0, 0.5 * (c.wall_lo_y_m + c.wall_hi_y_m), 0.0};
+  const AggregateFill fill = fill_spherical_grains({centre}, {0.5 * c.grain_diameter_m}, options);
+  if (fill.size() == 0)
+    throw Error(fmt::format("compression.grain_diameter_m = {}: the grain holds no particle of diameter {} "
+                            "(grains.particle_diameter_fraction = {}): raise the diameter or lower the fraction",
+                            c.grain_diameter_m, options.particle_diameter_m,
+                            config.grains.particle_diameter_fraction));
+  for (std::size_t p = 0; p < fill.size(); ++p)
+    rows.push_back({static_cast<std::int64_t>(p + 1), fill.position_m[p], fill.radius_m[p], 0});
+  pairs = fill.bonds;
+}
+
+}  // namespace
+
 FileBlock build_file_block(const SimulationConfig& config) {
   const CompressionConfig& c = config.compression;
-  // (the key that named the file, before what is wrong in it)
-  const auto named = [](const char* key, auto read) {
-    try {
-      return read();
-    } catch (const Error& e) {
-      throw Error(fmt::format("{}: {}", key, e.what()));
-    }
-  };
-  const auto rows = named("compression.particles_file", [&] { return read_block_particles(c.particles_file); });
-  const auto bond_rows = c.bonds_file.empty() ? std::vector<BlockBondRow>{}
-                                              : named("compression.bonds_file", [&] { return read_block_bonds(c.bonds_file); });
+  std::vector<BlockParticleRow> rows;
+  std::vector<BlockBondRow> bond_rows;
+  std::vector<std::pair<std::int32_t, std::int32_t>> pairs;
+  if (c.block == CompressionBlock::aggregate_grain) {
+    fill_one_grain(config, rows, pairs);
+  } else {
+    // (the key that named the file, before what is wrong in it)
+    const auto named = [](const char* key, auto read) {
+      try {
+        return read();
+      } catch (const Error& e) {
+        throw Error(fmt::format("{}: {}", key, e.what()));
+      }
+    };
+    rows = named("compression.particles_file", [&] { return read_block_particles(c.particles_file); });
+    if (!c.bonds_file.empty())
+      bond_rows = named("compression.bonds_file", [&] { return read_block_bonds(c.bonds_file); });
+  }
 
   constexpr double inf = std::numeric_limits<double>::infinity();
   Vec3 lo{inf, inf, inf}, hi{-inf, -inf, -inf};
@@ -44,10 +78,22 @@ FileBlock build_file_block(const SimulationConfig& config) {
 
   FileBlock block;
   block.shift_m = {margin - lo.x, 0.0, margin - lo.z};
-  block.section_area_m2 = c.section_area_m2 > 0.0 ? c.section_area_m2 : extent_x * extent_z;
+  // (a grain's default section d^2 makes the axial stress Jaeger's characteristic stress F / d^2)
+  block.section_area_m2 = c.section_area_m2 > 0.0                          ? c.section_area_m2
+                          : c.block == CompressionBlock::aggregate_grain ? c.grain_diameter_m * c.grain_diameter_m
+                                                                         : extent_x * extent_z;
   ShearCell& cell = block.cell;
-  cell.box.lo = {0.0, c.wall_lo_y_m, 0.0};
-  cell.box.hi = {extent_x + 2.0 * margin, c.wall_hi_y_m, extent_z + 2.0 * margin};
+  block.wall_lo_y_m = c.wall_lo_y_m;
+  block.wall_hi_y_m = c.wall_hi_y_m;
+  if (c.block == CompressionBlock::aggregate_grain) {
+    block.wall_lo_y_m = inf, block.wall_hi_y_m = -inf;
+    for (const auto& r : rows) {
+      block.wall_lo_y_m = std::min(block.wall_lo_y_m, r.position_m.y - r.radius_m);
+      block.wall_hi_y_m = std::max(block.wall_hi_y_m, r.position_m.y + r.radius_m);
+    }
+  }
+  cell.box.lo = {0.0, block.wall_lo_y_m, 0.0};
+  cell.box.hi = {extent_x + 2.0 * margin, block.wall_hi_y_m, extent_z + 2.0 * margin};
   cell.box.periodic = {true, false, false};
   ParticleStore& ps = cell.particles;
   const double density = config.material.density_kg_m3;
@@ -68,8 +114,7 @@ FileBlock build_file_block(const SimulationConfig& config) {
 
   std::unordered_map<std::int64_t, std::int32_t> slot_of;
   for (std::size_t k = 0; k < rows.size(); ++k) slot_of[rows[k].id] = static_cast<std::int32_t>(k);
-  std::vector<std::pair<std::int32_t, std::int32_t>> pairs;
-  pairs.reserve(bond_rows.size());
+  pairs.reserve(pairs.size() + bond_rows.size());
   for (const auto& b : bond_rows) {
     const auto a = slot_of.find(b.id_a), z = slot_of.find(b.id_b);
     if (a == slot_of.end() || z == slot_of.end())

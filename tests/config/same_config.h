@@ -74,6 +74,8 @@ inline void expect_same_config(const SimulationConfig& a, const SimulationConfig
   EXPECT_EQ(a.bonds.smoothing, b.bonds.smoothing);
   EXPECT_EQ(a.bonds.esys_conventions, b.bonds.esys_conventions);
   EXPECT_EQ(a.run.kind, b.run.kind);
+  EXPECT_EQ(a.compression.block, b.compression.block);
+  EXPECT_EQ(a.compression.grain_diameter_m, b.compression.grain_diameter_m);
   EXPECT_EQ(a.compression.particles_file, b.compression.particles_file);
   EXPECT_EQ(a.compression.bonds_file, b.compression.bonds_file);
   EXPECT_EQ(a.compression.wall_lo_y_m, b.compression.wall_lo_y_m);
