@@ -28,8 +28,9 @@ endforeach()
 # project of their own (tests/fuzz) and run for a fixed number of inputs each (~4 min on 2 cores).
 add_test(NAME fuzz_readers_and_config
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${CMAKE_BINARY_DIR}/fuzz 3000)
+# (COST: started first, so that its clang build overlaps the other tests instead of ending the run)
 set_tests_properties(fuzz_readers_and_config PROPERTIES LABELS "fuzz;readers" SKIP_RETURN_CODE 77 TIMEOUT 1200
-  ENVIRONMENT "GOUGE_FUZZ_JOBS=1")
+  ENVIRONMENT "GOUGE_FUZZ_JOBS=1" COST 10000)
 # The Python package's pytest files (tests/python), when the package is built.
 if(GOUGE_BUILD_PYTHON)
   add_subdirectory(python)
