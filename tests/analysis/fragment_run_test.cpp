@@ -15,6 +15,7 @@
 #include "io/bond_breaks_hdf5.h"
 #include "io/snapshot_hdf5.h"
 #include "network_builder.h"
+#include "scratch_folder.h"
 
 namespace gouge::analysis {
 namespace {
@@ -22,17 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  // One folder per test process, removed when the process ends.
-  struct Root {
-    fs::path dir = fs::temp_directory_path() / ("gouge_fragments_" + std::to_string(::getpid()));
-    ~Root() {
-      std::error_code ignored;
-      fs::remove_all(dir, ignored);
-    }
-  };
-  static const Root root;
-  const fs::path dir = root.dir / name;
-  fs::remove_all(dir);
+  const fs::path dir = testing::scratch_folder("gouge_fragments_", name);
   fs::create_directories(dir / "snapshots");
   return dir;
 }

@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "io/snapshot_hdf5.h"
 #include "network_builder.h"
+#include "scratch_folder.h"
 
 namespace gouge::analysis {
 namespace {
@@ -23,21 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::NetworkBuilder;
 
-fs::path scratch(const std::string& name) {
-  // One folder per test process, removed when the process ends.
-  struct Root {
-    fs::path dir = fs::temp_directory_path() / ("gouge_analysis_" + std::to_string(::getpid()));
-    ~Root() {
-      std::error_code ignored;
-      fs::remove_all(dir, ignored);
-    }
-  };
-  static const Root root;
-  const fs::path dir = root.dir / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return testing::scratch_folder("gouge_analysis_", name); }
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
