@@ -115,7 +115,7 @@ def main():
     p.add_argument("--cohesion-factors", type=float, nargs="*", default=[0.5, 2.0])
     p.add_argument("--cohesion-seeds", type=int, default=5, help="seeds at each extra cohesion")
     p.add_argument("--particle-diameter-m", type=float, default=1e-4, help="d_p, the same at every size")
-    p.add_argument("--steps-per-diameter", type=float, default=2000.0, help="steps per d_p of grain diameter")
+    p.add_argument("--steps-per-diameter", type=float, default=1700.0, help="steps per d_p of grain diameter")
     p.add_argument("--jobs", type=int, default=1)
     p.add_argument("--strength", metavar="TIMESERIES", help="print one run's F_c and sigma, and exit")
     args = p.parse_args()

@@ -31,8 +31,36 @@ void fill_one_grain(const SimulationConfig& config, std::vector<BlockParticleRow
                             "(grains.particle_diameter_fraction = {}): raise the diameter or lower the fraction",
                             c.grain_diameter_m, options.particle_diameter_m,
                             config.grains.particle_diameter_fraction));
+  // The walls are frictionless: two contacts off one line would be a couple that rolls the grain
+  // away from the load. The grain's longest span, the pair (a, b) of largest |x_a - x_b| + r_a +
+  // r_b, is turned onto y: a and b are then the lowest and highest surfaces (any particle beyond
+  // a's plane would span more with b), so the walls meet them first and their forces share a line.
+  std::size_t a = 0, b = 0;
+  double span = -1.0;
+  for (std::size_t i = 0; i < fill.size(); ++i)
+    for (std::size_t j = i + 1; j < fill.size(); ++j) {
+      const double l = norm(fill.position_m[i] - fill.position_m[j]) + fill.radius_m[i] + fill.radius_m[j];
+      if (l > span) span = l, a = i, b = j;
+    }
+  std::vector<Vec3> x = fill.position_m;
+  if (fill.size() > 1) {
+    // Rodrigues: the rotation about centre that takes u = (x_b - x_a) / |x_b - x_a| to +y
+    const Vec3 d = fill.position_m[b] - fill.position_m[a];
+    const Vec3 u = d * (1.0 / norm(d)), ey{0.0, 1.0, 0.0};
+    const Vec3 k = cross(u, ey);
+    const double sin_t = norm(k), cos_t = dot(u, ey);
+    if (sin_t > 1e-15) {
+      const Vec3 axis = k * (1.0 / sin_t);
+      for (auto& p : x) {
+        const Vec3 v = p - centre;
+        p = centre + v * cos_t + cross(axis, v) * sin_t + axis * (dot(axis, v) * (1.0 - cos_t));
+      }
+    } else if (cos_t < 0.0) {
+      for (auto& p : x) p = {p.x, 2.0 * centre.y - p.y, 2.0 * centre.z - p.z};  // (u = -y: a half turn about x)
+    }
+  }
   for (std::size_t p = 0; p < fill.size(); ++p)
-    rows.push_back({static_cast<std::int64_t>(p + 1), fill.position_m[p], fill.radius_m[p], 0});
+    rows.push_back({static_cast<std::int64_t>(p + 1), x[p], fill.radius_m[p], 0});
   pairs = fill.bonds;
 }
 
