@@ -570,7 +570,9 @@ RunSummary start_run(const SimulationConfig& config, const fs::path& run_dir,
     // saying why (the error may name a file in it). (After one, the runner wrote it.)
     if (comm.is_root() && !fs::exists(run_dir / "checkpoint.h5")) {
       try {
-        write_status(run_dir, dynamic_cast<const StorageError*>(&e) ? "stopped" : "failed", 0, 0.0, e.what());
+        // (the runner says "failed" at the step itself when it got that far)
+        if (!fs::exists(run_dir / "run_status.json") || read_run_status(run_dir / "run_status.json").state == "running")
+          write_status(run_dir, dynamic_cast<const StorageError*>(&e) ? "stopped" : "failed", 0, 0.0, e.what());
       } catch (const Error&) {
         // (a full disk: the status stays "running" at step 0, which a campaign starts again)
       }
