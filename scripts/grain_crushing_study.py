@@ -95,7 +95,10 @@ def run_one(args, n_across, seed, cohesion):
         subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
     ts = read_timeseries(ts_path)
     f_c, k = crushing_force(ts)
-    return {
+    force = 0.5 * (np.abs(ts["wall_lo_force_y_n"]) + np.abs(ts["wall_hi_force_y_n"]))
+    # a drop to half the peak with every bond intact: the grain rolled out between the walls
+    rolled = k is None and bool(np.any(force[1:] < 0.5 * np.maximum.accumulate(force)[:-1]))
+    return {"rolled_out": rolled,
         "n_across": n_across, "seed": seed, "cohesion_pa": cohesion, "d_m": d,
         "bonds": int(ts["intact_bonds"][0]), "crushed": k is not None,
         "bonds_broken_at_drop": int(ts["intact_bonds"][0] - ts["intact_bonds"][k]) if k is not None else None,
@@ -141,7 +144,9 @@ def main():
     print(f"{len(results)} runs in {wall:.0f} s ({args.jobs} at a time)\n")
     uncrushed = [r for r in results if not r["crushed"]]
     if uncrushed:
-        print(f"WARNING: {len(uncrushed)} runs never dropped to half their peak force (F_c is their peak): more steps\n")
+        print(f"WARNING: {len(uncrushed)} runs did not crush ({sum(r['rolled_out'] for r in uncrushed)} rolled out, "
+              "the rest need more steps): left out of the fits\n")
+    results_all, results = results, [r for r in results if r["crushed"]]
     print("| particles across | d (mm) | grains | bonds (mean) | sigma mean (MPa) | CoV | m | sigma_0 (MPa) | s per run |")
     print("|---|---|---|---|---|---|---|---|---|")
     per_size = []
@@ -180,7 +185,7 @@ def main():
     print(f"ln sigma against ln C: slope {slope:.3f} (linear scaling: 1)")
     m_all, s0_all = weibull_fit(all_sig)
     with open(os.path.join(args.out, "study.json"), "w") as f:
-        json.dump({"runs": results, "per_size": per_size, "size_exponent": b, "weibull_predicted_exponent": -3 / m_mean,
+        json.dump({"runs": results_all, "per_size": per_size, "size_exponent": b, "weibull_predicted_exponent": -3 / m_mean,
                    "cohesion": coh, "cohesion_slope": slope, "wall_seconds": wall,
                    "pooled_m_all_sizes": m_all}, f, indent=1)
 
