@@ -324,7 +324,7 @@ std::vector<ConfigKey> make_keys() {
       GOUGE_FIELD(run, kind),
       {{"shear_cell", RunKind::shear_cell}, {"wall_compression", RunKind::wall_compression}},
       "shear_cell: the shear cell (packing, compaction, shear); wall_compression: a bonded block "
-      "read from files ([compression]) pressed between two approaching planar walls "
+      "read from files, or one aggregate grain ([compression]), pressed between two approaching planar walls "
       "(docs/engine.md, Wall compression)"));
   keys.push_back(real_key(GOUGE_FIELD(run, shear_strain), "", at_least(0),
                           "the run stops at this engineering shear strain (0: after "
