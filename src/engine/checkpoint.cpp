@@ -142,8 +142,8 @@ Enum enum_attribute(const h5::Location& group, const char* name, Enum last) {
 }
 
 h5::Location open_checkpoint(const std::filesystem::path& path) {
-  const bool has_checksum = h5::verify_checksum(path);
-  h5::Location f = h5::open_file(path);
+  bool has_checksum = false;
+  h5::Location f = h5::open_file(path, &has_checksum);
   if (!f.has_attribute("format") || f.string_attribute("format") != "gouge-checkpoint")
     f.fail("not a gouge checkpoint");
   const std::int64_t version = f.int64_attribute("format_version");
@@ -225,8 +225,10 @@ std::string read_checkpoint_run_config(const std::filesystem::path& path) {
   return s.has_attribute(kRunConfigAttribute) ? s.string_attribute(kRunConfigAttribute) : std::string();
 }
 
-ShearCell read_checkpoint_cell(const std::filesystem::path& path) {
-  h5::Location f = open_checkpoint(path);
+namespace {
+
+// The cell of an opened checkpoint (read_checkpoint reads the rest from the same opening).
+ShearCell read_cell(const h5::Location& f) {
   ShearCell c;
   auto cell = f.open_group("cell");
   c.box.lo = cell.read_vec3s("box_lo").at(0);
@@ -255,10 +257,14 @@ ShearCell read_checkpoint_cell(const std::filesystem::path& path) {
   return c;
 }
 
+}  // namespace
+
+ShearCell read_checkpoint_cell(const std::filesystem::path& path) { return read_cell(open_checkpoint(path)); }
+
 void read_checkpoint(const std::filesystem::path& path, Simulation& sim, RunProgress& pr) {
   WholeState whole;
-  whole.cell = read_checkpoint_cell(path);
-  h5::Location f = h5::open_file(path);
+  const h5::Location f = open_checkpoint(path);
+  whole.cell = read_cell(f);
   auto p = f.open_group("particles");
   auto s = f.open_group("state");
   whole.neighbour_reference_m = p.read_vec3s("neighbour_reference_position");

@@ -310,9 +310,10 @@ void write_file(const std::filesystem::path& path, const std::function<void(cons
   });
 }
 
-Location open_file(const std::filesystem::path& path) {
+Location open_file(const std::filesystem::path& path, bool* has_checksum) {
   if (!std::filesystem::exists(path)) throw Error(path.string() + ": no such file");
-  verify_checksum(path);
+  const bool checked = verify_checksum(path);
+  if (has_checksum) *has_checksum = checked;
   Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (f.id() < 0) throw Error(path.string() + ": not a readable HDF5 file");
   return Location(std::move(f), path.string(), "/");

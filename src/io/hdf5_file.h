@@ -78,8 +78,9 @@ class Location {
 // path, exceptions included. Costs the file's size in memory twice while the image is taken.
 void write_file(const std::filesystem::path& path, const std::function<void(const Location& root)>& fill);
 
-// Read-only. A file gouge wrote is checked against its checksum first (verify_checksum).
-Location open_file(const std::filesystem::path& path);
+// Read-only. A file gouge wrote is checked against its checksum first (verify_checksum);
+// `has_checksum`, when given, says whether it had one.
+Location open_file(const std::filesystem::path& path, bool* has_checksum = nullptr);
 
 // gouge's HDF5 files carry a CRC-32 of their bytes in HDF5's user block (the first 512 bytes,
 // which HDF5 readers such as h5py skip). Returns whether `path` has one (false for files other

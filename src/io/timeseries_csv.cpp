@@ -3,13 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/crc32.h"
 #include "core/error.h"
+#include "io/timeseries_table.h"
 
 namespace gouge {
 
@@ -57,32 +57,16 @@ std::string read_whole(const std::filesystem::path& path) {
   return text.str();
 }
 
-// The first row of `text` (line 2 on) with a cell that is not a number where one belongs, as
-// "line N, column NAME: 'CELL' ..." (empty when every cell reads).
-std::string first_unreadable_cell(const std::string& text, std::size_t columns) {
-  std::istringstream in(text);
-  std::string line;
-  std::getline(in, line);
-  for (int number = 2; std::getline(in, line); ++number) {
-    if (in.eof() && !text.ends_with('\n')) break;  // (a torn last line is cut off anyway)
-    std::vector<std::string> cells;
-    std::stringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
-    if (cells.size() != columns)
-      return fmt::format("line {}: {} cells where the header has {}", number, cells.size(), columns);
-    for (std::size_t c = 0; c < columns; ++c) {
-      if (c == 2) {
-        if (cells[c] != "compaction" && cells[c] != "shear")
-          return fmt::format("line {}, column stage: '{}' is neither compaction nor shear", number, cells[c]);
-        continue;
-      }
-      char* end = nullptr;
-      std::strtod(cells[c].c_str(), &end);
-      if (cells[c].empty() || *end != '\0')
-        return fmt::format("line {}, column {}: '{}' is not a number", number, c + 1, cells[c]);
-    }
+// What the one reader of timeseries.csv (io/timeseries_table) says is wrong in `text`, "FILE:LINE:
+// column ..." (empty when every cell reads).
+std::string first_unreadable_cell(const std::string& text, const std::filesystem::path& path) {
+  try {
+    std::istringstream in(text);
+    (void)read_timeseries_csv(in, path.string());
+    return {};
+  } catch (const Error& e) {
+    return e.what();
   }
-  return {};
 }
 
 }  // namespace
@@ -90,11 +74,10 @@ std::string first_unreadable_cell(const std::string& text, std::size_t columns) 
 TimeseriesWriter TimeseriesWriter::resume(const std::filesystem::path& path, const TimeseriesMark& mark,
                                           std::int64_t keep_up_to_step, bool with_bonds, bool drop_last_row) {
   const std::string text = read_whole(path);
-  const std::size_t columns = timeseries_columns().size() + (with_bonds ? bond_timeseries_columns().size() : 0);
   if (mark.bytes >= 0) {
     const auto marked = static_cast<std::size_t>(mark.bytes);
     const auto unreadable = [&] {
-      const std::string where = first_unreadable_cell(text.substr(0, std::min(text.size(), marked)), columns);
+      const std::string where = first_unreadable_cell(text.substr(0, std::min(text.size(), marked)), path);
       return where.empty() ? std::string() : " (" + where + ")";
     };
     if (text.size() < marked)
@@ -114,8 +97,8 @@ TimeseriesWriter TimeseriesWriter::resume(const std::filesystem::path& path, con
     write_text_atomically(path, text.substr(0, static_cast<std::size_t>(kept.bytes)));
     return TimeseriesWriter(path, with_bonds, kept);
   }
-  if (const std::string where = first_unreadable_cell(text, columns); !where.empty())
-    throw Error(path.string() + ": " + where + ": cannot resume the time series");
+  if (const std::string where = first_unreadable_cell(text, path); !where.empty())
+    throw Error(where + ": cannot resume the time series");
   std::istringstream in(text);
   std::string line, kept = header_line(with_bonds);
   std::getline(in, line);  // header

@@ -47,7 +47,8 @@ class TimeseriesWriter {
   static TimeseriesWriter create(const std::filesystem::path& path, bool with_bonds = false);
   // Resumes after the rows a checkpoint's `mark` covers (cutting off any written after it):
   // throws naming the file when it holds fewer bytes than the mark or other ones (cut or
-  // edited), with the line of the first cell that is not a number where there is one.
+  // edited), with the line and column of the first cell that is not a number where there is one
+  // (as io/timeseries_table reads it).
   // `drop_last_row`: without the mark's last row (a finished run carried on to a larger strain
   // has no closing row there). A mark of unknown size keeps the rows with step <=
   // keep_up_to_step, as gouge before checkpoint format 4 did.

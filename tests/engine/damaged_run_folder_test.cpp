@@ -182,7 +182,7 @@ TEST_F(DamagedRunFolder, a_cut_or_edited_timeseries_is_refused_with_the_line) {
   edited.replace(comma + 1, 3, "x!?");
   write_bytes(dir / "timeseries.csv", edited);
   e = resume_error();
-  EXPECT_NE(e.find("line 5, column 2: "), std::string::npos) << e;
+  EXPECT_NE(e.find("timeseries.csv:5: column 'time_s' is 'x!?"), std::string::npos) << e;
   // rows written after the checkpoint (a crash after it) are cut off, the rest kept
   write_bytes(dir / "timeseries.csv", original + "987654321,1,shear,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n");
   EXPECT_EQ(resume_error(), "");
