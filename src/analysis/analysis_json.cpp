@@ -109,6 +109,10 @@ json snapshot_json(const SnapshotAnalysis& a, const std::optional<FrictionSample
   j["F_c_rel"] = number_or_null(rel(sw.F_c, f.F_max));
   j["F_c_over_F_mean"] = number_or_null(f.F_mean > 0 ? sw.F_c / f.F_mean : NAN);
   j["K_plus_1"] = sw.percolates() ? json(sw.K_plus_1()) : json(nullptr);
+  const SpanningPaths* paths = kp1_spanning_paths(a);  // inside the cluster of K+1
+  j["chain_length"] = paths ? json(paths->chain_length) : json(nullptr);
+  j["backbone"] = paths ? json(paths->backbone) : json(nullptr);
+  j["dangling"] = paths ? json(paths->dangling()) : json(nullptr);
   j["spanning_clusters_at_F_c"] = sw.spanning_sizes_at_F_c.size();
   j["spanning_sizes_at_F_c"] = sw.spanning_sizes_at_F_c;
   j["network_contacts_at_F_c"] = sw.network_contacts_at_F_c;
@@ -174,8 +178,15 @@ json snapshot_json(const SnapshotAnalysis& a, const std::optional<FrictionSample
       tj["largest_cluster_size"] = c.largest_cluster_size();
       tj["spanning_clusters"] = c.spanning_clusters;
       json spanning = json::array();
-      for (std::uint32_t l = 0; l < c.spanning_clusters; ++l)
-        spanning.push_back(geometry_json(l, c.clusters[l], t.spanning_geometry[l]));
+      for (std::uint32_t l = 0; l < c.spanning_clusters; ++l) {
+        json cluster = geometry_json(l, c.clusters[l], t.spanning_geometry[l]);
+        if (l < t.spanning_paths.size()) {  // threshold 1Fc
+          cluster["chain_length"] = t.spanning_paths[l].chain_length;
+          cluster["backbone"] = t.spanning_paths[l].backbone;
+          cluster["dangling"] = t.spanning_paths[l].dangling();
+        }
+        spanning.push_back(std::move(cluster));
+      }
       tj["spanning"] = spanning;
     }
     thresholds.push_back(tj);

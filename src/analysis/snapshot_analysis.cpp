@@ -96,6 +96,8 @@ SnapshotAnalysis analyze_snapshot(const Snapshot& s, const AnalysisOptions& opti
     if (!t.F_t || out.graph.size() == 0) continue;
     t.clusters = std::move(sets[next++]);
     t.spanning_geometry = spanning_cluster_geometry(s, out.graph, adjacency, t.clusters);
+    // The inside of the clusters at F_c (K+1 among them): chain length and backbone.
+    if (t.spec.name == "1Fc") t.spanning_paths = spanning_cluster_paths(out.graph, sorted, t.clusters);
   }
   out.order = std::move(sorted.order);
   return out;
@@ -105,6 +107,11 @@ const ThresholdResult* find_threshold(const SnapshotAnalysis& a, const std::stri
   for (const auto& t : a.thresholds)
     if (t.spec.name == name) return &t;
   return nullptr;
+}
+
+const SpanningPaths* kp1_spanning_paths(const SnapshotAnalysis& a) {
+  const ThresholdResult* t = find_threshold(a, "1Fc");
+  return t && !t->spanning_paths.empty() ? &t->spanning_paths.front() : nullptr;
 }
 
 }  // namespace gouge::analysis

@@ -11,6 +11,7 @@
 #include "analysis/contact_orientation.h"
 #include "analysis/force_statistics.h"
 #include "analysis/percolation_sweep.h"
+#include "analysis/spanning_paths.h"
 #include "analysis/threshold_spec.h"
 #include "core/snapshot.h"
 
@@ -28,6 +29,9 @@ struct ThresholdResult {
   std::optional<double> F_t;                      // nothing: relative to an F_c that does not exist
   ClusterSet clusters;                            // empty without F_t
   std::vector<ClusterGeometry> spanning_geometry; // one per spanning label
+  // Chain length and backbone of each spanning label: at the threshold 1Fc only (the cluster
+  // of K+1 is label 0 there); empty at the others.
+  std::vector<SpanningPaths> spanning_paths;
 };
 
 struct SnapshotAnalysis {
@@ -57,6 +61,10 @@ SnapshotAnalysis analyze_snapshot(const Snapshot& snapshot, const AnalysisOption
 
 // The result at the named threshold ("1Fc", "0.9Fc", ...), or null when the analysis has none.
 const ThresholdResult* find_threshold(const SnapshotAnalysis& analysis, const std::string& name);
+
+// Chain length and backbone of the cluster of K+1 (threshold 1Fc, label 0), or null when the
+// snapshot never percolates.
+const SpanningPaths* kp1_spanning_paths(const SnapshotAnalysis& analysis);
 
 // The checks analyze_snapshot makes before it starts; throws gouge::Error.
 void check_snapshot(const Snapshot& snapshot);
