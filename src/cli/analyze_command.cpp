@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -203,8 +204,12 @@ void analyze_foreign(const AnalyzeArgs& args, const AnalysisOptions& analysis) {
   if (!args.paths.empty())
     throw UsageError(fmt::format("'{}': with --format the files come from --contacts and --particles; "
                                  "give no run folder or snapshot path", args.paths.front()));
-  const ForeignInput in = foreign_input_of_command_line(args.foreign);
+  ForeignInput in = foreign_input_of_command_line(args.foreign);
   RunOptions options = run_options(args, analysis);
+  // Breakable grains: the breaks arrive before the first snapshot (ForeignInput::on_bond_breaks)
+  // and give the grain of particles whose bonds all broke, as bond_breaks.h5 does for a gouge run.
+  auto break_grains = std::make_shared<analysis::BreakGrains>();
+  options.fragments.breaks = break_grains;
   bool progress_shown = false;  // the progress line is ended before the summary or an error
   if (options.progress)
     options.progress = [&progress_shown, show = options.progress](std::size_t done, std::size_t total) {
@@ -232,6 +237,10 @@ void analyze_foreign(const AnalyzeArgs& args, const AnalysisOptions& analysis) {
     fs::create_directories(*network_dir);
     if (!series.empty()) write_text_atomically(*out / "timeseries.csv", timeseries_csv);
   }
+  in.on_bond_breaks = [&](const std::vector<BondBreakRecord>& breaks) {
+    *break_grains = analysis::BreakGrains(breaks);
+    if (out) write_foreign_bond_breaks(*out, breaks, in);
+  };
   StreamedRunAnalysis stream(timeseries, options, network_dir);
   std::map<std::int64_t, std::string> files_by_step;  // a step twice is two runs mixed up
   InputRowsLedger ledger;

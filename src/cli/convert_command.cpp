@@ -24,10 +24,11 @@ struct ConvertOptions {
 };
 
 void run_convert(const ConvertOptions& o) {
-  const ForeignInput in = foreign_input_of_command_line(o.input);
+  ForeignInput in = foreign_input_of_command_line(o.input);
   const std::filesystem::path run = o.run_dir;
   const std::filesystem::path snapshots = run / "snapshots";
   std::filesystem::create_directories(snapshots);
+  in.on_bond_breaks = [&](const std::vector<BondBreakRecord>& breaks) { write_foreign_bond_breaks(run, breaks, in); };
   const std::vector<TimeseriesRow> series = read_plate_forces(o.input);
   std::size_t count = 0, contacts = 0;
   InputRowsLedger ledger;

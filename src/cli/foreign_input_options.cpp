@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "io/bond_breaks_hdf5.h"
 #include "io/readers/boundary_spec.h"
 #include "io/readers/esys_wall_series.h"
 #include "io/readers/plate_force_file.h"
@@ -93,6 +94,19 @@ ForeignInputOptionSet add_foreign_input_options(CLI::App* cmd, ForeignInputOptio
                       "ESyS field-saver files are numbered n: step = FIRST + n * INTERVAL, given as "
                       "FIRST:INTERVAL (default: the one mapping that sends the files' numbers onto the "
                       "checkpoints' steps, printed when it is not the identity)"));
+  add(cmd->add_option("--bonds", o.bonds,
+                      "LAMMPS breakable grains: dump local files (or patterns) of compute property/local "
+                      "batom1 batom2 [btype], the intact bonds of each step (ESyS checkpoints and LAMMPS data "
+                      "files with a Bonds section list theirs themselves)"));
+  add(cmd->add_option("--bond-columns", o.bond_columns,
+                      "LAMMPS: what each column of the --bonds dumps is: batom1 batom2 btype or - (skip), "
+                      "e.g. \"batom1 batom2 btype\""));
+  add(cmd->add_option("--broken-bonds", o.broken_bonds,
+                      "LAMMPS breakable grains: the dump local files of a bond_style's store/local fix (the "
+                      "broken bonds), with or without header lines"));
+  add(cmd->add_option("--broken-bond-columns", o.broken_bond_columns,
+                      "LAMMPS: the store/local attributes in the order the bond_style command listed them "
+                      "(id1 id2 time x y z x/ref y/ref z/ref, or - to skip), e.g. \"time id1 id2\""));
   add(cmd->add_option("--position-tolerance", o.position_tolerance_m,
                       "ESyS RAW2: how far (m) a saved position may be from the particle's, per axis, "
                       "modulo the periodic box (default: what the printed digits of both files may "
@@ -141,6 +155,10 @@ ForeignInput to_foreign_input(const ForeignInputOptions& o) {
   for (const auto& p : o.contacts) for (auto& f : expand_file_pattern(p)) in.contact_files.push_back(f);
   for (const auto& p : o.particles) for (auto& f : expand_file_pattern(p)) in.particle_files.push_back(f);
   in.columns = words(o.columns);
+  for (const auto& p : o.bonds) for (auto& f : expand_file_pattern(p)) in.bond_files.push_back(f);
+  for (const auto& p : o.broken_bonds) for (auto& f : expand_file_pattern(p)) in.broken_bond_files.push_back(f);
+  in.bond_columns = words(o.bond_columns);
+  in.broken_bond_columns = words(o.broken_bond_columns);
   in.lammps_pair_style = o.pair_style;
   auto& b = in.assembly.boundaries;
   if (!o.plate_types.empty()) b.plate_types = readers::parse_int_set(o.plate_types, "--plate-types");
@@ -213,6 +231,15 @@ void join_plate_strain(Snapshot& snapshot, const std::vector<TimeseriesRow>& ser
   if (series.empty()) return;
   const double strain = readers::shear_strain_at(series, snapshot.step);
   if (std::isfinite(strain)) snapshot.shear_strain = strain;
+}
+
+void write_foreign_bond_breaks(const std::filesystem::path& run_dir, std::vector<BondBreakRecord> breaks,
+                               const ForeignInput& input) {
+  if (input.assembly.timestep_s > 0.0)
+    for (auto& b : breaks)
+      if (!std::isfinite(b.time_s)) b.time_s = static_cast<double>(b.step) * input.assembly.timestep_s;
+  std::filesystem::create_directories(run_dir);
+  write_bond_breaks(run_dir / "bond_breaks.h5", breaks);
 }
 
 }  // namespace gouge::cli

@@ -20,6 +20,8 @@ struct ForeignInputOptions {
   std::string format;  // empty: not given (gouge analyze then reads gouge snapshots)
   std::vector<std::string> contacts, particles;
   std::string columns, pair_style = "granular";
+  std::vector<std::string> bonds, broken_bonds;  // LAMMPS breakable grains
+  std::string bond_columns, broken_bond_columns;
   std::string plate_types, top_types, bottom_types, top_ids, bottom_ids, top_walls, bottom_walls;
   std::string shear_axis = "x", normal_axis = "z", periodic;
   std::vector<double> box;
@@ -52,6 +54,11 @@ ForeignInput foreign_input_of_command_line(const ForeignInputOptions& options);
 
 // The --plate-forces series as timeseries.csv rows (none without --plate-forces).
 std::vector<TimeseriesRow> read_plate_forces(const ForeignInputOptions& options);
+
+// RUN_DIR/bond_breaks.h5 of another code's breakable grains (ForeignInput::on_bond_breaks),
+// the breaks' times from --timestep when the files do not give them.
+void write_foreign_bond_breaks(const std::filesystem::path& run_dir, std::vector<BondBreakRecord> breaks,
+                               const ForeignInput& input);
 
 // Gives `snapshot` the shear strain of the series at its step, when the series covers it.
 void join_plate_strain(Snapshot& snapshot, const std::vector<TimeseriesRow>& series);

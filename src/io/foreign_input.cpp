@@ -13,7 +13,9 @@
 #include "core/error.h"
 #include "io/readers/csv_reader.h"
 #include "io/readers/esys_reader.h"
+#include "io/readers/foreign_bonds.h"
 #include "io/readers/foreign_particles.h"
+#include "io/readers/lammps_bonds.h"
 #include "io/readers/lammps_contacts.h"
 #include "io/readers/liggghts_contacts.h"
 #include "io/readers/mercury_reader.h"
@@ -131,6 +133,40 @@ std::vector<ForeignParticles> load_particles(const ForeignInput& in) {
     for (auto& f : frames) f.step = std::llround(f.time_s / in.assembly.timestep_s);
   }
   return frames;
+}
+
+// The bonds of breakable grains: LAMMPS bond dumps attached to the particle frames of their
+// steps, the intact bonds of frames without them from a broken-bond file, each bond's grain,
+// and the run's breaks (from the broken-bond file, else the frames' differences). None when
+// no frame lists bonds and no broken-bond file is given.
+std::optional<std::vector<BondBreakRecord>> load_bonds(const ForeignInput& in, std::vector<ForeignParticles>& frames) {
+  const bool lammps = in.format == ForeignFormat::lammps || in.format == ForeignFormat::liggghts;
+  if (!lammps && (!in.bond_files.empty() || !in.broken_bond_files.empty()))
+    throw Error(fmt::format("format {}: --bonds and --broken-bonds are LAMMPS dumps (ESyS-Particle checkpoints list "
+                            "their bonds themselves)", foreign_format_name(in.format)));
+  for (const auto& path : in.bond_files) {
+    for (auto& [step, bonds] : readers::read_lammps_bond_dump(path, in.bond_columns)) {
+      auto frame = std::find_if(frames.begin(), frames.end(), [&](const ForeignParticles& f) { return f.step == step; });
+      if (frame == frames.end())
+        throw Error(fmt::format("{}: the bonds of step {} have no particle frame of that step (the particle files "
+                                "hold {} frame(s))", path.string(), step, frames.size()));
+      frame->bonds = std::move(bonds);
+    }
+  }
+  std::vector<BondBreakRecord> from_file;
+  for (const auto& path : in.broken_bond_files)
+    for (const auto& r : readers::read_lammps_broken_bonds(path, in.broken_bond_columns)) from_file.push_back(r);
+  const bool any_bonds = std::any_of(frames.begin(), frames.end(), [](const ForeignParticles& f) { return f.bonds.has_value(); });
+  if (!any_bonds && from_file.empty()) return std::nullopt;
+  std::stable_sort(frames.begin(), frames.end(), [](const ForeignParticles& a, const ForeignParticles& b) { return a.step < b.step; });
+  if (!from_file.empty()) readers::fill_bonds_from_breaks(frames, from_file);
+  std::vector<BondBreakRecord> breaks = readers::attach_bond_history(frames);
+  if (from_file.empty()) return breaks;
+  std::stable_sort(from_file.begin(), from_file.end(), [](const BondBreakRecord& a, const BondBreakRecord& b) {
+    return a.step < b.step;
+  });
+  readers::complete_break_records(from_file, breaks, frames);
+  return from_file;
 }
 
 // The frames of one contact file (most dumps hold one, a MercuryDPM .fstat all of them).
@@ -300,7 +336,9 @@ void for_each_foreign_snapshot(const ForeignInput& input,
     throw Error("the shear axis and the normal axis are the same: expected two different axes");
   }
   if (in.contact_files.empty()) throw Error("no contact file given (--contacts)");
-  const std::vector<ForeignParticles> particles = load_particles(in);
+  std::vector<ForeignParticles> frames = load_particles(in);
+  if (const auto breaks = load_bonds(in, frames); breaks && in.on_bond_breaks) in.on_bond_breaks(*breaks);
+  const std::vector<ForeignParticles>& particles = frames;
   if (is_esys(in.format) && !in.esys_steps) in.esys_steps = infer_esys_steps(in, particles);
   // One contact file in memory at a time: a long run's dumps need not fit together.
   for (const auto& file : in.contact_files) {

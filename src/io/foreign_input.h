@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bond_break.h"
 #include "core/snapshot.h"
 #include "io/readers/boundary_spec.h"
 #include "io/readers/snapshot_assembly.h"
@@ -46,6 +47,17 @@ struct ForeignInput {
   bool csv_native_walls = false;  // CSV j < 0 are -(w+1) of native wall numbers w
   // With one particle frame and contacts at other steps: use it anyway (approximate).
   bool allow_step_mismatch = false;
+  // Breakable grains (docs/readers.md, "Bonds of breakable grains"). ESyS-Particle checkpoints
+  // and LAMMPS data files list their intact bonds themselves; LAMMPS also: `dump local` files of
+  // compute property/local batom1 batom2 (bond_files, bond_columns says what each column is),
+  // and the broken bonds of `store/local` (broken_bond_files, broken_bond_columns: the
+  // attributes, e.g. time id1 id2).
+  std::vector<std::filesystem::path> bond_files, broken_bond_files;
+  std::vector<std::string> bond_columns, broken_bond_columns;
+  // Called once, before the first snapshot, with the run's bond breaks (step order) when its
+  // frames list bonds or a broken-bond file is given: what RUN_DIR/bond_breaks.h5 holds for a
+  // gouge run (their loads are unknown: NaN).
+  std::function<void(const std::vector<BondBreakRecord>&)> on_bond_breaks;
   // Told what the reading inferred or assumed (a step mapping, a master file found beside the
   // workers), for the command to print.
   std::function<void(const std::string&)> on_note;

@@ -110,6 +110,54 @@ class PositionIndex {
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> m_grid;
 };
 
+// After the particles, TSubLattice::saveSnapShotData writes the bonded interaction groups:
+// their number, then per group its type ("RotBonded", "Bonded", ...), its bond count and one
+// line "id1 id2 tag" a bond (ParallelInteractionStorage_EB::saveSnapShotData,
+// BondedInteractionCpData), then "TMIG <n>" and the meshes. The bonds listed are the intact
+// ones. A bond between two workers' particles may be listed by both: kept once.
+void read_bonded_groups(TextFile& file, ForeignParticles& out) {
+  std::string_view line;
+  if (!file.next_nonblank_line(line)) return;  // a file that stops after its particles: no bond groups
+  const auto count_of = [&](std::string_view text, const char* what) {
+    const auto t = split_whitespace(text);
+    double x = 0.0;
+    if (t.size() != 1 || !try_parse_double(t[0], x) || x < 0 || x != std::floor(x))
+      file.fail(fmt::format("expected {} (one whole number) after the particles of an ESyS-Particle checkpoint "
+                            "worker file, got '{}'", what, trim(text).substr(0, 60)));
+    return static_cast<std::int64_t>(x);
+  };
+  const std::int64_t groups = count_of(line, "the number of bonded interaction groups");
+  if (!out.bonds) out.bonds.emplace();
+  out.bonds->from_file(file.name());
+  std::set<std::pair<std::int64_t, std::int64_t>> listed;
+  for (std::size_t k = 0; k < out.bonds->size(); ++k)
+    listed.emplace(std::min(out.bonds->id_i[k], out.bonds->id_j[k]), std::max(out.bonds->id_i[k], out.bonds->id_j[k]));
+  for (std::int64_t g = 0; g < groups; ++g) {
+    if (!file.next_nonblank_line(line))
+      file.fail(fmt::format("the file ends after {} of the {} bonded interaction groups it announces (truncated?)", g, groups));
+    const auto type = split_whitespace(line);
+    double number = 0.0;
+    if (type.size() != 1 || try_parse_double(type[0], number))
+      file.fail(fmt::format("expected the type of bonded interaction group {} of {} (e.g. 'RotBonded'), got '{}'",
+                            g + 1, groups, trim(line).substr(0, 60)));
+    const std::string type_name(type[0]);
+    if (!file.next_nonblank_line(line))
+      file.fail(fmt::format("the file ends before the bond count of the '{}' group (truncated?)", type_name));
+    const std::int64_t bonds = count_of(line, "the number of bonds of the group");
+    for (std::int64_t b = 0; b < bonds; ++b) {
+      if (!file.next_nonblank_line(line))
+        file.fail(fmt::format("the file ends after {} of the {} bonds of the '{}' group (truncated?)", b, bonds, type_name));
+      const auto t = split_whitespace(line);
+      if (t.size() < 3)
+        file.fail(fmt::format("expected a bond 'id1 id2 tag' of the '{}' group ({} of {}), got {} value(s)", type_name,
+                              b + 1, bonds, t.size()));
+      const std::int64_t i = parse_int(t[0], file, 1, "id1"), j = parse_int(t[1], file, 2, "id2");
+      parse_int(t[2], file, 3, "bond tag");
+      if (listed.emplace(std::min(i, j), std::max(i, j)).second) out.bonds->add(i, j, file.line_number());
+    }
+  }
+}
+
 void read_worker_file(const fs::path& path, ForeignParticles& out) {
   TextFile file(path);
   std::string_view line;
@@ -149,6 +197,7 @@ void read_worker_file(const fs::path& path, ForeignParticles& out) {
     out.angular_velocity_rad_per_s.push_back(w);
     out.line.push_back(file.line_number());
   }
+  read_bonded_groups(file, out);
 }
 
 }  // namespace

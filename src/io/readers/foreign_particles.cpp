@@ -103,11 +103,14 @@ ForeignParticles read_lammps_data_file(const std::filesystem::path& path) {
       rows.emplace_back(file.line_number(), split_whitespace(b));
     }
     if (section == "Atoms") {
-      if (!style.empty() && style != "sphere" && style != "granular") {
+      if (!style.empty() && style != "sphere" && style != "granular" && style != "bpm/sphere") {
         file.fail_at(section_line, fmt::format("Atoms section of style '{}': expected atom style "
-                                               "sphere or granular (id type diameter density x y z)",
+                                               "sphere or granular (id type diameter density x y z) or "
+                                               "bpm/sphere (id type molecule diameter density x y z)",
                                                style));
       }
+      // bpm/sphere (LAMMPS BPM package) has a molecule id after the type.
+      const std::size_t shift = style == "bpm/sphere" ? 1 : 0;
       if (static_cast<std::int64_t>(rows.size()) != natoms) {
         file.fail_at(rows.empty() ? section_line : rows.back().first,
                      fmt::format("the Atoms section has {} rows, the header says {} atoms "
@@ -118,9 +121,11 @@ ForeignParticles read_lammps_data_file(const std::filesystem::path& path) {
         // targets, cannot capture a binding in the lambda below)
         const std::size_t lineno = row.first;
         const auto& t = row.second;
-        if (t.size() != 7 && t.size() != 10) {
-          file.fail_at(lineno, fmt::format("Atoms (sphere): expected 7 or 10 values (id type "
-                                           "diameter density x y z [ix iy iz]), got {}", t.size()));
+        if (t.size() != 7 + shift && t.size() != 10 + shift) {
+          file.fail_at(lineno, shift ? fmt::format("Atoms (bpm/sphere): expected 8 or 11 values (id type molecule "
+                                                   "diameter density x y z [ix iy iz]), got {}", t.size())
+                                     : fmt::format("Atoms (sphere): expected 7 or 10 values (id type "
+                                                   "diameter density x y z [ix iy iz]), got {}", t.size()));
         }
         auto num = [&](std::size_t c, const char* what) {
           double v = 0.0;
@@ -132,9 +137,9 @@ ForeignParticles read_lammps_data_file(const std::filesystem::path& path) {
         };
         out.id.push_back(integral_value(num(0, "id"), file, lineno, 1, "id"));
         out.type.push_back(static_cast<int>(integral_value(num(1, "type"), file, lineno, 2, "type")));
-        out.radius_m.push_back(0.5 * num(2, "diameter"));
-        num(3, "density");
-        out.position_m.push_back({num(4, "x"), num(5, "y"), num(6, "z")});
+        out.radius_m.push_back(0.5 * num(2 + shift, "diameter"));
+        num(3 + shift, "density");
+        out.position_m.push_back({num(4 + shift, "x"), num(5 + shift, "y"), num(6 + shift, "z")});
         out.line.push_back(lineno);
       }
       have_atoms = true;
@@ -165,8 +170,25 @@ ForeignParticles read_lammps_data_file(const std::filesystem::path& path) {
         out.velocity_m_per_s[it->second] = {v[1], v[2], v[3]};
         out.angular_velocity_rad_per_s[it->second] = {v[4], v[5], v[6]};
       }
+    } else if (section == "Bonds") {
+      // bond-id type atom1 atom2; a broken bond of the BPM package has type 0 (not intact)
+      if (!out.bonds) out.bonds.emplace();
+      out.bonds->from_file(file.name());
+      for (auto& row : rows) {
+        const std::size_t lineno = row.first;
+        const auto& t = row.second;
+        if (t.size() != 4)
+          file.fail_at(lineno, fmt::format("Bonds: expected 4 values (bond-id type atom1 atom2), got {}", t.size()));
+        std::int64_t v[4];
+        for (std::size_t c = 0; c < 4; ++c) {
+          double x = 0.0;
+          if (!try_parse_double(t[c], x)) file.fail_at(lineno, fmt::format("Bonds: column {}: expected a whole number, got '{}'", c + 1, t[c]));
+          v[c] = integral_value(x, file, lineno, c + 1, c == 1 ? "bond type" : c == 0 ? "bond id" : "atom id");
+        }
+        if (v[1] > 0) out.bonds->add(v[2], v[3], lineno);
+      }
     }
-    // Other sections (Masses, Pair Coeffs, Bonds, ...) carry nothing gouge needs.
+    // Other sections (Masses, Pair Coeffs, ...) carry nothing gouge needs.
   }
   if (!have_atoms) throw Error(fmt::format("{}: no Atoms section: expected a LAMMPS data file", out.file));
   if (out.velocity_m_per_s.empty()) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/snapshot.h"
+#include "io/readers/foreign_bonds.h"
 
 namespace gouge::readers {
 
@@ -28,6 +29,9 @@ struct ForeignParticles {
   std::vector<Vec3> force_n;  // empty when the file has no forces
   std::vector<std::size_t> line;  // the file line each particle came from
   std::vector<int> role_hint;     // from a role column: 0 gouge, 1 top, 2 bottom (empty: none)
+  // The intact bonds of breakable grains, where the frame lists them (ESyS checkpoint bonded
+  // groups, LAMMPS Bonds section or bond dump); none: the frame says nothing about bonds.
+  std::optional<ForeignBonds> bonds;
   std::unordered_map<std::int64_t, std::size_t> index_of_id;
 
   std::size_t size() const { return id.size(); }

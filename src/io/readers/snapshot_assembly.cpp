@@ -250,6 +250,20 @@ Snapshot assemble_snapshot(const ForeignParticles& particles, const RawContacts&
   s.particles.velocity_m_per_s.resize(n);
   s.particles.angular_velocity_rad_per_s.resize(n);
   s.particles.role = assign_roles(particles, options);
+  if (particles.bonds) {
+    // The intact bonds the frame lists; the other code's bond loads are not read (unknown).
+    const ForeignBonds& b = *particles.bonds;
+    constexpr double unknown = std::numeric_limits<double>::quiet_NaN();
+    const std::size_t nb = b.size();
+    s.bonds.id_i = b.id_i;
+    s.bonds.id_j = b.id_j;
+    s.bonds.grain = b.grain;
+    s.bonds.grain.resize(nb, -1);
+    s.bonds.force_on_i_n.assign(nb, Vec3{unknown, unknown, unknown});
+    for (auto* column : {&s.bonds.normal_force_n, &s.bonds.shear_force_n, &s.bonds.bending_moment_nm,
+                         &s.bonds.twisting_moment_nm, &s.bonds.normal_term, &s.bonds.shear_term})
+      column->assign(nb, unknown);
+  }
 
   struct Built {
     std::int64_t i, j;
