@@ -9,6 +9,7 @@
 
 #include "analysis/analysis_json.h"
 #include "analysis/axis_angle.h"
+#include "analysis/snapshot_measures.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/memory_reuse.h"
@@ -147,12 +148,7 @@ std::vector<CorrelationRow> correlations(const MeasureSeries& s, const std::vect
   return out;
 }
 
-std::string cell(double x) { return std::isfinite(x) ? fmt::format("{:.10g}", x) : std::string(); }
-
-const ThresholdResult* kp1_threshold(const SnapshotAnalysis& a) {
-  const ThresholdResult* t = find_threshold(a, "1Fc");
-  return t && !t->spanning_geometry.empty() ? t : nullptr;
-}
+std::string cell(double x) { return measure_cell(x); }
 
 }  // namespace
 
@@ -277,49 +273,23 @@ RunAnalysis analyze_run(const fs::path& run_dir, const RunOptions& options) {
 }
 
 void write_run_files(const fs::path& dir, const RunAnalysis& run, const RunOptions& options) {
-  // per_snapshot.csv
+  // per_snapshot.csv: the time-series join, then the measures (analysis/snapshot_measures, the
+  // in-run series' columns too), then the file
   std::string csv =
       "step,time_s,shear_strain,stage,friction,friction_top,friction_bottom,normal_stress_pa,"
-      "shear_stress_pa,timeseries_step,n_particles,n_gouge_particles,n_contacts,n_force_contacts,"
-      "n_gouge_contacts,n_top_contacts,n_bottom_contacts,F_mean,F_max,F_median,strong_fraction,"
-      "strong_force_share,F_c,F_c_rel,F_c_over_F_mean,K_plus_1,spanning_clusters_at_F_c,"
-      "network_contacts_at_F_c";
-  for (const auto& t : options.analysis.thresholds) csv += ",spanning_clusters_" + t.name;
-  for (const auto& t : options.analysis.thresholds) csv += ",largest_spanning_" + t.name;
-  csv += ",fabric_angle_deg,fabric_angle_acute_deg,fabric_anisotropy,kp1_linearity,kp1_planarity,"
-         "kp1_isotropy,kp1_long_axis_angle_deg,file\n";
+      "shear_stress_pa,timeseries_step";
+  for (const auto& name : snapshot_measure_names(options.analysis)) csv += "," + name;
+  csv += ",file\n";
   for (const auto& r : run.snapshots) {
     const auto& a = r.analysis;
     const auto& ts = r.timeseries;
-    const bool p = a.sweep.percolates();
-    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},", a.step, cell(a.time_s), cell(a.shear_strain),
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{}", a.step, cell(a.time_s), cell(a.shear_strain),
                        ts ? ts->stage : "", cell(ts ? ts->friction : NAN),
                        cell(ts ? ts->friction_top : NAN), cell(ts ? ts->friction_bottom : NAN),
                        cell(ts ? ts->normal_stress_pa : NAN), cell(ts ? ts->shear_stress_pa : NAN),
                        ts ? std::to_string(ts->step) : "");
-    csv += fmt::format("{},{},{},{},{},{},{},", a.n_particles, a.n_gouge_particles,
-                       a.graph.n_contacts_total, a.forces.n, a.graph.n_edges, a.graph.n_top,
-                       a.graph.n_bottom);
-    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{}", cell(a.forces.F_mean), cell(a.forces.F_max),
-                       cell(a.forces.F_median), cell(a.forces.strong_fraction),
-                       cell(a.forces.strong_force_share), cell(a.sweep.F_c), cell(fc_rel(a)),
-                       cell(a.forces.F_mean > 0 ? a.sweep.F_c / a.forces.F_mean : NAN),
-                       p ? std::to_string(a.sweep.K_plus_1()) : "",
-                       a.sweep.spanning_sizes_at_F_c.size(), a.sweep.network_contacts_at_F_c);
-    for (const auto& t : a.thresholds) {
-      csv += ',';
-      if (t.F_t) csv += std::to_string(t.clusters.spanning_clusters);
-    }
-    for (const auto& t : a.thresholds) {
-      csv += ',';
-      if (t.F_t) csv += std::to_string(t.clusters.spanning_clusters ? t.clusters.clusters[0].size : 0);
-    }
-    const auto& f = a.orientation.fabric_strong;
-    const ThresholdResult* k = kp1_threshold(a);
-    const ClusterGeometry* g = k ? &k->spanning_geometry[0] : nullptr;
-    csv += fmt::format(",{},{},{},{},{},{},{},{}\n", cell(f.angle_deg), cell(f.angle_acute_deg),
-                       cell(f.anisotropy), cell(g ? g->linearity : NAN), cell(g ? g->planarity : NAN),
-                       cell(g ? g->isotropy : NAN), cell(g ? g->long_axis_angle_deg : NAN), r.file);
+    for (const auto& m : snapshot_measures(a)) csv += "," + m.text;
+    csv += "," + r.file + "\n";
   }
   write_text_atomically(dir / "per_snapshot.csv", csv);
 
