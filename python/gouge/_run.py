@@ -4,6 +4,7 @@
 gouge.run itself is now the function that runs a simulation, as `gouge run` does.)"""
 from __future__ import annotations
 
+import io
 import json
 import os
 import tomllib
@@ -100,6 +101,8 @@ class Run:
     per_snapshot      analysis/per_snapshot.csv as a DataFrame (after `gouge analyze`)
     table2, correlations, friction_drops   the other analysis tables as DataFrames
     snapshot_analyses analysis/snapshots.jsonl: one dict per snapshot (curves, histograms)
+    breaks            bond_breaks.h5 (breakable grains) as a DataFrame, one row a break
+    fragments(k)      the fragments of snapshot k (an index into snapshots) as a DataFrame
 
     A folder that holds nothing a run writes is refused here, not at first use.
     """
@@ -166,3 +169,34 @@ class Run:
     def snapshot_analyses(self) -> list[dict[str, Any]]:
         with open(self._analysis_file("snapshots.jsonl"), encoding="utf-8") as fh:
             return [json.loads(line) for line in fh if line.strip()]
+
+    @cached_property
+    def breaks(self) -> pd.DataFrame:
+        """The run's broken bonds (RUN_DIR/bond_breaks.h5, docs/run-folder.md), one row a break in
+        step order: the file's columns, a 3-vector column as three (midpoint_m -> midpoint_x_m,
+        midpoint_y_m, midpoint_z_m). A run without breaks (or without breakable grains): an empty
+        DataFrame with the same columns."""
+        f = self.path / "bond_breaks.h5"
+        return pd.DataFrame(_gouge.bond_break_columns(os.fspath(f) if f.is_file() else None))
+
+    def fragments(self, k: int) -> pd.DataFrame:
+        """The fragments of snapshot k (an index into .snapshots, as snapshots[k]: 0 the first,
+        -1 the last), one row a fragment, largest first: the columns of
+        analysis/fragments/snapshot_<step>.csv (docs/analysis-files.md). Read from that file when
+        `gouge analyze` wrote it, else computed from the snapshot (and bond_breaks.h5) by the same
+        code. A snapshot without bonds, of a run that broke none, has no fragments: gouge.Error."""
+        files = self.snapshots.files
+        if not files:
+            raise Error(f"{self.path}: the run has no snapshots (snapshots/snapshot_*.h5)")
+        if not isinstance(k, int) or isinstance(k, bool):
+            raise Error(f"fragments({k!r}): expected an index into the run's {len(files)} snapshots (an int)")
+        if not -len(files) <= k < len(files):
+            raise Error(f"fragments({k}): the run has {len(files)} snapshots: expected 0 .. {len(files) - 1} "
+                        f"(or -1 .. -{len(files)} from the end)")
+        snapshot = files[k]
+        table = self.path / "analysis" / "fragments" / f"{snapshot.stem}.csv"
+        if table.is_file():
+            return pd.read_csv(table)
+        breaks = self.path / "bond_breaks.h5"
+        text = _gouge.fragment_table(os.fspath(snapshot), os.fspath(breaks) if breaks.is_file() else None)
+        return pd.read_csv(io.StringIO(text))

@@ -12,5 +12,6 @@ void bind_analysis(py::module_& m);    // analysis_binding.cpp: analyze_snapshot
 void bind_readers(py::module_& m);     // reader_binding.cpp: other codes' dumps
 void bind_timeseries(py::module_& m);  // timeseries_binding.cpp: timeseries.csv
 void bind_simulation(py::module_& m);  // simulation_binding.cpp: start_run / resume_run
+void bind_fragments(py::module_& m);   // fragment_binding.cpp: break records, fragment tables
 
 }  // namespace gouge::python

@@ -22,4 +22,5 @@ PYBIND11_MODULE(_gouge, m) {
   gouge::python::bind_readers(m);
   gouge::python::bind_timeseries(m);
   gouge::python::bind_simulation(m);
+  gouge::python::bind_fragments(m);
 }

@@ -8,7 +8,8 @@
 //            "Dimension 3D", and on its last line the worker files' names.
 //   workers: a line with the particle count, then one line per particle
 //            x y z radius id tag mass x0 y0 z0 xold yold zold vx vy vz fx fy fz
-//            shift(3) [quaternion(4) angular-velocity(3)], then bonds, walls, meshes (skipped).
+//            shift(3) [quaternion(4) angular-velocity(3)], then the bonded groups (the intact
+//            bonds: ForeignParticles::bonds) and the meshes (skipped).
 //            A position may lie slightly outside the periodic box: ESyS wraps at neighbour
 //            rebuilds only.
 //
