@@ -16,6 +16,22 @@ double sign_test_two_sided_p(std::size_t k, std::size_t n) {
   return std::min(1.0, 2.0 * p);
 }
 
+double binomial_two_sided_p(std::size_t k, std::size_t n, double p0) {
+  if (n == 0) return 1.0;
+  if (p0 <= 0.0) return k == 0 ? 1.0 : 0.0;
+  if (p0 >= 1.0) return k == n ? 1.0 : 0.0;
+  const auto log_pmf = [&](std::size_t j) {
+    return std::lgamma(double(n) + 1) - std::lgamma(double(j) + 1) - std::lgamma(double(n - j) + 1) +
+           double(j) * std::log(p0) + double(n - j) * std::log1p(-p0);
+  };
+  // Outcomes as likely as k within rounding count as "no more likely".
+  const double at_k = log_pmf(k) + 1e-9;
+  double p = 0.0;
+  for (std::size_t j = 0; j <= n; ++j)
+    if (log_pmf(j) <= at_k) p += std::exp(log_pmf(j));
+  return std::min(1.0, p);
+}
+
 FrictionDropResponse friction_drop_response(const std::string& metric,
                                             const std::vector<double>& friction,
                                             const std::vector<double>& measure) {
@@ -29,7 +45,7 @@ FrictionDropResponse friction_drop_response(const std::string& metric,
     if (std::isnan(dm) || std::isnan(df)) continue;
     d_measure.push_back(dm);
     d_friction.push_back(df);
-    if (df >= 0) continue;
+    if (!is_friction_drop(friction[k], friction[k + 1])) continue;
     ++out.drops;
     if (dm > 0) ++out.rises;
     if (dm < 0) ++out.falls;

@@ -25,6 +25,17 @@ struct FrictionDropResponse {
 // probability of a split at least as uneven. 1 for n = 0.
 double sign_test_two_sided_p(std::size_t k, std::size_t n);
 
+// Two-sided exact binomial test of k successes in n trials with probability p0: the summed
+// probability of every outcome no more likely than k. 1 for n = 0.
+double binomial_two_sided_p(std::size_t k, std::size_t n, double p0);
+
+// The one rule of a friction drop between two consecutive samples, for friction_drop_response
+// and for the run's snapshots at drops (engine/friction_drop_trigger) alike: the friction fell,
+// by at least min_drop. NaN on either side is no drop.
+inline bool is_friction_drop(double before, double after, double min_drop = 0.0) {
+  return after < before && before - after >= min_drop;
+}
+
 // `friction` and `measure` are per snapshot, in order; NaN entries (no friction, no F_c) break
 // the pairs they are in.
 FrictionDropResponse friction_drop_response(const std::string& metric,

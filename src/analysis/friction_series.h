@@ -37,6 +37,7 @@ class FrictionSeries {
   std::optional<FrictionSample> nearest(std::int64_t step) const;
   bool has_stage() const { return m_has_stage; }
   std::size_t size() const { return m_rows.size(); }
+  const std::vector<FrictionSample>& rows() const { return m_rows; }  // ascending step
 
  private:
   std::vector<FrictionSample> m_rows;  // ascending step
