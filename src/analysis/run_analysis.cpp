@@ -57,7 +57,7 @@ double fc_rel(const SnapshotAnalysis& a) {
 Table2Row table2(const std::vector<SnapshotRecord>& records, const std::string& run) {
   Table2Row t;
   t.run = run;
-  std::vector<double> F_mean, F_max, Fc, Fc_rel, Kp1, mu, steps;
+  std::vector<double> F_mean, F_max, Fc, Fc_rel, Kp1, mu, steps, chain, backbone, dangling;
   for (const auto& r : records) {
     if (!r.selected) continue;
     const auto& a = r.analysis;
@@ -69,6 +69,10 @@ Table2Row table2(const std::vector<SnapshotRecord>& records, const std::string& 
     Fc.push_back(a.sweep.F_c);
     Fc_rel.push_back(fc_rel(a));
     Kp1.push_back(a.sweep.percolates() ? double(a.sweep.K_plus_1()) : NAN);
+    const SpanningPaths* paths = kp1_spanning_paths(a);
+    chain.push_back(paths ? double(paths->chain_length) : NAN);
+    backbone.push_back(paths ? double(paths->backbone) : NAN);
+    dangling.push_back(paths ? double(paths->dangling()) : NAN);
     mu.push_back(friction_of(r));
   }
   std::vector<double> increments;
@@ -88,6 +92,12 @@ Table2Row table2(const std::vector<SnapshotRecord>& records, const std::string& 
   t.Fc_rel_std = std_of(Fc_rel);
   t.Kp1_mean = mean_of(Kp1);
   t.Kp1_std = std_of(Kp1);
+  t.chain_length_mean = mean_of(chain);
+  t.chain_length_std = std_of(chain);
+  t.backbone_mean = mean_of(backbone);
+  t.backbone_std = std_of(backbone);
+  t.dangling_mean = mean_of(dangling);
+  t.dangling_std = std_of(dangling);
   t.friction_mean = mean_of(mu);
   t.friction_std = std_of(mu);
   return t;
@@ -300,12 +310,15 @@ void write_run_files(const fs::path& dir, const RunAnalysis& run, const RunOptio
   const Table2Row& t = run.table2;
   const std::string header =
       "run,snapshots,step_increment,F_mean,F_max,F_max_max,Fc_abs_mean,Fc_abs_std,Fc_rel_mean,"
-      "Fc_rel_std,Kp1_mean,Kp1_std,non_percolating,friction_mean,friction_std";
+      "Fc_rel_std,Kp1_mean,Kp1_std,chain_length_mean,chain_length_std,backbone_mean,backbone_std,"
+      "dangling_mean,dangling_std,non_percolating,friction_mean,friction_std";
   const std::vector<std::string> values = {
       t.run, std::to_string(t.snapshots), cell(t.step_increment), cell(t.F_mean), cell(t.F_max),
       cell(t.F_max_max), cell(t.Fc_abs_mean), cell(t.Fc_abs_std), cell(t.Fc_rel_mean),
-      cell(t.Fc_rel_std), cell(t.Kp1_mean), cell(t.Kp1_std), std::to_string(t.non_percolating),
-      cell(t.friction_mean), cell(t.friction_std)};
+      cell(t.Fc_rel_std), cell(t.Kp1_mean), cell(t.Kp1_std), cell(t.chain_length_mean),
+      cell(t.chain_length_std), cell(t.backbone_mean), cell(t.backbone_std), cell(t.dangling_mean),
+      cell(t.dangling_std), std::to_string(t.non_percolating), cell(t.friction_mean),
+      cell(t.friction_std)};
   write_text_atomically(dir / "summary_table2.csv", header + "\n" + fmt::format("{}", fmt::join(values, ",")) + "\n");
   std::string md = "| " + fmt::format("{}", fmt::join(std::vector<std::string>{
       "run", "snaps / t_inc", "F mean (N)", "F max (N)", "Fc abs mean (N)", "Fc abs std (N)",
@@ -320,6 +333,10 @@ void write_run_files(const fs::path& dir, const RunAnalysis& run, const RunOptio
   md += "\nMeans and sample standard deviations over the snapshots in the shear stage";
   md += options.min_strain > 0 ? fmt::format(" at shear strain >= {}", options.min_strain) : std::string();
   md += "; F_c and K+1 over the percolating ones.\n";
+  md += fmt::format("\nInside the K+1 cluster (analysis.md): chain length {} +- {}, backbone {} +- {}, "
+                    "dangling {} +- {} particles.\n",
+                    g5(t.chain_length_mean), g5(t.chain_length_std), g5(t.backbone_mean),
+                    g5(t.backbone_std), g5(t.dangling_mean), g5(t.dangling_std));
   write_text_atomically(dir / "summary_table2.md", md);
 
   std::string corr = "metric,versus,method,lag,n,r,p_value\n";

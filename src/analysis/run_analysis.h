@@ -54,6 +54,9 @@ struct Table2Row {
   double F_mean = NAN, F_max = NAN, F_max_max = NAN;
   double Fc_abs_mean = NAN, Fc_abs_std = NAN, Fc_rel_mean = NAN, Fc_rel_std = NAN;
   double Kp1_mean = NAN, Kp1_std = NAN, friction_mean = NAN, friction_std = NAN;
+  // Inside the cluster of K+1 (analysis/spanning_paths), over the same snapshots as K+1.
+  double chain_length_mean = NAN, chain_length_std = NAN, backbone_mean = NAN, backbone_std = NAN,
+         dangling_mean = NAN, dangling_std = NAN;
 };
 
 struct CorrelationRow {

@@ -153,6 +153,10 @@ void print_run(const RunAnalysis& run, const AnalyzeArgs& args, const std::optio
   fmt::print("  F_mean {} N   F_max {} N   F_c {} +- {} N   F_c/F_max {} +- {}   K+1 {} +- {}\n",
              num(t.F_mean), num(t.F_max), num(t.Fc_abs_mean), num(t.Fc_abs_std), num(t.Fc_rel_mean, "{:.3f}"),
              num(t.Fc_rel_std, "{:.3f}"), num(t.Kp1_mean, "{:.1f}"), num(t.Kp1_std, "{:.1f}"));
+  fmt::print("  inside the K+1 cluster: chain length {} +- {}   backbone {} +- {}   dangling {} +- {}\n",
+             num(t.chain_length_mean, "{:.1f}"), num(t.chain_length_std, "{:.1f}"),
+             num(t.backbone_mean, "{:.1f}"), num(t.backbone_std, "{:.1f}"), num(t.dangling_mean, "{:.1f}"),
+             num(t.dangling_std, "{:.1f}"));
   fmt::print("Correlation with friction at lag 0 (Pearson r, p):\n");
   for (const auto& c : run.correlations)
     if (c.lag == 0 && c.method == "pearson")
