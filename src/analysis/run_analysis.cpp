@@ -21,8 +21,9 @@ namespace gouge::analysis {
 
 namespace fs = std::filesystem;
 
-SnapshotSource hdf5_snapshot_source(const fs::path& path, const std::string& name) {
-  return {name, [path] { return read_snapshot_hdf5(path, SnapshotContent::analysis); }};
+SnapshotSource hdf5_snapshot_source(const fs::path& path, const std::string& name,
+                                    SnapshotContent content) {
+  return {name, [path, content] { return read_snapshot_hdf5(path, content); }};
 }
 
 std::string network_file_name(std::int64_t step) { return snapshot_file_stem(step) + ".json"; }
@@ -175,24 +176,43 @@ AnalysedSnapshot analyze_run_snapshot(const Snapshot& snapshot, const std::strin
     throw Error(name + ": " + e.what());
   }
   if (timeseries) r.timeseries = timeseries->nearest(snapshot.step);
-  out.json_line = snapshot_json(r.analysis, r.timeseries, r.file).dump();
   if (network_dir)
     write_text_atomically(*network_dir / network_file_name(snapshot.step),
                           network_json(snapshot, r.analysis, options.network_max_contacts));
+  std::optional<FragmentSet> set;
   if (has_fragments(snapshot, options.fragments)) {
     try {
-      const FragmentSet set = find_fragments(snapshot, options.fragments.breaks.get());
-      r.fragments = summarize_fragments(snapshot, set, options.fragments);
+      set = find_fragments(snapshot, options.fragments.breaks.get());
+      r.fragments = summarize_fragments(snapshot, *set, options.fragments);
       if (network_dir) {
         const fs::path dir = network_dir->parent_path() / "fragments";
         fs::create_directories(dir);
-        write_text_atomically(dir / fragment_table_file_name(snapshot.step), fragment_table_csv(set));
+        write_text_atomically(dir / fragment_table_file_name(snapshot.step), fragment_table_csv(*set));
       }
     } catch (const Error& e) {
       throw Error(name + ": " + e.what());
     }
   }
+  nlohmann::json line = snapshot_json(r.analysis, r.timeseries, r.file);
   r.analysis.release_per_contact_data();
+  // The other levels of the network (breakable grains); the contacts' is the analysis above.
+  for (const NetworkLevel level : options.network_levels) {
+    NetworkLevelAnalysis l;
+    if (level == NetworkLevel::contacts) {
+      l.analysis = r.analysis;
+      l.K_plus_1_particles = r.analysis.sweep.percolates() ? r.analysis.sweep.K_plus_1() : 0;
+    } else {
+      try {
+        l = analyze_network_level(snapshot, level, options.analysis, set ? &*set : nullptr);
+      } catch (const Error& e) {
+        throw Error(name + ": " + e.what());
+      }
+      l.analysis.release_per_contact_data();
+    }
+    r.levels.push_back(std::move(l));
+  }
+  if (!r.levels.empty()) line["network_levels"] = network_levels_json(r.levels);
+  out.json_line = line.dump();
   return out;
 }
 
@@ -264,9 +284,14 @@ RunAnalysis analyze_run(const fs::path& run_dir, const RunOptions& options) {
     if (entry.is_regular_file() && entry.path().extension() == ".h5") files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   if (files.empty()) throw Error(snapshot_dir.string() + ": no snapshot files (*.h5)");
+  // The particle level with bonds needs the bonds' forces, which the analysis' reading leaves out.
+  const bool bond_forces = std::count(options.network_levels.begin(), options.network_levels.end(),
+                                      NetworkLevel::particles) > 0;
   std::vector<SnapshotSource> sources;
   for (const auto& f : files)
-    sources.push_back(hdf5_snapshot_source(f, (fs::path("snapshots") / f.filename()).string()));
+    sources.push_back(hdf5_snapshot_source(f, (fs::path("snapshots") / f.filename()).string(),
+                                           bond_forces ? SnapshotContent::everything
+                                                       : SnapshotContent::analysis));
   std::optional<FrictionSeries> timeseries;
   if (fs::exists(run_dir / "timeseries.csv")) timeseries = FrictionSeries::read(run_dir / "timeseries.csv");
   RunOptions run_options = options;
@@ -351,6 +376,16 @@ void write_run_files(const fs::path& dir, const RunAnalysis& run, const RunOptio
                          cell(d.sign_test_p), d.increments.n, cell(d.increments.r),
                          cell(d.increments.p_value));
   write_text_atomically(dir / "friction_drops.csv", drops);
+
+  // Force networks of breakable grains at the levels asked for (--network-level).
+  if (!options.network_levels.empty()) {
+    std::string levels = "step,time_s,shear_strain," + network_level_csv_header(options.analysis) + ",file\n";
+    for (const auto& r : run.snapshots)
+      for (const auto& l : r.levels)
+        levels += fmt::format("{},{},{},{},{}\n", r.analysis.step, cell(r.analysis.time_s),
+                              cell(r.analysis.shear_strain), network_level_csv_cells(l), r.file);
+    write_text_atomically(dir / "network_levels.csv", levels);
+  }
 
   // Breakable grains only: a run without bonds gets no new file.
   if (std::any_of(run.snapshots.begin(), run.snapshots.end(), [](const auto& r) { return r.fragments.has_value(); })) {

@@ -10,8 +10,10 @@
 #include "analysis/correlation.h"
 #include "analysis/fragment_analysis.h"
 #include "analysis/friction_drops.h"
+#include "analysis/network_level.h"
 #include "analysis/snapshot_analysis.h"
 #include "analysis/friction_series.h"
+#include "io/snapshot_hdf5.h"
 
 namespace gouge::analysis {
 
@@ -22,7 +24,8 @@ struct SnapshotSource {
   std::function<Snapshot()> load;
 };
 
-SnapshotSource hdf5_snapshot_source(const std::filesystem::path& path, const std::string& name);
+SnapshotSource hdf5_snapshot_source(const std::filesystem::path& path, const std::string& name,
+                                    SnapshotContent content = SnapshotContent::analysis);
 
 struct RunOptions {
   AnalysisOptions analysis;
@@ -34,6 +37,9 @@ struct RunOptions {
   // Breakable grains: what the fragments of a snapshot with bonds are measured with (analyze_run
   // fills `breaks` from RUN_DIR/bond_breaks.h5).
   FragmentOptions fragments;
+  // Force networks of breakable grains (--network-level): the levels measured besides the
+  // contacts of analysis.*, each a row of analysis/network_levels.csv (none: no such file).
+  std::vector<NetworkLevel> network_levels;
   // Called from one thread; total is 0 while it is not known (StreamedRunAnalysis).
   std::function<void(std::size_t done, std::size_t total)> progress;
 };
@@ -44,6 +50,7 @@ struct SnapshotRecord {
   SnapshotAnalysis analysis;            // after release_per_contact_data
   std::optional<FrictionSample> timeseries;
   std::optional<FragmentSummary> fragments;  // snapshots of breakable grains only
+  std::vector<NetworkLevelAnalysis> levels;  // RunOptions::network_levels, in order (released)
   bool selected = true;                 // in the summary and the correlations
 };
 

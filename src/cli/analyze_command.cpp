@@ -35,6 +35,7 @@ struct AnalyzeArgs {
   std::vector<std::string> paths;
   std::vector<std::string> thresholds;
   std::string force = "total";
+  std::vector<std::string> network_levels;  // --network-level
   bool json = false;
   bool quiet = false;
   int threads = 0;
@@ -124,6 +125,22 @@ RunOptions run_options(const AnalyzeArgs& args, const AnalysisOptions& analysis)
   options.min_strain = args.min_strain;
   options.network_every = args.network_every;
   options.network_max_contacts = args.network_max_contacts;
+  for (const auto& text : args.network_levels) {
+    NetworkLevel level;
+    try {
+      level = parse_network_level(text);
+    } catch (const Error& e) {
+      throw UsageError(std::string("--network-level: ") + e.what());
+    }
+    if (std::find(options.network_levels.begin(), options.network_levels.end(), level) ==
+        options.network_levels.end())
+      options.network_levels.push_back(level);
+  }
+  // The contacts' row first, for comparison: what every other file holds.
+  if (!options.network_levels.empty() && options.network_levels.front() != NetworkLevel::contacts) {
+    std::erase(options.network_levels, NetworkLevel::contacts);
+    options.network_levels.insert(options.network_levels.begin(), NetworkLevel::contacts);
+  }
   // On a terminal the count is rewritten in place; in a log only the last count is written.
   if (!args.quiet && !args.json)
     options.progress = [tty = ::isatty(STDERR_FILENO) != 0](std::size_t done, std::size_t total) {
@@ -181,10 +198,37 @@ void print_run(const RunAnalysis& run, const AnalyzeArgs& args, const std::optio
                num(f.fit.lognormal.log_likelihood_ratio, "{:.3g}"), num(f.fit.lognormal.p_value, "{:.2g}"),
                f.breakage.broken_grains, f.breakage.grains, num(f.breakage.splitting_share, "{:.3f}"));
   }
+  // --network-level: each level's means over the summary's snapshots (F_c and K+1 over those
+  // that percolate at that level).
+  const std::size_t levels = run.snapshots.empty() ? 0 : run.snapshots.front().levels.size();
+  if (levels > 0)
+    fmt::print("Force network by level (means over the summary's snapshots; K+1 in nodes / particles):\n");
+  for (std::size_t k = 0; k < levels; ++k) {
+    double F_mean = 0, F_c = 0, F_c_rel = 0, kp1 = 0, kp1_particles = 0;
+    std::size_t n = 0, spanning = 0;
+    for (const auto& r : run.snapshots) {
+      if (!r.selected || k >= r.levels.size()) continue;
+      const auto& l = r.levels[k];
+      ++n;
+      F_mean += l.analysis.forces.F_mean;
+      if (!l.analysis.sweep.percolates()) continue;
+      ++spanning;
+      F_c += l.analysis.sweep.F_c;
+      F_c_rel += l.analysis.sweep.F_c / l.analysis.forces.F_max;
+      kp1 += double(l.analysis.sweep.K_plus_1());
+      kp1_particles += double(l.K_plus_1_particles);
+    }
+    const double s = spanning > 0 ? double(spanning) : NAN;
+    fmt::print("  {:<10} F_mean {} N   F_c {} N   F_c/F_max {}   K+1 {} / {}   ({} of {} percolate)\n",
+               network_level_name(run.snapshots.front().levels[k].level), num(n ? F_mean / double(n) : NAN),
+               num(F_c / s), num(F_c_rel / s, "{:.3f}"), num(kp1 / s, "{:.1f}"), num(kp1_particles / s, "{:.1f}"),
+               spanning, n);
+  }
   if (written)
     fmt::print("Wrote {}/analysis/ (per_snapshot.csv, snapshots.jsonl, network/, summary_table2.csv/.md, "
-               "correlations.csv, friction_drops.csv{})\n", written->string(),
-               bonded != run.snapshots.rend() ? ", fragments.csv, fragments/" : "");
+               "correlations.csv, friction_drops.csv{}{})\n", written->string(),
+               bonded != run.snapshots.rend() ? ", fragments.csv, fragments/" : "",
+               levels > 0 ? ", network_levels.csv" : "");
   else
     fmt::print("No files written (-o DIR writes DIR/snapshots/ and DIR/analysis/).\n");
 }
@@ -316,6 +360,13 @@ void add_analyze_command(CLI::App& app) {
                   "what a contact's force F is: total = |f_n + f_t| (default; the paper's), normal = "
                   "|f_n| (the normal force alone, as in much of the force-chain literature)")
       ->check(CLI::IsMember({"total", "normal"}));
+  cmd->add_option("--network-level", args->network_levels,
+                  "breakable grains: also measure the force network at this level, repeatable or a "
+                  "list: particles (every contact and every intact bond an edge), fragments (each "
+                  "fragment a node, the resultant contact force between two fragments an edge), "
+                  "contacts (the particles with their contacts only, what the other files hold); "
+                  "one row a level and snapshot in analysis/network_levels.csv (docs/analysis.md)")
+      ->delimiter(',');
   cmd->add_flag("--json", args->json,
                 "print one JSON object per snapshot (the snapshots.jsonl object: F_mean, F_max, F_c, "
                 "F_c_rel, K_plus_1, spanning_clusters_at_F_c, n_contacts, n_particles, ...) instead of the table");
