@@ -304,6 +304,7 @@ RunAnalysis analyze_run(const fs::path& run_dir, const RunOptions& options) {
   const std::string run_name = (absolute.has_filename() ? absolute : absolute.parent_path()).filename().string();
   RunAnalysis run = analyze_snapshots(sources, timeseries, run_options, run_name, out_dir / "network");
   write_run_files(out_dir, run, run_options);
+  run.fracture_events = write_fracture_events(run_dir, run_options.fracture_events);
   return run;
 }
 

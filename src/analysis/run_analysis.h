@@ -10,6 +10,7 @@
 #include "analysis/correlation.h"
 #include "analysis/fragment_analysis.h"
 #include "analysis/friction_drops.h"
+#include "analysis/run_fracture_events.h"
 #include "analysis/network_level.h"
 #include "analysis/snapshot_analysis.h"
 #include "analysis/friction_series.h"
@@ -40,6 +41,8 @@ struct RunOptions {
   // Force networks of breakable grains (--network-level): the levels measured besides the
   // contacts of analysis.*, each a row of analysis/network_levels.csv (none: no such file).
   std::vector<NetworkLevel> network_levels;
+  // Breakable grains: how analyze_run groups the run's breaks into fracture events.
+  FractureEventOptions fracture_events;
   // Called from one thread; total is 0 while it is not known (StreamedRunAnalysis).
   std::function<void(std::size_t done, std::size_t total)> progress;
 };
@@ -78,6 +81,7 @@ struct RunAnalysis {
   Table2Row table2;
   std::vector<CorrelationRow> correlations;
   std::vector<FrictionDropResponse> friction_drops;  // F_c, F_c_rel, K_plus_1
+  std::optional<FractureSummary> fracture_events;    // analyze_run of a run with bond breaks
 };
 
 // Analyses the sources (sorted by step in the result). With network_dir, writes

@@ -43,6 +43,7 @@ struct AnalyzeArgs {
   double min_strain = 0.0;
   int network_every = 1;
   std::size_t network_max_contacts = 200000;
+  FractureEventOptions fracture_events;  // --event-gap-steps, --event-distance
   ForeignInputOptions foreign;  // --format and the rest: another code's dumps
   std::string output_dir;       // -o with --format
 };
@@ -125,6 +126,7 @@ RunOptions run_options(const AnalyzeArgs& args, const AnalysisOptions& analysis)
   options.min_strain = args.min_strain;
   options.network_every = args.network_every;
   options.network_max_contacts = args.network_max_contacts;
+  options.fracture_events = args.fracture_events;
   for (const auto& text : args.network_levels) {
     NetworkLevel level;
     try {
@@ -224,10 +226,22 @@ void print_run(const RunAnalysis& run, const AnalyzeArgs& args, const std::optio
                num(F_c / s), num(F_c_rel / s, "{:.3f}"), num(kp1 / s, "{:.1f}"), num(kp1_particles / s, "{:.1f}"),
                spanning, n);
   }
+  if (const auto& f = run.fracture_events) {
+    fmt::print("Fracture events: {} breaks in {} events (within {} steps and {} m), {} of them split a "
+               "fragment{}", f->breaks, f->events, f->max_gap_steps, num(f->max_distance_m, "{:.3g}"),
+               f->splitting_events,
+               f->unplaced_events ? fmt::format(" ({} after the last snapshot: not known)", f->unplaced_events) : "");
+    if (f->friction.events > 0)
+      fmt::print("; {} of {} in shear during falling friction against {} of the intervals by chance "
+                 "(binomial p = {})", f->friction.in_drops, f->friction.events,
+                 num(f->friction.drop_share, "{:.3f}"), num(f->friction.binomial_p, "{:.2g}"));
+    fmt::print("\n");
+  }
   if (written)
     fmt::print("Wrote {}/analysis/ (per_snapshot.csv, snapshots.jsonl, network/, summary_table2.csv/.md, "
-               "correlations.csv, friction_drops.csv{}{})\n", written->string(),
+               "correlations.csv, friction_drops.csv{}{}{})\n", written->string(),
                bonded != run.snapshots.rend() ? ", fragments.csv, fragments/" : "",
+               run.fracture_events ? ", fracture_events.csv, fracture_summary.csv" : "",
                levels > 0 ? ", network_levels.csv" : "");
   else
     fmt::print("No files written (-o DIR writes DIR/snapshots/ and DIR/analysis/).\n");
@@ -316,10 +330,11 @@ void analyze_foreign(const AnalyzeArgs& args, const AnalysisOptions& analysis) {
     throw;
   }
   end_progress_line();
-  const RunAnalysis& run = *analysed;
+  RunAnalysis& run = *analysed;
   if (run.snapshots.empty()) throw Error("--contacts: the contact files hold no snapshot");
   if (out) {
     write_run_files(*out / "analysis", run, options);
+    run.fracture_events = write_fracture_events(*out, options.fracture_events);
     ledger.write(*out);
   }
   if (!args.quiet) ledger.print_summary();
@@ -367,6 +382,14 @@ void add_analyze_command(CLI::App& app) {
                   "contacts (the particles with their contacts only, what the other files hold); "
                   "one row a level and snapshot in analysis/network_levels.csv (docs/analysis.md)")
       ->delimiter(',');
+  cmd->add_option("--event-gap-steps", args->fracture_events.max_gap_steps,
+                  "breakable grains: two bond breaks at most this many steps apart (and at most "
+                  "--event-distance apart) are one fracture event (default 100; docs/analysis.md)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--event-distance", args->fracture_events.max_distance_m,
+                  "breakable grains: the largest distance in metres between the midpoints of two "
+                  "breaks of one fracture event (default 0: twice the median bond length)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", args->json,
                 "print one JSON object per snapshot (the snapshots.jsonl object: F_mean, F_max, F_c, "
                 "F_c_rel, K_plus_1, spanning_clusters_at_F_c, n_contacts, n_particles, ...) instead of the table");

@@ -118,6 +118,68 @@ TEST(FragmentRun, BondedRunGetsFragmentsCsvAndTables) {
   EXPECT_EQ(second.str(), first);
 }
 
+// The fracture events of a run: every break in one event, and the splits the replay finds
+// are the fragments gained between the two snapshots, which find_fragments counts on its own.
+TEST(FragmentRun, FractureEventsSplitsAreTheFragmentsGained) {
+  const fs::path run = scratch("events");
+  const Snapshot a = bonded_snapshot(1000, 1.0), b = bonded_snapshot(2000, 0.5);
+  write_snapshot_hdf5(run / "snapshots" / "snapshot_000000001000.h5", a);
+  write_snapshot_hdf5(run / "snapshots" / "snapshot_000000002000.h5", b);
+  std::set<std::pair<std::int64_t, std::int64_t>> kept;
+  for (std::size_t k = 0; k < b.bonds.size(); ++k) kept.emplace(b.bonds.id_i[k], b.bonds.id_j[k]);
+  std::vector<BondBreakRecord> breaks;
+  std::int64_t step = 1001;
+  std::size_t at_step = 0;
+  const auto position = [&](std::int64_t id) { return a.particles.position_m[std::size_t(id)]; };
+  for (std::size_t k = 0; k < a.bonds.size(); ++k)
+    if (!kept.count({a.bonds.id_i[k], a.bonds.id_j[k]})) {
+      BondBreakRecord r;
+      r.step = step;
+      if (++at_step % 4 == 0) ++step;  // four breaks a step, in step order
+      r.id_i = a.bonds.id_i[k];
+      r.id_j = a.bonds.id_j[k];
+      r.grain = a.bonds.grain[k];
+      r.bond_vector_m = minimum_image(a.box, position(r.id_i), position(r.id_j));
+      r.midpoint_m = position(r.id_i) + 0.5 * r.bond_vector_m;
+      r.mode = 1 + int(k % 2);
+      r.elastic_energy_j = 1.0;
+      breaks.push_back(r);
+    }
+  ASSERT_LT(step, 2000);
+  write_bond_breaks(run / "bond_breaks.h5", breaks);
+  RunOptions options;
+  options.fracture_events.max_gap_steps = 0;  // only breaks of the same step join
+  const RunAnalysis result = analyze_run(run, options);
+  ASSERT_TRUE(result.fracture_events);
+  const FractureSummary& f = *result.fracture_events;
+  EXPECT_EQ(f.breaks, breaks.size());
+  EXPECT_GT(f.events, 1u);
+  EXPECT_EQ(f.unplaced_events, 0u);
+  const auto events = lines_of(run / "analysis" / "fracture_events.csv");
+  ASSERT_EQ(events.size(), f.events + 1);
+  EXPECT_EQ(events[0].substr(0, 30), "event,first_step,last_step,tim");
+  // Columns: breaks is the 10th, energy the 15th, splits the 16th.
+  std::size_t break_sum = 0, split_sum = 0;
+  double energy = 0;
+  for (std::size_t k = 1; k < events.size(); ++k) {
+    std::vector<std::string> cells;
+    std::stringstream line(events[k]);
+    for (std::string c; std::getline(line, c, ',');) cells.push_back(c);
+    ASSERT_GE(cells.size(), 16u);
+    break_sum += std::stoul(cells[9]);
+    energy += std::stod(cells[14]);
+    split_sum += std::stoul(cells[15]);
+  }
+  EXPECT_EQ(break_sum, breaks.size());
+  EXPECT_DOUBLE_EQ(energy, double(breaks.size()));
+  const std::size_t gained = result.snapshots[1].fragments->fragments - result.snapshots[0].fragments->fragments;
+  EXPECT_GT(gained, 0u);
+  EXPECT_EQ(split_sum, gained);
+  const auto summary = lines_of(run / "analysis" / "fracture_summary.csv");
+  ASSERT_EQ(summary.size(), 2u);
+  EXPECT_EQ(summary[1].substr(0, std::to_string(breaks.size()).size() + 1), std::to_string(breaks.size()) + ",");
+}
+
 TEST(FragmentRun, RunWithoutBondsGetsNoFragmentFiles) {
   const fs::path run = scratch("plain");
   Snapshot s = bonded_snapshot(1000, 1.0);
@@ -127,6 +189,8 @@ TEST(FragmentRun, RunWithoutBondsGetsNoFragmentFiles) {
   EXPECT_FALSE(result.snapshots[0].fragments);
   EXPECT_FALSE(fs::exists(run / "analysis" / "fragments.csv"));
   EXPECT_FALSE(fs::exists(run / "analysis" / "fragments"));
+  EXPECT_FALSE(result.fracture_events);
+  EXPECT_FALSE(fs::exists(run / "analysis" / "fracture_events.csv"));
 }
 
 }  // namespace
