@@ -1,7 +1,8 @@
 // The analysis of one snapshot file stage by stage, as `gouge analyze` runs it on one thread:
 // reading the HDF5 file, the contact graph, sort + sweep, the labelling at the named
-// thresholds, the spanning clusters' geometry, the orientation, the two JSON outputs. For the
-// million-grain snapshot of bench/make_lattice_snapshot.py (bench/RESULTS-analysis.md):
+// thresholds, the spanning clusters' geometry and (at 1Fc) paths, the orientation, the two JSON
+// outputs. For the million-grain snapshot of bench/make_lattice_snapshot.py
+// (bench/RESULTS-analysis.md):
 //   bench_snapshot_analysis SNAPSHOT.h5 [repeats]
 // prints each stage's median wall and CPU time over the repeats (CPU: this thread's, page faults
 // and file reads included; on a shared machine the steadier of the two), the totals and the
@@ -59,7 +60,7 @@ class StageTimes {
       const double w = median(m_wall.at(stage)), c = median(m_cpu.at(stage));
       wall += w;
       cpu += c;
-      std::printf("%-28s %9.1f ms %9.1f ms\n", stage.c_str(), 1e3 * w, 1e3 * c);
+      std::printf("%-28s %9.2f ms %9.2f ms\n", stage.c_str(), 1e3 * w, 1e3 * c);
     }
     std::printf("%-28s %9.1f ms %9.1f ms (sums of the medians)\n", "total", 1e3 * wall, 1e3 * cpu);
   }
@@ -109,6 +110,10 @@ int main(int argc, char** argv) {
         for (const auto& set : sets) n += spanning_cluster_geometry(s, g, adjacency, set).size();
         return n;
       });
+      // Chain length and backbone of the clusters at 1Fc (levels[0]: 1Fc is first).
+      times.time("  spanning paths (1Fc)", [&] {
+        return sets.empty() ? std::size_t(0) : spanning_cluster_paths(g, sorted, sets[0]).size();
+      });
     }
     SnapshotAnalysis a = times.time("analyze_snapshot (all)", [&] { return analyze_snapshot(s, options); });
     const std::string line = times.time("snapshot_json", [&] {
@@ -119,8 +124,10 @@ int main(int argc, char** argv) {
     });
     contacts = a.graph.size();
     particles = s.particles.size();
-    std::printf("repeat %d: F_c %.17g, K+1 %u, %zu + %zu bytes of JSON\n", r, a.sweep.F_c,
-                a.sweep.K_plus_1(), line.size(), network.size());
+    const SpanningPaths* paths = kp1_spanning_paths(a);
+    std::printf("repeat %d: F_c %.17g, K+1 %u, chain length %u, backbone %u, %zu + %zu bytes of JSON\n",
+                r, a.sweep.F_c, a.sweep.K_plus_1(), paths ? paths->chain_length : 0u,
+                paths ? paths->backbone : 0u, line.size(), network.size());
   }
   std::printf("%zu particles, %zu force contacts, median of %d\n", particles, contacts, repeats);
   times.print();

@@ -17,7 +17,8 @@ WALL_BOTTOM, WALL_TOP = -1, -2  # a contact's second end may be a wall (core/sna
 WALL_LOWEST = -5                 # -3 / -4 side walls, -5 any other wall: not in the network
 
 # What a spanning cluster's entry keeps when the particles have no positions.
-_TOPOLOGY_KEYS = ("label", "size", "contacts", "top_particles", "bottom_particles", "particle_ids")
+_TOPOLOGY_KEYS = ("label", "size", "contacts", "top_particles", "bottom_particles", "particle_ids",
+                  "chain_length", "backbone", "dangling")
 
 
 def _number(value: Any, unit: str = "") -> str:
@@ -36,6 +37,11 @@ class NetworkAnalysis(dict):
     F_c_rel = property(lambda self: self["F_c_rel"], doc="F_c / F_max (per_snapshot.csv's F_c_rel)")
     F_c_over_F_mean = property(lambda self: self["F_c_over_F_mean"], doc="F_c / F_mean")
     K_plus_1 = property(lambda self: self["K_plus_1"], doc="particles in the spanning cluster at F_c")
+    chain_length = property(lambda self: self["chain_length"],
+                            doc="fewest particles on a bottom-to-top path inside the K+1 cluster")
+    backbone = property(lambda self: self["backbone"],
+                        doc="particles of the K+1 cluster on at least one self-avoiding bottom-to-top path")
+    dangling = property(lambda self: self["dangling"], doc="K_plus_1 - backbone: the cluster's dangling branches")
 
     @property
     def F_c_over_F_max(self) -> float | None:

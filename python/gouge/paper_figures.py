@@ -8,7 +8,8 @@ Of a run folder (Fig. 4 needs timeseries.csv, the others `gouge analyze RUN_DIR`
                        one outline per snapshot coloured by strain, and the principal fabric
                        direction against strain, as angles to the shear direction seen with the
                        top plate moving to the left (the paper's view)
-  fig6a_kp1_fc_friction  friction (timeseries.csv) above K+1 and F_c/F_max against strain
+  fig6a_kp1_fc_friction  friction (timeseries.csv) above K+1 (with the backbone and the chain
+                       length of its cluster) and F_c/F_max against strain
   fig6b_kp1_vs_fc      K+1 against F_c/F_max, coloured by strain
   forces_vs_strain     F_max, F_c and F_mean against strain (the run's counterpart of the
                        paper's Fig. S2, which is against normal stress across runs)
@@ -243,7 +244,15 @@ def fig6a_kp1_fc_friction(run, keep, window=None):
     mu.plot(ts["shear_strain"].to_numpy(), ts["friction"].to_numpy(), color="k", lw=0.8, label="friction")
     mu.set_ylabel("friction μ")
     ax.plot(x, ps["K_plus_1"].to_numpy(), "o-", color="C3", label="K+1")
-    _log_if_wide(ax, ps["K_plus_1"])
+    # Inside the K+1 cluster (docs/analysis.md): its backbone and its shortest bottom-to-top
+    # chain, on the same axis (absent from analyses made before they were measured).
+    inside = [c for c in ("backbone", "chain_length") if c in ps]
+    for column, style, label in (("backbone", "s--", "backbone"), ("chain_length", "^:", "chain length")):
+        if column in inside:
+            ax.plot(x, ps[column].to_numpy(dtype=float), style, color="C3", mfc="none", label=label)
+    _log_if_wide(ax, pd.concat([ps[c] for c in ["K_plus_1"] + inside]))
+    if inside:
+        ax.legend(loc="upper left", fontsize="small", frameon=False)
     ax.set_ylabel("K+1 (particles)", color="C3")
     ax.set_xlabel(STRAIN)
     fc = ax.twinx()

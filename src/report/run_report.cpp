@@ -174,6 +174,12 @@ std::string table2_header(const std::string& column) {
       {"Fc_rel_std", "F_c(rel) stdev"},
       {"Kp1_mean", "K+1 mean (particles)"},
       {"Kp1_std", "K+1 stdev (particles)"},
+      {"chain_length_mean", "chain length mean (particles)"},
+      {"chain_length_std", "chain length stdev (particles)"},
+      {"backbone_mean", "backbone mean (particles)"},
+      {"backbone_std", "backbone stdev (particles)"},
+      {"dangling_mean", "dangling mean (particles)"},
+      {"dangling_std", "dangling stdev (particles)"},
       {"non_percolating", "snapshots not percolating"},
       {"friction_mean", "friction mean"},
       {"friction_std", "friction stdev"}};
@@ -207,6 +213,7 @@ void analysis_blocks(const AnalysisResults& a, const Rounder& r, json& data) {
             {"f_max_n", json::array()}, {"contacts", json::array()}};
   json p = {{"step", json::array()}, {"shear_strain", json::array()}, {"f_c_n", json::array()},
             {"f_c_rel", json::array()}, {"k_plus_1", json::array()},
+            {"chain_length", json::array()}, {"backbone", json::array()},
             {"spanning_clusters", json::array()}, {"f_mean_n", json::array()},
             {"f_max_n", json::array()}, {"friction", json::array()}};
   json orientation = {{"bins", 36}, {"xz", json::array()}, {"xy", json::array()},
@@ -226,6 +233,8 @@ void analysis_blocks(const AnalysisResults& a, const Rounder& r, json& data) {
     p["f_c_n"].push_back(r(number_or_nan(at_or_null(o, "F_c"))));
     p["f_c_rel"].push_back(r(number_or_nan(at_or_null(o, "F_c_rel"))));
     p["k_plus_1"].push_back(at_or_null(o, "K_plus_1"));
+    p["chain_length"].push_back(at_or_null(o, "chain_length"));  // inside the K+1 cluster
+    p["backbone"].push_back(at_or_null(o, "backbone"));
     p["spanning_clusters"].push_back(at_or_null(o, "spanning_clusters_at_F_c"));
     p["f_mean_n"].push_back(r(number_or_nan(at_or_null(o, "F_mean"))));
     p["f_max_n"].push_back(r(number_or_nan(at_or_null(o, "F_max"))));

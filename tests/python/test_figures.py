@@ -100,6 +100,10 @@ def test_fig6_and_forces_are_per_snapshot_csv(tiny_run, figures):
     kp1_axes = next(a for a in figs["fig6a_kp1_fc_friction"].axes if a.get_ylabel() == "K+1 (particles)")
     x, y = line_data(kp1_axes, "K+1")
     assert np.array_equal(x, strain) and np.array_equal(y, [number(r["K_plus_1"]) for r in ps])
+    for label, column in (("backbone", "backbone"), ("chain length", "chain_length")):  # on K+1's axis
+        x, y = line_data(kp1_axes, label)
+        assert np.array_equal(x, strain) and np.array_equal(y, [number(r[column]) for r in ps]), column
+    assert all(number(r["chain_length"]) <= number(r["backbone"]) <= number(r["K_plus_1"]) for r in ps)
     fc_axes = next(a for a in figs["fig6a_kp1_fc_friction"].axes if a.get_ylabel() == "F$_c$/F$_{max}$")
     x, y = line_data(fc_axes, "F$_c$/F$_{max}$")
     assert np.array_equal(y, [number(r["F_c_rel"]) for r in ps])

@@ -80,3 +80,17 @@ def test_equal_forces_enter_together():
     ends = np.array([[0, BOTTOM], [0, 1], [1, TOP], [0, 2], [2, 3], [3, TOP]])
     a = gouge.analyze(ends=ends, forces=[2.0] * 6)
     assert a.F_c == 2.0 and a.K_plus_1 == 4
+
+
+def test_chain_length_and_backbone_inside_the_cluster():
+    """Bottom - 0 - 1 - 2 - 3 - top, a second path 0 - 4 - 5 - 3, a branch 1 - 6 - 7 and a
+    triangle 2 - 8 - 9 hanging from 2, all at 5 N or more; the wall contacts at 4 N set F_c. K+1
+    is all ten particles, the fewest on a bottom-to-top path four (0 1 2 3 or 0 4 5 3), the
+    backbone the six on the two paths, the four of the branch and the triangle dangling."""
+    ends = np.array([[0, BOTTOM], [3, TOP], [0, 1], [1, 2], [2, 3], [0, 4], [4, 5], [5, 3],
+                     [1, 6], [6, 7], [2, 8], [8, 9], [9, 2]])
+    forces = np.array([4.0, 4.0] + [5.0] * 11)
+    a = gouge.analyze(ends=ends, forces=forces)
+    assert (a.F_c, a.K_plus_1) == (4.0, 10)
+    assert (a.chain_length, a.backbone, a.dangling) == (4, 6, 4)
+    assert a.threshold("1Fc")["spanning"][0]["backbone"] == 6

@@ -164,9 +164,21 @@ function drawPercolationStrain(data, ts, idx, win) {
   const traces = [
     { x, y: pk.map((k) => p.k_plus_1[k]), name: 'K+1', type: 'scatter', mode: 'lines+markers', yaxis: 'y',
       line: { color: '#e6372e' }, hovertemplate: 'γ=%{x:.4g}: K+1=%{y}<extra></extra>' },
-    { x, y: pk.map((k) => p.f_c_rel[k]), name: 'F_c(rel) = F_c/F_max', type: 'scatter', mode: 'lines+markers',
-      yaxis: 'y2', line: { color: '#3b7ddd' }, hovertemplate: 'γ=%{x:.4g}: F_c/F_max=%{y:.4g}<extra></extra>' },
   ];
+  // Inside the K+1 cluster (analysis.md): the particles on some bottom-to-top path, and the
+  // fewest on one; on K+1's axis. (Absent from analyses made before they were measured.)
+  if (p.backbone && p.backbone.some((v) => v !== null)) {
+    traces.push(
+      { x, y: pk.map((k) => p.backbone[k]), name: 'backbone', type: 'scatter', mode: 'lines+markers',
+        yaxis: 'y', line: { color: '#e6372e', dash: 'dash' }, marker: { symbol: 'square-open' },
+        hovertemplate: 'γ=%{x:.4g}: backbone=%{y}<extra></extra>' },
+      { x, y: pk.map((k) => p.chain_length[k]), name: 'chain length', type: 'scatter', mode: 'lines+markers',
+        yaxis: 'y', line: { color: '#e6372e', dash: 'dot' }, marker: { symbol: 'triangle-up-open' },
+        hovertemplate: 'γ=%{x:.4g}: chain length=%{y}<extra></extra>' });
+  }
+  traces.push(
+    { x, y: pk.map((k) => p.f_c_rel[k]), name: 'F_c(rel) = F_c/F_max', type: 'scatter', mode: 'lines+markers',
+      yaxis: 'y2', line: { color: '#3b7ddd' }, hovertemplate: 'γ=%{x:.4g}: F_c/F_max=%{y:.4g}<extra></extra>' });
   if (ts && ts.rows) {
     const tk = range(ts.rows).filter((k) => inWindow(ts.shear_strain[k], win));
     traces.push({ x: tk.map((k) => ts.shear_strain[k]), y: tk.map((k) => ts.friction[k]), name: 'friction',
@@ -174,9 +186,9 @@ function drawPercolationStrain(data, ts, idx, win) {
       hovertemplate: 'γ=%{x:.4g}: μ=%{y:.4g}<extra></extra>' });
   }
   plot('fig-percolation-strain', traces, {
-    title: { text: 'K+1, F_c(rel) and friction against shear strain' },
+    title: { text: 'K+1 (with its backbone and chain length), F_c(rel) and friction against shear strain' },
     xaxis: { title: { text: 'engineering shear strain' }, domain: [0, 0.86] },
-    yaxis: { title: { text: 'K+1 (particles)', font: { color: '#e6372e' } } },
+    yaxis: { title: { text: 'K+1, backbone, chain (particles)', font: { color: '#e6372e' } } },
     yaxis2: rightAxis({ title: { text: 'F_c / F_max' }, anchor: 'x' }),
     yaxis3: rightAxis({ title: { text: 'friction' }, position: 0.95, anchor: 'free' }),
   }, 'percolation-strain');
