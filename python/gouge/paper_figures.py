@@ -20,6 +20,9 @@ snapshot at the end of compaction, at strain 0, left out) within the strain wind
 Of a campaign's output folder (figs_s1_s2.csv, docs/campaign.md):
   figS1_kp1_vs_stress  K+1 against normal stress, one series per grain size
   figS2_forces_vs_stress  F_c, F_mean, F_max against normal stress, per grain size
+Of a run of breakable grains also (gouge.breakage_figures; none for a run without bonds):
+  breakage_vs_strain   friction, broken bonds and the fractal dimension D against strain
+  size_distribution    N(>=d) of the fragments at a few strains, log-log, with the fitted power law
 Each is one file, one journal column wide (3.5 in, 89 mm), 8 pt text.
 """
 import argparse
@@ -38,12 +41,14 @@ from matplotlib.colors import ListedColormap, Normalize
 from matplotlib.figure import Figure
 from matplotlib.ticker import FuncFormatter, LogLocator, MaxNLocator, NullFormatter
 
+from . import breakage_figures
 from ._gouge import Error
 from .run import Run
 
 COLUMN_WIDTH_IN = 3.5  # one journal column (AGU, Elsevier: 84-90 mm)
 PNG_DPI = 600
-HEIGHT_IN = {"fig4_friction": 3.2, "fig5_orientation": 3.4, "fig6a_kp1_fc_friction": 3.2}  # others: DEFAULT_HEIGHT_IN
+HEIGHT_IN = {"fig4_friction": 3.2, "fig5_orientation": 3.4, "fig6a_kp1_fc_friction": 3.2,
+             "breakage_vs_strain": 3.6}  # others: DEFAULT_HEIGHT_IN
 DEFAULT_HEIGHT_IN = 2.6
 STYLE = {"font.size": 8, "axes.labelsize": 8, "legend.fontsize": 7, "xtick.labelsize": 7,
          "ytick.labelsize": 7, "lines.linewidth": 1.0, "axes.linewidth": 0.6,
@@ -436,6 +441,10 @@ def make_figures(run, strain_window=None):
             figures.missing.update({name: why for name in ANALYSIS_FIGURES})
             warnings.warn(f"{', '.join(ANALYSIS_FIGURES)} need `gouge analyze {folder}` first: left out",
                           FiguresWarning, stacklevel=2)
+        if breakage_figures.has_bonds(folder):  # breakable grains only
+            drawn["breakage_vs_strain"] = breakage_figures.breakage_vs_strain(
+                folder, _figure, lambda ax: _window_band(ax, strain_window))
+            drawn["size_distribution"] = breakage_figures.size_distribution(folder, _figure)
         for name, fig in drawn.items():
             if fig is None:
                 figures.missing[name] = "no data to draw"
@@ -525,6 +534,8 @@ def main(argv=None):
     print(f"Wrote {len(paths)} figure{'' if len(paths) == 1 else 's'} to {paths[0].parent if paths else a.output}: "
           + ", ".join(p.name for p in paths))
     if not (Path(a.run_dir) / "figs_s1_s2.csv").is_file():
+        if not breakage_figures.has_bonds(a.run_dir):
+            print(f"No bonds in this run: {', '.join(breakage_figures.BREAKAGE_FIGURES)} left out (breakable grains only).")
         note = paper_window_note(a.run_dir)
         if note:
             print(f"Note: {note}")
