@@ -257,7 +257,8 @@ def fig6a_kp1_fc_friction(run, keep, window=None):
             ax.plot(x, ps[column].to_numpy(dtype=float), style, color="C3", mfc="none", label=label)
     _log_if_wide(ax, pd.concat([ps[c] for c in ["K_plus_1"] + inside]))
     if inside:
-        ax.legend(loc="upper left", fontsize="small", frameon=False)
+        ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=3, fontsize="x-small", frameon=False,
+                  borderaxespad=0.1)  # above the panel, clear of every line
     ax.set_ylabel("K+1 (particles)", color="C3")
     ax.set_xlabel(STRAIN)
     fc = ax.twinx()
