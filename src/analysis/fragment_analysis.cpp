@@ -38,24 +38,26 @@ FragmentSummary summarize_fragments(const Snapshot& snapshot, const FragmentSet&
   return s;
 }
 
-std::string fragment_table_csv(const FragmentSet& set) {
+std::string fragment_table_csv(const FragmentSet& set, const std::vector<std::uint32_t>* origins) {
   std::vector<double> volumes;
   volumes.reserve(set.fragments.size());
   for (const Fragment& f : set.fragments) volumes.push_back(f.volume_m3);
   const CumulativeSizes cumulative = cumulative_sizes(volumes);
   std::string csv =
       "rank,particles,volume_m3,diameter_m,mass_fraction_finer,centre_x_m,centre_y_m,centre_z_m,"
-      "gyration_l1_m2,gyration_l2_m2,gyration_l3_m2,radius_of_gyration_m,grain,first_id\n";
+      "gyration_l1_m2,gyration_l2_m2,gyration_l3_m2,radius_of_gyration_m,grain,first_id,previous_rank\n";
   csv.reserve(csv.size() + 160 * set.fragments.size());
   for (std::size_t k = 0; k < set.fragments.size(); ++k) {
     const Fragment& f = set.fragments[k];
     const auto& g = f.gyration_m2;
-    fmt::format_to(std::back_inserter(csv), "{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k + 1,
+    const bool known = origins && k < origins->size() && (*origins)[k] != no_fragment;
+    fmt::format_to(std::back_inserter(csv), "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k + 1,
                    f.particles, cell(f.volume_m3), cell(f.diameter_m),
                    cell(cumulative.mass_fraction_finer[k]), cell(f.centre_m.x), cell(f.centre_m.y),
                    cell(f.centre_m.z), cell(g[0]), cell(g[1]), cell(g[2]),
                    cell(std::sqrt(g[0] + g[1] + g[2])),
-                   f.grain >= 0 ? std::to_string(f.grain) : std::string(), f.first_id);
+                   f.grain >= 0 ? std::to_string(f.grain) : std::string(), f.first_id,
+                   known ? std::to_string((*origins)[k] + 1) : std::string());
   }
   return csv;
 }

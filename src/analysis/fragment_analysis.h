@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "analysis/fragments.h"
 #include "analysis/grain_breakage.h"
@@ -33,6 +34,8 @@ FragmentSummary summarize_fragments(const Snapshot& snapshot, const FragmentSet&
                                     const FragmentOptions& options);
 
 // The fragment table (analysis/fragments/snapshot_<step>.csv): one row a fragment, largest first.
-std::string fragment_table_csv(const FragmentSet& set);
+// previous_rank: with `origins` (fragment_lineage), the rank in the previous snapshot's table of
+// the fragment each came from; empty without, or where none.
+std::string fragment_table_csv(const FragmentSet& set, const std::vector<std::uint32_t>* origins = nullptr);
 
 }  // namespace gouge::analysis

@@ -9,6 +9,7 @@
 
 #include "analysis/analysis_json.h"
 #include "analysis/axis_angle.h"
+#include "analysis/fragment_lineage.h"
 #include "analysis/snapshot_measures.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -414,6 +415,7 @@ void write_run_files(const fs::path& dir, const RunAnalysis& run, const RunOptio
                                r.file);
     }
     write_text_atomically(dir / "fragments.csv", fragments);
+    write_fragment_lineage(dir, run, options.fragments);
   }
 }
 

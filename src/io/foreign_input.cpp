@@ -145,7 +145,10 @@ std::optional<std::vector<BondBreakRecord>> load_bonds(const ForeignInput& in, s
     throw Error(fmt::format("format {}: --bonds and --broken-bonds are LAMMPS dumps (ESyS-Particle checkpoints list "
                             "their bonds themselves)", foreign_format_name(in.format)));
   for (const auto& path : in.bond_files) {
-    for (auto& [step, bonds] : readers::read_lammps_bond_dump(path, in.bond_columns)) {
+    for (auto& step_bonds : readers::read_lammps_bond_dump(path, in.bond_columns)) {
+      // (named, not a structured binding: clang 14, which builds the fuzz targets, cannot capture one)
+      const std::int64_t step = step_bonds.first;
+      auto& bonds = step_bonds.second;
       auto frame = std::find_if(frames.begin(), frames.end(), [&](const ForeignParticles& f) { return f.step == step; });
       if (frame == frames.end())
         throw Error(fmt::format("{}: the bonds of step {} have no particle frame of that step (the particle files "

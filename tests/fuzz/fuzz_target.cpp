@@ -15,6 +15,7 @@
 #include "io/diameter_file.h"
 #include "io/readers/csv_reader.h"
 #include "io/readers/esys_reader.h"
+#include "io/readers/lammps_bonds.h"
 #include "io/readers/lammps_contacts.h"
 #include "io/readers/lammps_dump.h"
 #include "io/readers/liggghts_contacts.h"
@@ -60,6 +61,8 @@ void read_all(const std::string& text) {
                                                  "patom1", "patom2", "ptype1", "ptype2"},
                                           "granular");
   });
+  refused_cleanly([&] { (void)readers::read_lammps_broken_bonds(file, {"time", "id1", "id2", "x", "y", "z"}); });
+  refused_cleanly([&] { (void)readers::read_lammps_bond_dump(file, {"batom1", "batom2", "btype"}); });
 #elif defined(GOUGE_FUZZ_esys)
   refused_cleanly([&] { (void)readers::read_esys_checkpoint({file}); });
   refused_cleanly([&] { (void)readers::read_esys_master(file); });

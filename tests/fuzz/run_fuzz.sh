@@ -21,8 +21,9 @@ corpus_of() {  # the seed inputs of a target: the test data of its format
   case "$1" in
     config) ls "$root"/examples/*.toml ;;
     liggghts) ls "$data"/readers/liggghts/*.dump ;;
-    lammps) ls "$data"/readers/lammps/*.dump "$data"/readers/liggghts/tiny.data ;;
-    esys) ls "$data"/readers/esys/* ;;
+    lammps) ls "$data"/readers/lammps/*.dump "$data"/readers/liggghts/tiny.data "$data"/readers/lammps_bonds/*.dump \
+              "$data"/readers/lammps_bonds/data.bpm ;;
+    esys) ls "$data"/readers/esys/* "$data"/readers/esys_bonds/snap_t=* ;;
     mercury) ls "$data"/readers/mercury/* ;;
     csv) ls "$data"/readers/csv/* ;;
     timeseries) ls "$data"/readers/liggghts/plate_forces_peers_head.txt "$work/timeseries_seed.csv" ;;

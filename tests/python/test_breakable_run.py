@@ -101,9 +101,15 @@ def test_fragments_computed_then_read_from_the_analysis(esys_run, tmp_path):
         assert table["particles"].tolist() == [len(g) for g in expected]
         assert sorted(table["first_id"]) == sorted(min(g) for g in expected)
         assert table["volume_m3"].sum() == pytest.approx(len(sum(map(list, expected), [])) * 4 / 3 * math.pi * 0.0005**3)
+    assert all(table["previous_rank"].isna().all() for table in computed)  # no lineage without the run
     gouge_command("analyze", "-q", "--threads", "1", folder)
     for k in (0, 1, -1):
-        pd.testing.assert_frame_equal(run.fragments(k), computed[k])
+        read = run.fragments(k)
+        pd.testing.assert_frame_equal(read.drop(columns="previous_rank"), computed[k].drop(columns="previous_rank"))
+    # Lineage: at step 1000 rank 1 is grain 1 (4 particles), rank 2 grain 0; at 2000 {1,2,3} came
+    # from rank 2, both halves of grain 1 from rank 1.
+    assert run.fragments(0)["previous_rank"].isna().all()
+    assert run.fragments(1)["previous_rank"].tolist() == [2, 1, 1]
     breaks = run.breaks
     assert len(breaks) == 1
     row = breaks.iloc[0]

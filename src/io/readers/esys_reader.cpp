@@ -121,7 +121,7 @@ void read_bonded_groups(TextFile& file, ForeignParticles& out) {
   const auto count_of = [&](std::string_view text, const char* what) {
     const auto t = split_whitespace(text);
     double x = 0.0;
-    if (t.size() != 1 || !try_parse_double(t[0], x) || x < 0 || x != std::floor(x))
+    if (t.size() != 1 || !try_parse_double(t[0], x) || x < 0 || x != std::floor(x) || x > 1e15)
       file.fail(fmt::format("expected {} (one whole number) after the particles of an ESyS-Particle checkpoint "
                             "worker file, got '{}'", what, trim(text).substr(0, 60)));
     return static_cast<std::int64_t>(x);
