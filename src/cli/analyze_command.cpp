@@ -87,16 +87,20 @@ std::string num(double x, const char* f = "{:.4g}") {
 
 void print_snapshot_line(const SnapshotAnalysis& a, double friction) {
   const auto& sw = a.sweep;
-  fmt::print("{:>12} {:>8} {:>8} {:>10} {:>10} {:>10} {:>7} {:>6} {:>8} {:>7}\n", a.step,
+  const SpanningPaths* paths = kp1_spanning_paths(a);  // inside the K+1 cluster
+  fmt::print("{:>12} {:>8} {:>8} {:>10} {:>10} {:>10} {:>7} {:>6} {:>5} {:>8} {:>8} {:>7}\n", a.step,
              num(a.shear_strain), num(friction), num(a.forces.F_mean), num(a.forces.F_max),
              num(sw.F_c), num(a.forces.F_max > 0 ? sw.F_c / a.forces.F_max : NAN, "{:.3f}"),
              sw.percolates() ? std::to_string(sw.K_plus_1()) : "-",
-             sw.spanning_sizes_at_F_c.size(), num(a.orientation.fabric_strong.angle_deg, "{:.1f}"));
+             paths ? std::to_string(paths->chain_length) : "-",
+             paths ? std::to_string(paths->backbone) : "-", sw.spanning_sizes_at_F_c.size(),
+             num(a.orientation.fabric_strong.angle_deg, "{:.1f}"));
 }
 
 void print_header() {
-  fmt::print("{:>12} {:>8} {:>8} {:>10} {:>10} {:>10} {:>7} {:>6} {:>8} {:>7}\n", "step", "strain",
-             "friction", "F_mean(N)", "F_max(N)", "F_c(N)", "F_c/max", "K+1", "spanning", "fabric");
+  fmt::print("{:>12} {:>8} {:>8} {:>10} {:>10} {:>10} {:>7} {:>6} {:>5} {:>8} {:>8} {:>7}\n", "step",
+             "strain", "friction", "F_mean(N)", "F_max(N)", "F_c(N)", "F_c/max", "K+1", "chain",
+             "backbone", "spanning", "fabric");
 }
 
 void analyze_files(const AnalyzeArgs& args, const AnalysisOptions& options) {
