@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <random>
+#include <tuple>
 
 #include "analysis/analysis_json.h"
 #include "analysis/snapshot_analysis.h"
@@ -201,6 +202,89 @@ TEST(SpanningPaths, AgreesWithEveryPathOnRandomSmallGraphs) {
   // The random graphs cover the interesting cases, not only empty or full backbones.
   EXPECT_GT(with_path, 100);
   EXPECT_GT(with_dangling, 50);
+}
+
+// Random snapshots of up to 12 gouge particles, walls and plate particles, forces with ties:
+// the clusters at F_c found here from the snapshot's own contacts (F >= F_c, breadth first by
+// particle id), each measured by the enumeration of every simple path, against what
+// analyze_snapshot reports for its spanning clusters at 1Fc.
+TEST(SpanningPaths, RandomSnapshotsAgreeWithAnIndependentCount) {
+  std::mt19937 rng(7);
+  int spanning_seen = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    testing::NetworkBuilder b;
+    const int n = 2 + int(rng() % 11);
+    std::vector<std::int64_t> gouge;
+    for (int k = 0; k < n; ++k) gouge.push_back(b.particle({double(k % 4) + 1, 5, double(k / 4) + 2}));
+    const auto bottom_plate = b.particle({5, 5, 0.5}, Role::bottom);
+    const auto top_plate = b.particle({5, 5, 9.5}, Role::top);
+    const auto force = [&] { return double(1 + rng() % 6); };  // few values: ties at F_c
+    for (int u = 0; u < n; ++u)
+      for (int v = u + 1; v < n; ++v)
+        if (rng() % 3 == 0) b.contact(gouge[u], gouge[v], force());
+    for (int u = 0; u < n; ++u) {
+      const int r = int(rng() % 8);
+      if (r == 0) b.contact(gouge[u], wall_id::bottom, force());
+      if (r == 1) b.contact(bottom_plate, gouge[u], force());
+      if (r == 2) b.contact(gouge[u], wall_id::top, force());
+      if (r == 3) b.contact(gouge[u], top_plate, force());
+      if (r == 4) b.contact(gouge[u], wall_id::side_lo, force());  // neither edge nor boundary
+    }
+    const SnapshotAnalysis a = analyze_snapshot(b.snapshot);
+    if (!a.sweep.percolates()) {
+      EXPECT_TRUE(a.thresholds[0].spanning_paths.empty());
+      continue;
+    }
+    // The network at F_c by the snapshot's ids.
+    const auto& c = b.snapshot.contacts;
+    const auto index = [&](std::int64_t id) {
+      return std::uint32_t(std::find(gouge.begin(), gouge.end(), id) - gouge.begin());
+    };
+    std::vector<std::vector<std::uint32_t>> adjacent(n);
+    std::vector<std::uint8_t> bottom(n, 0), top(n, 0);
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      // F as the analysis defines it (|f_n + f_t|), compared exactly: the network is F >= F_c.
+      if (norm(c.force_normal_n[k] + c.force_tangential_n[k]) < a.sweep.F_c) continue;
+      const std::int64_t i = c.id_i[k], j = c.id_j[k];
+      const bool i_gouge = index(i) < std::uint32_t(n), j_gouge = !is_wall(j) && index(j) < std::uint32_t(n);
+      if (i_gouge && j_gouge) {
+        adjacent[index(i)].push_back(index(j));
+        adjacent[index(j)].push_back(index(i));
+      } else {
+        const std::uint32_t g = i_gouge ? index(i) : index(j);
+        const std::int64_t other = i_gouge ? j : i;
+        if (other == wall_id::bottom || other == bottom_plate) bottom[g] = 1;
+        if (other == wall_id::top || other == top_plate) top[g] = 1;
+      }
+    }
+    std::vector<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>> expected, got;
+    std::vector<std::uint8_t> seen(n, 0);
+    for (int s = 0; s < n; ++s) {
+      if (seen[s] || (adjacent[s].empty() && !bottom[s] && !top[s])) continue;
+      std::vector<std::uint32_t> members{std::uint32_t(s)};
+      seen[s] = 1;
+      for (std::size_t h = 0; h < members.size(); ++h)
+        for (auto w : adjacent[members[h]])
+          if (!seen[w]) { seen[w] = 1; members.push_back(w); }
+      ClusterNetwork g = network(std::uint32_t(members.size()), {}, {}, {});
+      for (std::uint32_t x = 0; x < members.size(); ++x) {
+        g.touches_bottom[x] = bottom[members[x]];
+        g.touches_top[x] = top[members[x]];
+        for (auto w : adjacent[members[x]]) {
+          const auto y = std::uint32_t(std::find(members.begin(), members.end(), w) - members.begin());
+          if (x < y) g.edges.push_back({x, y});
+        }
+      }
+      const BruteForce brute(g);
+      if (brute.shortest > 0) expected.emplace_back(g.n, brute.shortest, brute.backbone());
+    }
+    for (const SpanningPaths& p : a.thresholds[0].spanning_paths) got.emplace_back(p.size, p.chain_length, p.backbone);
+    std::sort(expected.begin(), expected.end());
+    std::sort(got.begin(), got.end());
+    ASSERT_EQ(got, expected) << "trial " << trial;
+    spanning_seen += int(got.size());
+  }
+  EXPECT_GT(spanning_seen, 50);
 }
 
 // bottom plate - g1 - g2 - g3 - g4 - top wall at F_c = 5 N (the two boundary contacts), with
