@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "io/snapshot_hdf5.h"
 #include "report/analysis_results.h"
+#include "report/breakage_data.h"
 #include "report/force_network_view.h"
 #include "report/report_page.h"
 #include "report/report_template.h"
@@ -359,6 +360,7 @@ json collect_report_data(const fs::path& run_dir_in, const ReportOptions& option
     data["percolation_curves"] = nullptr;
     data["cluster_shapes"] = nullptr;
   }
+  data["breakage"] = breakage_block(run_dir, analysis, options.significant_digits);  // bonds only
 
   // Networks: steps known from the analysis or from the snapshot files.
   std::vector<std::int64_t> steps;

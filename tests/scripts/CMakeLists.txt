@@ -12,6 +12,11 @@ if(GOUGE_NODE)
            COMMAND ${GOUGE_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/campaign_page.test.mjs)
   set_tests_properties(campaign_page_in_chromium PROPERTIES LABELS "scripts;campaign" SKIP_RETURN_CODE 77
     TIMEOUT 300 ENVIRONMENT "GOUGE_SOURCE_DIR=${PROJECT_SOURCE_DIR};GOUGE_BINARY=$<TARGET_FILE:gouge>")
+  # The section of breakable grains: hidden without bonds, drawn as written with them.
+  add_test(NAME report_breakage_in_chromium
+           COMMAND ${GOUGE_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/report_breakage.test.mjs)
+  set_tests_properties(report_breakage_in_chromium PROPERTIES LABELS "scripts;report" SKIP_RETURN_CODE 77
+    TIMEOUT 300 ENVIRONMENT "GOUGE_SOURCE_DIR=${PROJECT_SOURCE_DIR};GOUGE_BINARY=$<TARGET_FILE:gouge>")
   # gouge run, analyze and report on a 300-particle cell, then the page in chromium (~15 s).
   add_test(NAME report_end_to_end_in_chromium
            COMMAND ${GOUGE_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/report_end_to_end.test.mjs)

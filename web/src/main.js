@@ -5,6 +5,7 @@ import { renderTable } from './tables.js';
 import { NetworkView, CLUSTER_COLOURS } from './network_view.js';
 import { drawForceScale } from './force_scale.js';
 import { clustersAt, percolationCurve } from './percolation.js';
+import { drawBreakage } from './breakage.js';
 
 const $ = (id) => document.getElementById(id);
 const report = { figures, toImage, ready: false };
@@ -432,6 +433,7 @@ function main() {
   } else {
     for (const id of ['fig-force-distribution', 'fig-percolation-curve', 'fig-cluster-shapes']) missing(id, 'No snapshots in the run folder.');
   }
+  drawBreakage(data, ts); // breakable grains only
   report.figuresMs = performance.now();
   setupNetwork(data);
   report.readyMs = performance.now(); // since navigation start
