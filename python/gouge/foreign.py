@@ -20,7 +20,8 @@ def _text(key: str, value: Any) -> Any:
         return f"{value.start}-{value.stop - 1}"
     if isinstance(value, (list, tuple, set, frozenset)):
         items = sorted(value) if isinstance(value, (set, frozenset)) else value
-        return (" " if key in ("columns", "plate_force_columns") else ",").join(str(v) for v in items)
+        return (" " if key in ("columns", "plate_force_columns", "bond_columns", "broken_bond_columns")
+                else ",").join(str(v) for v in items)
     return str(value)
 
 
@@ -44,11 +45,15 @@ def read(format: str, contacts: PathOrPaths, particles: PathOrPaths, **options: 
                position_tolerance_m, allow_step_mismatch, drop_untouching_forces,
                csv_native_walls, pair_style, plate_forces (the snapshots then get the series'
                shear strain), plate_force_columns, plate_positions, plate_force_steps,
-               esys_wall_order.
+               esys_wall_order; breakable grains (LAMMPS): bonds and broken_bonds (file(s) or
+               patterns, as contacts), bond_columns, broken_bond_columns="time id1 id2".
     Errors raise gouge.Error with the command's message (it names the option as --plate-types).
     What the reading infers (a step mapping) is told as a warning.
     """
     kwargs = {"format": format, "contacts": _paths(contacts), "particles": _paths(particles)}
     for key, value in options.items():
-        kwargs[key] = None if value is None else _text(key, value)
+        if key in ("bonds", "broken_bonds") and value is not None:
+            kwargs[key] = _paths(value)
+        else:
+            kwargs[key] = None if value is None else _text(key, value)
     return _gouge.read_foreign(kwargs, lambda note: warnings.warn(note, stacklevel=3))

@@ -31,7 +31,8 @@ cli::ForeignInputOptions foreign_options(const py::dict& kwargs) {
       {"periodic", &o.periodic},       {"esys_steps", &o.esys_steps},
       {"plate_forces", &o.plate_forces}, {"plate_force_columns", &o.plate_force_columns},
       {"plate_positions", &o.plate_positions}, {"plate_force_steps", &o.plate_force_steps},
-      {"esys_wall_order", &o.esys_wall_order}};
+      {"esys_wall_order", &o.esys_wall_order}, {"bond_columns", &o.bond_columns},
+      {"broken_bond_columns", &o.broken_bond_columns}};
   std::map<std::string, bool*> flags{{"allow_step_mismatch", &o.allow_step_mismatch},
                                      {"csv_native_walls", &o.csv_native_walls},
                                      {"drop_untouching_forces", &o.drop_untouching_forces}};
@@ -42,6 +43,8 @@ cli::ForeignInputOptions foreign_options(const py::dict& kwargs) {
     else if (auto f = flags.find(key); f != flags.end()) *f->second = value.cast<bool>();
     else if (key == "contacts") o.contacts = value.cast<std::vector<std::string>>();
     else if (key == "particles") o.particles = value.cast<std::vector<std::string>>();
+    else if (key == "bonds") o.bonds = value.cast<std::vector<std::string>>();
+    else if (key == "broken_bonds") o.broken_bonds = value.cast<std::vector<std::string>>();
     else if (key == "box") o.box = value.cast<std::vector<double>>();
     else if (key == "timestep_s") o.timestep_s = value.cast<double>();
     else if (key == "position_tolerance_m") o.position_tolerance_m = value.cast<double>();

@@ -42,8 +42,9 @@ mkdir -p "$work"
 for target in config liggghts lammps esys mercury csv timeseries plate_forces; do
   corpus="$work/corpus_$target"
   rm -rf "$corpus" && mkdir -p "$corpus"
-  # (seeds above 64 kB are cut: libFuzzer's inputs stay small and fast)
-  for f in $(corpus_of "$target"); do head -c 65536 "$f" > "$corpus/$(basename "$f")"; done
+  # (seeds above 64 kB are cut: libFuzzer's inputs stay small and fast; named with their folder,
+  # as two fixture folders may hold files of the same name)
+  for f in $(corpus_of "$target"); do head -c 65536 "$f" > "$corpus/$(basename "$(dirname "$f")")_$(basename "$f")"; done
   n="$runs"
   [ "$target" = config ] && n=$(( runs / 3 ))  # (a parse of a whole configuration is slower)
   echo "fuzz_$target: $n inputs from $(ls "$corpus" | wc -l) seeds"

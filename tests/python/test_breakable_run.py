@@ -124,3 +124,19 @@ def test_fragments_errors(tiny_run, esys_run):
         gouge.Run(esys_run).fragments(2)
     with pytest.raises(gouge.Error, match="an int"):
         gouge.Run(esys_run).fragments(2000.0)
+
+
+def test_read_takes_the_lammps_bond_options():
+    data = READER_DATA / "lammps_bonds"
+    snapshots = gouge.read("lammps", contacts=f"{data}/pair_*.dump",
+                           particles=[data / "data.bpm", f"{data}/atoms_*.dump"], columns="patom1 patom2 fx fy fz",
+                           bottom_types=2, top_types=3, broken_bonds=data / "broken.dump",
+                           broken_bond_columns=["time", "id1", "id2", "x", "y", "z"])
+    assert [s.step for s in snapshots] == [1000, 2000]
+    pairs = [{tuple(sorted(p)) for p in zip(s.bond_id_i.tolist(), s.bond_id_j.tolist())} for s in snapshots]
+    assert pairs[0] - pairs[1] == {(5, 6)} and len(pairs[1]) == 4
+    assert snapshots[1].bond_grain.tolist().count(1) == 2  # grain 1's two halves, one bond each
+    with pytest.raises(gouge.Error, match="--broken-bond-columns"):
+        gouge.read("lammps", contacts=f"{data}/pair_*.dump", particles=[data / "data.bpm", f"{data}/atoms_*.dump"],
+                   columns="patom1 patom2 fx fy fz", bottom_types=2, top_types=3, broken_bonds=data / "broken.dump",
+                   broken_bond_columns="time atom1 id2 x y z")

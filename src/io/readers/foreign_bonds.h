@@ -6,8 +6,8 @@
 // (the connected component of the first frame's bonds it belongs to) and the bonds that broke
 // between two frames, as the same records gouge's own runs write (core/bond_break.h).
 #include <cstdint>
-#include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/bond_break.h"
@@ -20,8 +20,9 @@ struct ForeignBonds {
   std::vector<std::int64_t> id_i, id_j;
   std::vector<std::int64_t> grain;     // filled by attach_bond_history (-1: unknown)
   std::size_t size() const { return id_i.size(); }
-  // Where bond k was read, "file:line" (messages). add() takes the file of the bonds after it.
+  // Where bond k was read, "file:line" (messages).
   std::string where(std::size_t k) const;
+  // The bonds add()ed from now on come from the file `name`.
   void from_file(std::string name) { m_files.push_back({size(), std::move(name)}); }
   void add(std::int64_t i, std::int64_t j, std::size_t at_line) {
     id_i.push_back(i);
