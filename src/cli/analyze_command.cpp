@@ -459,6 +459,9 @@ void add_analyze_command(CLI::App& app) {
         if (fs::is_directory(p))
           throw UsageError(p + ": a run folder must be the only path given to gouge analyze");
       parse_lags(args->lags);
+      if (!args->network_levels.empty())
+        throw UsageError("--network-level: only for a run folder or --format (its numbers go to "
+                         "analysis/network_levels.csv), not for single snapshot files");
       analyze_files(*args, options);
     }
   });
