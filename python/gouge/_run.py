@@ -101,6 +101,7 @@ class Run:
     per_snapshot      analysis/per_snapshot.csv as a DataFrame (after `gouge analyze`)
     table2, correlations, friction_drops   the other analysis tables as DataFrames
     snapshot_analyses analysis/snapshots.jsonl: one dict per snapshot (curves, histograms)
+    analysis_series   analysis_series.csv (a run with [analysis] every_steps = k) as a DataFrame
     breaks            bond_breaks.h5 (breakable grains) as a DataFrame, one row a break
     fragments(k)      the fragments of snapshot k (an index into snapshots) as a DataFrame
 
@@ -169,6 +170,31 @@ class Run:
     def snapshot_analyses(self) -> list[dict[str, Any]]:
         with open(self._analysis_file("snapshots.jsonl"), encoding="utf-8") as fh:
             return [json.loads(line) for line in fh if line.strip()]
+
+    @property
+    def has_analysis_series(self) -> bool:
+        return (self.path / "analysis_series.csv").is_file()
+
+    @cached_property
+    def analysis_series(self) -> pd.DataFrame:
+        """RUN_DIR/analysis_series.csv (docs/run-folder.md): the per-snapshot measures of `gouge
+        analyze` taken during the run every `[analysis] every_steps` steps, one row a sample, the
+        file's columns in its order (step, time_s, shear_strain, then per_snapshot.csv's measure
+        columns; an empty cell, e.g. K_plus_1 of a sample that does not percolate, is NaN). Its
+        steps are rows of timeseries.csv: join by step (the stage is there). A last line still
+        being written by a live run is left out, as timeseries.csv's is."""
+        f = self._file("analysis_series.csv", "written by gouge run with [analysis] every_steps = k > 0, "
+                       "e.g. --set analysis.every_steps=200; run.has_analysis_series says whether it is there")
+        text = f.read_text(encoding="utf-8")
+        if not text.endswith("\n"):
+            text = text[: text.rfind("\n") + 1]  # (a torn last row)
+        if not text:
+            raise Error(f"{f}: empty (not even its header line)")
+        frame = pd.read_csv(io.StringIO(text))
+        if "step" not in frame:
+            raise Error(f"{f}:1: no column 'step' (not an analysis_series.csv?)")
+        frame["step"] = frame["step"].astype("int64")
+        return frame
 
     @cached_property
     def breaks(self) -> pd.DataFrame:

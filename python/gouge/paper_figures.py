@@ -11,6 +11,8 @@ Of a run folder (Fig. 4 needs timeseries.csv, the others `gouge analyze RUN_DIR`
   fig6a_kp1_fc_friction  friction (timeseries.csv) above K+1 (with the backbone and the chain
                        length of its cluster) and F_c/F_max against strain
   fig6b_kp1_vs_fc      K+1 against F_c/F_max, coloured by strain
+Figs. 6a and 6b draw RUN_DIR/analysis_series.csv too where the run wrote one ([analysis]
+every_steps): the measures at every sample, the snapshots' as markers on top.
   forces_vs_strain     F_max, F_c and F_mean against strain (the run's counterpart of the
                        paper's Fig. S2, which is against normal stress across runs)
   percolation_curve    spanning clusters and largest cluster against F_t/F_max (last snapshot)
@@ -23,6 +25,8 @@ Of a campaign's output folder (figs_s1_s2.csv, docs/campaign.md):
 Of a run of breakable grains also (gouge.breakage_figures; none for a run without bonds):
   breakage_vs_strain   friction, broken bonds and the fractal dimension D against strain
   size_distribution    N(>=d) of the fragments at a few strains, log-log, with the fitted power law
+  fracture_networks    F_c, F_c/F_max, K+1 just before against just after each grain split (with the
+                       in-run series, analysis.every_steps, only)
 Each is one file, one journal column wide (3.5 in, 89 mm), 8 pt text.
 """
 import argparse
@@ -48,7 +52,7 @@ from .run import Run
 COLUMN_WIDTH_IN = 3.5  # one journal column (AGU, Elsevier: 84-90 mm)
 PNG_DPI = 600
 HEIGHT_IN = {"fig4_friction": 3.2, "fig5_orientation": 3.4, "fig6a_kp1_fc_friction": 3.2,
-             "breakage_vs_strain": 3.6}  # others: DEFAULT_HEIGHT_IN
+             "breakage_vs_strain": 3.6, "fracture_networks": 1.6}  # others: DEFAULT_HEIGHT_IN
 DEFAULT_HEIGHT_IN = 2.6
 STYLE = {"font.size": 8, "axes.labelsize": 8, "legend.fontsize": 7, "xtick.labelsize": 7,
          "ytick.labelsize": 7, "lines.linewidth": 1.0, "axes.linewidth": 0.6,
@@ -237,47 +241,117 @@ def fig5_orientation(run, keep):
     return fig
 
 
+def series_samples(run, window=None):
+    """The rows of RUN_DIR/analysis_series.csv (`[analysis] every_steps`) that Figs. 6a and 6b
+    draw, by Table 2's rule for snapshots: at the steps of timeseries.csv's shear rows (joined by
+    step; the shear_strain column is then the row's, with all its digits, so that the samples lie
+    on friction's strain axis exactly), at a shear strain above 0 and at or above `gouge analyze
+    --min-strain`, within the window. None for a run without the file (the figures are then the
+    snapshots' alone)."""
+    if not run.has_analysis_series:
+        return None
+    ts = run.timeseries
+    shear = ts[ts["stage"] == "shear"] if "stage" in ts else ts
+    series = run.analysis_series.drop(columns=["shear_strain"]).merge(shear[["step", "shear_strain"]], on="step")
+    strain = series["shear_strain"].to_numpy(dtype=float)
+    return series[(strain > 0) & (strain >= _min_strain(run)) & _in_window(strain, window)]
+
+
 def fig6a_kp1_fc_friction(run, keep, window=None):
+    """With analysis_series.csv: the measures at every sample as lines, the snapshots' as
+    markers on them; without it, the snapshots' as lines with markers."""
     ps = run.per_snapshot[keep]
     if ps.empty:
         return None
     x = ps["shear_strain"].to_numpy(dtype=float)
+    series = series_samples(run, window)
+    if series is not None and series.empty:
+        series = None
+    xs = series["shear_strain"].to_numpy(dtype=float) if series is not None else None
     fig = _figure("fig6a_kp1_fc_friction")
     mu, ax = fig.subplots(2, 1, sharex=True, height_ratios=[1, 1.6])
-    # Friction from timeseries.csv, every shear row over the snapshots' strains (as the report).
-    ts = _shear_timeseries(run, window if window is not None else (np.nanmin(x), np.nanmax(x)))
+    # Friction from timeseries.csv, every shear row over the strains drawn below (as the report).
+    span = np.concatenate([x, xs]) if xs is not None else x
+    ts = _shear_timeseries(run, window if window is not None else (np.nanmin(span), np.nanmax(span)))
     mu.plot(ts["shear_strain"].to_numpy(), ts["friction"].to_numpy(), color="k", lw=0.8, label="friction")
     mu.set_ylabel("friction μ")
-    ax.plot(x, ps["K_plus_1"].to_numpy(), "o-", color="C3", label="K+1")
     # Inside the K+1 cluster (docs/analysis.md): its backbone and its shortest bottom-to-top
     # chain, on the same axis (absent from analyses made before they were measured).
     inside = [c for c in ("backbone", "chain_length") if c in ps]
-    for column, style, label in (("backbone", "s--", "backbone"), ("chain_length", "^:", "chain length")):
-        if column in inside:
-            ax.plot(x, ps[column].to_numpy(dtype=float), style, color="C3", mfc="none", label=label)
-    _log_if_wide(ax, pd.concat([ps[c] for c in ["K_plus_1"] + inside]))
-    if inside:
+    columns = (("K_plus_1", "o", "-", "K+1"), ("backbone", "s", "--", "backbone"),
+               ("chain_length", "^", ":", "chain length"))
+    if series is None:
+        ax.plot(x, ps["K_plus_1"].to_numpy(), "o-", color="C3", label="K+1")
+        for column, marker, line, label in columns[1:]:
+            if column in inside:
+                ax.plot(x, ps[column].to_numpy(dtype=float), marker + line, color="C3", mfc="none", label=label)
+        handles = None
+    else:
+        handles = []
+        for column, marker, line, label in columns:
+            if column == "K_plus_1" or column in inside:
+                handles.append(ax.plot(xs, series[column].to_numpy(dtype=float), line, color="C3", lw=0.8,
+                                       label=label)[0])
+        for column, marker, line, label in columns:  # the snapshots on top: they agree
+            if column == "K_plus_1" or column in inside:
+                mark = ax.plot(x, ps[column].to_numpy(dtype=float), marker, color="C3", ms=3.5,
+                               mfc="C3" if column == "K_plus_1" else "white", mec="k", mew=0.4, zorder=3,
+                               label=f"{label} (snapshots)")[0]
+                if column == "K_plus_1":
+                    snapshot_marker = mark
+        handles.append(snapshot_marker)
+    drawn = [ps[c] for c in ["K_plus_1"] + inside] + ([series[c] for c in ["K_plus_1"] + inside] if series is not None else [])
+    _log_if_wide(ax, pd.concat(drawn))
+    if handles is not None:
+        every = int(np.min(np.diff(series["step"].to_numpy()))) if len(series) > 1 else None
+        labels = [h.get_label() + (f" (every {every} steps)" if k == 0 and every else "")
+                  for k, h in enumerate(handles[:-1])] + ["snapshots"]
+        ax.legend(handles, labels, loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=2, fontsize="x-small",
+                  frameon=False, borderaxespad=0.1)  # above the panel, clear of every line
+    elif inside:
         ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=3, fontsize="x-small", frameon=False,
                   borderaxespad=0.1)  # above the panel, clear of every line
     ax.set_ylabel("K+1 (particles)", color="C3")
     ax.set_xlabel(STRAIN)
     fc = ax.twinx()
-    fc.plot(x, ps["F_c_rel"].to_numpy(), "s-", color="C0", label="F$_c$/F$_{max}$")
+    if series is None:
+        fc.plot(x, ps["F_c_rel"].to_numpy(), "s-", color="C0", label="F$_c$/F$_{max}$")
+    else:
+        fc.plot(xs, series["F_c_rel"].to_numpy(dtype=float), "-", color="C0", lw=0.8, label="F$_c$/F$_{max}$")
+        fc.plot(x, ps["F_c_rel"].to_numpy(dtype=float), "s", color="C0", ms=3.5, mec="k", mew=0.4, zorder=3,
+                label="F$_c$/F$_{max}$ (snapshots)")
     fc.set_ylabel("F$_c$/F$_{max}$", color="C0")
     return fig
 
 
-def fig6b_kp1_vs_fc(run, keep):
+def fig6b_kp1_vs_fc(run, keep, window=None):
+    """With analysis_series.csv: every percolating sample as a small point, the snapshots as
+    outlined markers on top, one strain colour scale for both."""
     ps = run.per_snapshot[keep]
     ok = ps["F_c_rel"].notna() & ps["K_plus_1"].notna()
     if not ok.any():
         return None
+    series = series_samples(run, window)
+    if series is not None:
+        series = series[series["F_c_rel"].notna() & series["K_plus_1"].notna()]
     fig = _figure("fig6b_kp1_vs_fc")
     ax = fig.subplots()
-    points = ax.scatter(ps["F_c_rel"][ok].to_numpy(), ps["K_plus_1"][ok].to_numpy(),
-                        c=ps["shear_strain"][ok].to_numpy(), cmap=STRAIN_CMAP, s=12, edgecolors="k",
-                        linewidths=0.3)
-    _log_if_wide(ax, ps["K_plus_1"][ok])
+    strain = ps["shear_strain"][ok].to_numpy(dtype=float)
+    if series is None or series.empty:
+        points = ax.scatter(ps["F_c_rel"][ok].to_numpy(), ps["K_plus_1"][ok].to_numpy(), c=strain,
+                            cmap=STRAIN_CMAP, s=12, edgecolors="k", linewidths=0.3)
+        _log_if_wide(ax, ps["K_plus_1"][ok])
+    else:
+        both = np.concatenate([strain, series["shear_strain"].to_numpy(dtype=float)])
+        norm = Normalize(both.min(), both.max() if both.max() > both.min() else both.min() + 1e-9)
+        ax.scatter(series["F_c_rel"].to_numpy(dtype=float), series["K_plus_1"].to_numpy(dtype=float),
+                   c=series["shear_strain"].to_numpy(dtype=float), cmap=STRAIN_CMAP, norm=norm, s=3,
+                   linewidths=0, label="samples")
+        points = ax.scatter(ps["F_c_rel"][ok].to_numpy(), ps["K_plus_1"][ok].to_numpy(), c=strain,
+                            cmap=STRAIN_CMAP, norm=norm, s=14, edgecolors="k", linewidths=0.5, zorder=3,
+                            label="snapshots")
+        _log_if_wide(ax, pd.concat([ps["K_plus_1"][ok], series["K_plus_1"]]))
+        ax.legend(loc="best", fontsize="x-small", markerscale=1.5)
     ax.set_xlabel("F$_c$/F$_{max}$")
     ax.set_ylabel("K+1 (particles)")
     fig.colorbar(points, ax=ax, label=STRAIN)
@@ -430,7 +504,7 @@ def make_figures(run, strain_window=None):
             else:
                 drawn["fig5_orientation"] = fig5_orientation(run, keep)
                 drawn["fig6a_kp1_fc_friction"] = fig6a_kp1_fc_friction(run, keep, strain_window)
-                drawn["fig6b_kp1_vs_fc"] = fig6b_kp1_vs_fc(run, keep)
+                drawn["fig6b_kp1_vs_fc"] = fig6b_kp1_vs_fc(run, keep, strain_window)
                 drawn["forces_vs_strain"] = forces_vs_strain(run, keep)
                 drawn["percolation_curve"] = percolation_curve(run, keep)
                 drawn["force_distribution"] = force_distribution(run, keep)
@@ -446,6 +520,8 @@ def make_figures(run, strain_window=None):
             drawn["breakage_vs_strain"] = breakage_figures.breakage_vs_strain(
                 folder, _figure, lambda ax: _window_band(ax, strain_window))
             drawn["size_distribution"] = breakage_figures.size_distribution(folder, _figure)
+            if breakage_figures.has_fracture_networks(folder):
+                drawn["fracture_networks"] = breakage_figures.fracture_networks(folder, _figure)
         for name, fig in drawn.items():
             if fig is None:
                 figures.missing[name] = "no data to draw"
