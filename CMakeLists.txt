@@ -37,7 +37,8 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
-# One library per pipeline stage; the analysis links only core and io, never the engine.
+# One library per pipeline stage; the analysis links only core and io, never the engine (the
+# engine links the analysis: the in-run series).
 function(gouge_library name folder)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${folder}/*.cpp)
   add_library(${name} STATIC ${srcs})
@@ -53,7 +54,7 @@ target_include_directories(gouge_io PUBLIC ${HDF5_INCLUDE_DIRS})
 gouge_library(gouge_analysis analysis gouge_core gouge_io Eigen3::Eigen)
 gouge_library(gouge_physics physics gouge_core)
 gouge_library(gouge_model model gouge_core gouge_io gouge_physics)
-gouge_library(gouge_engine engine gouge_model gouge_physics gouge_io)
+gouge_library(gouge_engine engine gouge_model gouge_physics gouge_io gouge_analysis)
 # FP exceptions are never trapped: lets GCC turn the engine's branches on doubles into selects
 # and vectorise those loops (the same values; no reassociation).
 target_compile_options(gouge_engine PRIVATE -fno-trapping-math)

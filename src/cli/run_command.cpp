@@ -76,7 +76,7 @@ void execute(const RunArgs& a) {
       if (const std::string key = o.substr(0, o.find('=')); !may_change_on_resume(key))
         throw UsageError("--set " + key + " with --resume: a resume continues the run as it was set up; "
                          "only run.shear_strain (to carry it on), run.threads, run.balance_bricks and the "
-                         "output.* and checks.* keys may change");
+                         "output.*, analysis.* and checks.* keys may change");
     const SimulationConfig config = parse_config_toml(dir / "config.toml", overrides);
     set_threads(a.threads, config);
     summary = resume_run(config, dir, control);

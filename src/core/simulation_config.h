@@ -98,6 +98,16 @@ struct OutputConfig {
   std::int64_t checkpoint_every_steps = 20000; // 0 = only at the end
   bool vtk = false;                            // also write RUN_DIR/vtk/ at every snapshot
   bool progress = true;
+  // Snapshots at friction drops (engine/snapshot_trigger): when the friction falls by at least
+  // this much from one timeseries.csv row to the next, the snapshot at the drop and the one this
+  // many steps before it; 0 = off.
+  double snapshot_on_friction_drop = 0.0;
+  std::int64_t snapshot_before_drop_steps = 1000;
+};
+
+// The per-snapshot analysis during the run (RUN_DIR/analysis_series.csv).
+struct AnalysisConfig {
+  std::int64_t every_steps = 0;  // a multiple of output.timeseries_every_steps; 0 = off
 };
 
 // What a grain is: one unbreakable sphere (the paper), or a breakable aggregate of small
@@ -160,6 +170,7 @@ struct SimulationConfig {
   LoadingConfig loading;
   RunConfig run;
   OutputConfig output;
+  AnalysisConfig analysis;
   GrainsConfig grains;
   BondsConfig bonds;
   CompressionConfig compression;

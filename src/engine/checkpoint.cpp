@@ -216,6 +216,12 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim,
     r.set_attribute("timeseries_crc32", static_cast<std::int64_t>(pr.timeseries.crc32));
     r.set_attribute("timeseries_last_row_at", pr.timeseries.last_row_at);
     r.set_attribute("closing_snapshot_extra", static_cast<std::int64_t>(pr.closing_snapshot_extra));
+    // (only with analysis.every_steps: a run without the series keeps the same file)
+    if (pr.analysis_series.bytes >= 0) {
+      r.set_attribute("analysis_series_bytes", pr.analysis_series.bytes);
+      r.set_attribute("analysis_series_crc32", static_cast<std::int64_t>(pr.analysis_series.crc32));
+      r.set_attribute("analysis_series_last_row_at", pr.analysis_series.last_row_at);
+    }
   });
 }
 
@@ -313,6 +319,14 @@ void read_checkpoint(const std::filesystem::path& path, Simulation& sim, RunProg
     pr.closing_snapshot_extra = r.int64_attribute("closing_snapshot_extra") != 0;
     if (pr.timeseries.bytes < -1 || (pr.timeseries.last_row_at >= 0 && pr.timeseries.last_row_at >= pr.timeseries.bytes))
       r.fail("the timeseries.csv record does not fit itself");
+  }
+  if (r.has_attribute("analysis_series_bytes")) {  // (a run with analysis.every_steps)
+    pr.analysis_series.bytes = r.int64_attribute("analysis_series_bytes");
+    pr.analysis_series.crc32 = static_cast<std::uint32_t>(r.int64_attribute("analysis_series_crc32"));
+    pr.analysis_series.last_row_at = r.int64_attribute("analysis_series_last_row_at");
+    if (pr.analysis_series.bytes < -1 ||
+        (pr.analysis_series.last_row_at >= 0 && pr.analysis_series.last_row_at >= pr.analysis_series.bytes))
+      r.fail("the analysis_series.csv record does not fit itself");
   }
 }
 

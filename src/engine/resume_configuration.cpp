@@ -11,7 +11,8 @@ namespace gouge {
 
 bool may_change_on_resume(std::string_view key) {
   static constexpr std::array<std::string_view, 3> keys = {"run.shear_strain", "run.threads", "run.balance_bricks"};
-  static constexpr std::array<std::string_view, 2> tables = {"output.", "checks."};
+  // (analysis.*: what the run measures of itself, not its physics)
+  static constexpr std::array<std::string_view, 3> tables = {"output.", "analysis.", "checks."};
   for (auto k : keys)
     if (key == k) return true;
   for (auto t : tables)
@@ -34,7 +35,7 @@ void check_resume_configuration(std::string_view stored_toml, const std::filesys
   throw Error(fmt::format(
       "{}: the configuration differs from the one the run's checkpoint was written under (config.toml was "
       "edited, or --set given with --resume):{}\nA resume continues the run as it was set up; only "
-      "run.shear_strain, run.threads, run.balance_bricks and the output.* and checks.* keys may change. Put "
+      "run.shear_strain, run.threads, run.balance_bricks and the output.*, analysis.* and checks.* keys may change. Put "
       "config.toml back, or start a new run with the new values (gouge run CONFIG -o NEW_FOLDER)",
       config_file.string(), refused));
 }

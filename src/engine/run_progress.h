@@ -27,6 +27,7 @@ struct RunProgress {
   // (a resume checks the file against it), and whether the run's closing snapshot is one the
   // snapshot interval did not ask for (a finished run carried on to a larger strain drops it)
   TimeseriesMark timeseries;
+  TimeseriesMark analysis_series;  // of analysis_series.csv (bytes -1: no series)
   bool closing_snapshot_extra = false;
 };
 

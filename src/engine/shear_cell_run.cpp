@@ -7,8 +7,12 @@
 #include <csignal>
 #include <chrono>
 #include <cmath>
+#include <deque>
+#include <fstream>
 #include <limits>
 #include <map>
+#include <memory>
+#include <sstream>
 #include <optional>
 
 #include "core/atomic_file.h"
@@ -16,6 +20,8 @@
 #include "core/folder_lock.h"
 #include "core/output_file.h"
 #include "core/snapshot_file_name.h"
+#include "analysis/analysis_series.h"
+#include "analysis/snapshot_analysis.h"
 #include "engine/checkpoint.h"
 #include "engine/memory_estimate.h"
 #include "engine/progress_line.h"
@@ -23,6 +29,7 @@
 #include "engine/resume_configuration.h"
 #include "engine/run_progress.h"
 #include "engine/simulation.h"
+#include "engine/snapshot_trigger.h"
 #include "engine/state_snapshot.h"
 #include "engine/timestep.h"
 #include "engine/wall_compression_run.h"
@@ -66,6 +73,9 @@ void write_resolved_config(const fs::path& run_dir, const SimulationConfig& reso
 }
 
 constexpr const char* kBondBreaksFile = "bond_breaks.h5";
+// The snapshots written for an event (engine/snapshot_trigger), one row each (docs/run-folder.md).
+constexpr const char* kTriggeredSnapshotsFile = "triggered_snapshots.csv";
+constexpr const char* kTriggeredSnapshotsHeader = "step,trigger,role,event_step,file\n";
 
 bool with_bonds(const SimulationConfig& config) { return config.grains.kind == GrainKind::aggregate; }
 
@@ -81,6 +91,14 @@ class Runner {
     // stopped, and the checkpoint format needs nothing new.
     m_previous_strain = strain();
     if (config.output.vtk && is_root()) open_vtk_series();
+    m_triggers = make_snapshot_triggers(config);
+    for (const auto& t : m_triggers) m_keep_steps = std::max(m_keep_steps, t->steps_before());
+    if (!m_triggers.empty() && is_root()) read_triggered_snapshots();
+    // (a new run has no mark and no file: resume makes it with its header)
+    if (config.analysis.every_steps > 0 && is_root())
+      m_series.emplace(analysis::AnalysisSeriesWriter::resume(m_dir / analysis::kAnalysisSeriesFile,
+                                                               m_progress.analysis_series, m_sim.step_count(),
+                                                               m_analysis_options));
     // a resumed run keeps the breaks up to its checkpoint (the file may hold later ones)
     if (fs::exists(m_dir / kBondBreaksFile)) {
       m_breaks = read_bond_breaks(m_dir / kBondBreaksFile);
@@ -230,17 +248,30 @@ class Runner {
         break;
       case Stage::finished: break;
     }
-    if (out.timeseries_every_steps > 0 && step % out.timeseries_every_steps == 0) sample();
+    const bool row_now = out.timeseries_every_steps > 0 && step % out.timeseries_every_steps == 0;
+    if (row_now) sample();
     const double strain_now = strain();
+    // The state as a snapshot (gathered to rank 0: a collective, so every rank asks for it on
+    // the same steps), made once a step for all that need it; dropped at the end of the step
+    // unless a trigger's look-back holds it: no per-contact copy between samples otherwise.
+    std::shared_ptr<const Snapshot> state;
+    const auto state_now = [&]() -> const std::shared_ptr<const Snapshot>& {
+      if (!state) state = std::make_shared<const Snapshot>(snapshot_of(m_sim, strain_now));
+      return state;
+    };
+    if (m_config.analysis.every_steps > 0 && step % m_config.analysis.every_steps == 0) analyse(*state_now());
     if (m_progress.stage == Stage::shear && step > m_progress.shear_start_step &&
         periodic_snapshot_due(step, strain_now) && strain_now >= out.snapshot_from_strain)
-      snapshot();
+      snapshot(*state_now());
+    // (the rows of shear on the time series' grid: the closing row of a run is offered only there)
+    if (row_now && !m_triggers.empty() && m_progress.stage >= Stage::shear && step > m_progress.shear_start_step)
+      offer_to_triggers(state_now());
     m_previous_strain = strain_now;
     if (m_progress.stage == Stage::finished) {
       sample();
       if (out.snapshot_every_steps > 0 || out.snapshot_every_strain > 0) {
         m_progress.closing_snapshot_extra = m_last_snapshot_step != step;
-        snapshot();
+        snapshot(*state_now());
       }
     }
     if (out.checkpoint_every_steps > 0 && step % out.checkpoint_every_steps == 0) {
@@ -365,17 +396,79 @@ class Runner {
     r.broken_bonds_tension = m_broken_tension;
     r.broken_bonds_shear = m_broken_shear;
     if (m_timeseries) m_timeseries->append(r);
+    m_last_row = r;
     m_last_friction = r.friction;
     m_last_normal = r.normal_stress_pa;
   }
 
-  void snapshot() {
+  void snapshot() { snapshot(snapshot_of(m_sim, strain())); }
+
+  // Writes `s`, the state of this step (on rank 0; empty on the others).
+  void snapshot(const Snapshot& s) {
     m_last_snapshot_step = m_sim.step_count();
-    const Snapshot s = snapshot_of(m_sim, strain());
     if (!is_root()) return;
     fs::create_directories(m_dir / "snapshots");
     write_snapshot_hdf5(m_dir / "snapshots" / snapshot_file_name(s.step), s);
     if (m_vtk) m_vtk->write(s);
+  }
+
+  // Every trigger sees the row just written; one that keeps the step gets the snapshot of this
+  // step and the one steps_before() earlier (when the look-back holds it: not within that many
+  // steps after the start of shear or a resume). The look-back then takes this step's state.
+  void offer_to_triggers(const std::shared_ptr<const Snapshot>& now) {
+    const std::int64_t step = m_sim.step_count();
+    while (!m_recent.empty() && m_recent.front().first < step - m_keep_steps) m_recent.pop_front();
+    for (const auto& trigger : m_triggers) {
+      if (!trigger->keep(m_last_row)) continue;
+      write_triggered(*now, step, trigger->name(), "at", step);
+      const std::int64_t before = step - trigger->steps_before();
+      for (const auto& [recent_step, recent] : m_recent)
+        if (recent_step == before) write_triggered(*recent, before, trigger->name(), "before", step);
+    }
+    if (m_keep_steps > 0) m_recent.emplace_back(step, now);
+  }
+
+  // A triggered snapshot: the file (unless the step has one already: the same state) and its
+  // row in triggered_snapshots.csv (rewritten whole, atomically).
+  void write_triggered(const Snapshot& s, std::int64_t step, const std::string& trigger, const char* role,
+                       std::int64_t event_step) {
+    if (!is_root()) return;
+    const std::string name = snapshot_file_name(step);
+    fs::create_directories(m_dir / "snapshots");
+    if (!fs::exists(m_dir / "snapshots" / name)) {
+      write_snapshot_hdf5(m_dir / "snapshots" / name, s);
+      if (m_vtk) m_vtk->write(s);
+    }
+    m_triggered += fmt::format("{},{},{},{},snapshots/{}\n", step, trigger, role, event_step, name);
+    write_text_atomically(m_dir / kTriggeredSnapshotsFile, kTriggeredSnapshotsHeader + m_triggered);
+  }
+
+  // A resumed run keeps the rows of the events up to its checkpoint.
+  void read_triggered_snapshots() {
+    std::ifstream in(m_dir / kTriggeredSnapshotsFile);
+    if (!in) return;
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      std::istringstream cells(line);
+      std::string cell;
+      for (int k = 0; k < 4; ++k) std::getline(cells, cell, ',');  // event_step: the 4th
+      try {
+        if (std::stoll(cell) <= m_sim.step_count()) m_triggered += line + "\n";
+      } catch (const std::exception&) {
+        throw Error(fmt::format("{}: a row whose event_step is not a number: '{}'",
+                                (m_dir / kTriggeredSnapshotsFile).string(), line));
+      }
+    }
+    // (rows of events after the checkpoint, from a run that stopped without one, go)
+    write_text_atomically(m_dir / kTriggeredSnapshotsFile, kTriggeredSnapshotsHeader + m_triggered);
+  }
+
+  // One row of analysis_series.csv: the state analysed as `gouge analyze` analyses a snapshot
+  // file (the same function, the same default options), on rank 0.
+  void analyse(const Snapshot& s) {
+    if (!m_series) return;
+    m_series->append(analysis::analyze_snapshot(s, m_analysis_options));
   }
 
   // The .pvd collections list every snapshot of the run, also those before a resume.
@@ -448,6 +541,13 @@ class Runner {
   ProgressLine m_line;
   std::optional<TimeseriesWriter> m_timeseries;
   std::optional<vtk::SeriesWriter> m_vtk;
+  const analysis::AnalysisOptions m_analysis_options{};  // gouge analyze's defaults
+  std::optional<analysis::AnalysisSeriesWriter> m_series;  // analysis.every_steps > 0, rank 0
+  std::vector<std::unique_ptr<SnapshotTrigger>> m_triggers;
+  std::int64_t m_keep_steps = 0;  // the look-back of the triggers: the longest steps_before()
+  std::deque<std::pair<std::int64_t, std::shared_ptr<const Snapshot>>> m_recent;  // step, state
+  std::string m_triggered;        // the rows of triggered_snapshots.csv
+  TimeseriesRow m_last_row{};     // the last row of timeseries.csv written
   double m_last_friction = 0.0, m_last_normal = 0.0;
   // breakable grains: every break so far (RUN_DIR/bond_breaks.h5), and their counts by mode
   std::vector<BondBreakRecord> m_breaks;
@@ -457,6 +557,7 @@ class Runner {
   void checkpoint() {
     if (with_bonds(m_config) && is_root()) write_bond_breaks(m_dir / kBondBreaksFile, m_breaks);
     if (m_timeseries) m_progress.timeseries = m_timeseries->mark();
+    if (m_series) m_progress.analysis_series = m_series->mark();
     write_checkpoint(m_dir / "checkpoint.h5", m_sim, m_progress, config_to_toml(m_resolved));
   }
   double m_previous_strain = 0.0;  // strain() after the previous step (for snapshot_every_strain)

@@ -387,6 +387,21 @@ std::vector<ConfigKey> make_keys() {
                              "one checkpoint every this many steps; 0 = only at the end"));
   keys.push_back(boolean_key(GOUGE_FIELD(output, progress),
                              "print progress (strain, friction, steps per second, time left)"));
+  keys.push_back(real_key(GOUGE_FIELD(output, snapshot_on_friction_drop), "", at_least(0),
+                          "a snapshot where the friction falls by at least this much from one "
+                          "timeseries.csv row to the next (a drop as the analysis' friction_drops "
+                          "counts one), and one snapshot_before_drop_steps before it; during shear; "
+                          "0 = off"));
+  // Plausible: friction is of order 0.1 to 1; a drop of 1 or more is a percentage slip.
+  keys.back().plausible = auto_or(up_to(1));
+  keys.push_back(integer_key(GOUGE_FIELD(output, snapshot_before_drop_steps), "steps", at_least(1),
+                             "with snapshot_on_friction_drop: how many steps before a drop the "
+                             "earlier snapshot is (a multiple of timeseries_every_steps)"));
+  keys.push_back(integer_key(GOUGE_FIELD(analysis, every_steps), "steps", at_least(0),
+                             "the per-snapshot measures of gouge analyze (F_c, K+1, ...) from the "
+                             "forces in memory every this many steps, one row each in "
+                             "RUN_DIR/analysis_series.csv; a multiple of "
+                             "output.timeseries_every_steps; 0 = off"));
 
   keys.push_back(choice_key<GrainKind>(
       GOUGE_FIELD(grains, kind), {{"sphere", GrainKind::sphere}, {"aggregate", GrainKind::aggregate}},
@@ -673,6 +688,7 @@ const std::vector<ConfigTable>& config_tables() {
       {"loading", "compaction to the normal stress, then shear at constant velocity"},
       {"run", "time stepping and stopping"},
       {"output", "what is written to the run folder, and how often"},
+      {"analysis", "the network measures taken during the run"},
       {"grains", "what a grain is: an unbreakable sphere, or a breakable aggregate of bonded particles"},
       {"bonds", "the brittle-beam bonds of breakable grains (ESyS-Particle's BrittleBeamPrms)"},
       {"compression", "a run of kind wall_compression: a bonded block (read from files, or one aggregate grain) between two approaching walls"},

@@ -185,6 +185,18 @@ class ConfigBuilder {
              fmt::format("compression.wall_hi_y_m = {} must be above compression.wall_lo_y_m = {}",
                          format_toml_value(c.wall_hi_y_m), format_toml_value(c.wall_lo_y_m)));
     }
+    // The in-run series and the drop trigger read the friction on the time series' step grid.
+    const OutputConfig& out = config_.output;
+    if (config_.analysis.every_steps % out.timeseries_every_steps != 0)
+      fail({"analysis.every_steps", "output.timeseries_every_steps"},
+           fmt::format("analysis.every_steps = {} must be a multiple of output.timeseries_every_steps = {} "
+                       "(its rows join timeseries.csv by step), or 0 (off)",
+                       config_.analysis.every_steps, out.timeseries_every_steps));
+    if (out.snapshot_on_friction_drop > 0 && out.snapshot_before_drop_steps % out.timeseries_every_steps != 0)
+      fail({"output.snapshot_before_drop_steps", "output.timeseries_every_steps"},
+           fmt::format("output.snapshot_before_drop_steps = {} must be a multiple of "
+                       "output.timeseries_every_steps = {} (the states kept are those of the time series' steps)",
+                       out.snapshot_before_drop_steps, out.timeseries_every_steps));
     const PsdConfig& psd = config_.psd;
     switch (psd.kind) {
       case PsdKind::gaussian:

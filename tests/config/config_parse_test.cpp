@@ -141,7 +141,7 @@ TEST(ConfigSchema, EveryKeyNameIsUniqueAndRangesHoldTheirDefaults) {
     }
   }
   // 53 fields and checks.allow_implausible (not a field: config_plausible_test.cpp).
-  EXPECT_EQ(names.size(), 80u) << "a field was added: add it to the schema and to same_config.h";
+  EXPECT_EQ(names.size(), 83u) << "a field was added: add it to the schema and to same_config.h";
 }
 
 TEST(ConfigSchema, RangesDescribeThemselvesAsWritten) {

@@ -139,7 +139,7 @@ TEST(ConfigPlausible, EveryRangeIsInsideTheAllowedRangeAndHoldsItsDefault) {
     EXPECT_TRUE(p.contains(std::holds_alternative<double>(value) ? std::get<double>(value)
                                                                  : static_cast<double>(std::get<std::int64_t>(value))));
   }
-  EXPECT_EQ(ranged, 51);
+  EXPECT_EQ(ranged, 52);
   EXPECT_TRUE(implausible_keys(defaults).empty());
 }
 

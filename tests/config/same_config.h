@@ -61,6 +61,9 @@ inline void expect_same_config(const SimulationConfig& a, const SimulationConfig
   EXPECT_EQ(a.output.checkpoint_every_steps, b.output.checkpoint_every_steps);
   EXPECT_EQ(a.output.vtk, b.output.vtk);
   EXPECT_EQ(a.output.progress, b.output.progress);
+  EXPECT_EQ(a.output.snapshot_on_friction_drop, b.output.snapshot_on_friction_drop);
+  EXPECT_EQ(a.output.snapshot_before_drop_steps, b.output.snapshot_before_drop_steps);
+  EXPECT_EQ(a.analysis.every_steps, b.analysis.every_steps);
   EXPECT_EQ(a.grains.kind, b.grains.kind);
   EXPECT_EQ(a.grains.particle_diameter_fraction, b.grains.particle_diameter_fraction);
   EXPECT_EQ(a.grains.particle_diameter_spread, b.grains.particle_diameter_spread);

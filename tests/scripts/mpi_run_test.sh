@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # One run on 1, 2 and 4 MPI ranks (bricks 2 x 1 and 2 x 2) gives the same bits: timeseries.csv
-# byte for byte, checkpoint.h5 and every snapshot equal to h5diff; a run stopped on 2 ranks
+# byte for byte, and so analysis_series.csv (analysis.every_steps), checkpoint.h5 and every
+# snapshot equal to h5diff; a run stopped on 2 ranks
 # and resumed on 3 (and one stopped on 1 and resumed on 2) too; too many ranks for the cell
 # is a clear error; a cell of breakable grains (bonds) the same on 1, 2 and 4 ranks and
 # resumed on another count. Exit 77 (skipped) when gouge was built without MPI.
@@ -19,11 +20,13 @@ cd "$W"
 SETS=(--set cell.particles=1200 --set cell.length_x_diameters=16 --set cell.width_y_diameters=8
       --set run.shear_strain=0.003 --set output.snapshot_every_steps=1500
       --set output.checkpoint_every_steps=4000 --set output.timeseries_every_steps=100
-      --set loading.approach_velocity_m_per_s=10)
+      --set loading.approach_velocity_m_per_s=10 --set analysis.every_steps=100)
 MPI=(mpirun --oversubscribe)
 
 same() {  # same <reference run> <run>
   cmp "$1/timeseries.csv" "$2/timeseries.csv"
+  # the in-run analysis of the state gathered to rank 0: the same bytes on any rank count
+  cmp "$1/analysis_series.csv" "$2/analysis_series.csv"
   h5diff "$1/checkpoint.h5" "$2/checkpoint.h5"
   local n=0
   for f in "$1"/snapshots/*.h5; do h5diff "$f" "$2/snapshots/$(basename "$f")"; n=$((n + 1)); done
