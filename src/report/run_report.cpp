@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "io/snapshot_hdf5.h"
 #include "report/analysis_results.h"
+#include "report/analysis_series_data.h"
 #include "report/breakage_data.h"
 #include "report/force_network_view.h"
 #include "report/report_page.h"
@@ -361,6 +362,8 @@ json collect_report_data(const fs::path& run_dir_in, const ReportOptions& option
     data["cluster_shapes"] = nullptr;
   }
   data["breakage"] = breakage_block(run_dir, analysis, options.significant_digits);  // bonds only
+  // The in-run series ([analysis] every_steps), when the run wrote one.
+  data["analysis_series"] = analysis_series_block(run_dir, ts ? &*ts : nullptr, options.significant_digits);
 
   // Networks: steps known from the analysis or from the snapshot files.
   std::vector<std::int64_t> steps;

@@ -14,9 +14,12 @@ import { join } from 'node:path';
 import { GOUGE, SOURCE, openPage, plotTraces } from './browser_page.mjs';
 import { tickLabelMismatches, horizontalOverflow, networkFill } from './page_layout.mjs';
 
-// 300 particles, a few thousand steps: about 2 s of simulation, four snapshots.
+// 300 particles, a few thousand steps: about 2 s of simulation, four snapshots, and the in-run
+// series at every timeseries.csv row (analysis_series.csv).
+const SERIES_EVERY_STEPS = 200;
 const TINY_CELL = ['cell.particles=300', 'cell.length_x_diameters=8', 'cell.width_y_diameters=5',
-  'run.shear_strain=0.05', 'output.snapshot_every_steps=3000', 'loading.approach_velocity_m_per_s=10'];
+  'run.shear_strain=0.05', 'output.snapshot_every_steps=3000', 'loading.approach_velocity_m_per_s=10',
+  `analysis.every_steps=${SERIES_EVERY_STEPS}`];
 
 let dir, run, browser, page;
 let problems = [];
@@ -68,13 +71,43 @@ test('per-snapshot figures: one point per row of analysis/per_snapshot.csv', asy
   const percolation = await traces('fig-percolation-strain');
   assert.equal(percolation.find((t) => t.name === 'K+1').n, n);
   assert.equal(percolation.find((t) => t.name.startsWith('F_c(rel)')).n, n);
-  assert.equal((await traces('fig-k-vs-fc'))[0].n, n);
+  assert.equal((await traces('fig-k-vs-fc')).find((t) => t.name === 'snapshots').n, n);
   for (const t of await traces('fig-forces-strain')) assert.equal(t.n, n, t.name);
   assert.equal((await traces('fig-fabric-angle'))[0].n, n);
   // And the values: K+1 as the CSV has it, snapshot by snapshot.
   const k = per.columns.indexOf('K_plus_1');
-  const shown = await page.evaluate(() => document.getElementById('fig-percolation-strain').data[0].y);
+  const shown = await page.evaluate(() => document.getElementById('fig-percolation-strain').data.find((t) => t.name === 'K+1').y);
   assert.deepEqual(shown, per.rows.map((r) => Number(r[k])));
+});
+
+test('the in-run series: every shear sample of analysis_series.csv under the snapshots, joined by step', async () => {
+  const series = readCsv(join(run, 'analysis_series.csv'));
+  const ts = readCsv(join(run, 'timeseries.csv'));
+  const shear = new Map(ts.rows.filter((r) => r[ts.columns.indexOf('stage')] === 'shear')
+    .map((r) => [r[ts.columns.indexOf('step')], Number(r[ts.columns.indexOf('shear_strain')])]));
+  const rows = series.rows.filter((r) => shear.has(r[0]));
+  assert.ok(rows.length > 10 && rows.length < series.rows.length, `${rows.length} shear samples of ${series.rows.length}`);
+  const cell = (r, name) => { const v = r[series.columns.indexOf(name)]; return v === '' ? null : Number(v); };
+  const drawn = await page.evaluate(() => document.getElementById('fig-percolation-strain').data
+    .map((t) => ({ name: t.name, x: t.x, y: t.y, mode: t.mode })));
+  const byName = (name) => drawn.find((t) => t.name === name);
+  const every = ` (every ${SERIES_EVERY_STEPS} steps)`;
+  const sameDigits = (v) => (v === null ? null : Number(v.toPrecision(6))); // the report's rounding
+  for (const [name, column] of [['K+1', 'K_plus_1'], ['backbone', 'backbone'], ['chain length', 'chain_length'],
+    ['F_c/F_max', 'F_c_rel']]) {
+    const t = byName(name + every);
+    assert.ok(t, `${name}${every} among ${drawn.map((d) => d.name).join(', ')}`);
+    assert.equal(t.mode, 'lines');
+    assert.deepEqual(t.y, rows.map((r) => sameDigits(cell(r, column))), name);
+    assert.deepEqual(t.x, rows.map((r) => sameDigits(shear.get(r[0]))), name);
+  }
+  // The snapshots as markers, drawn after (on top of) the series' lines.
+  const k = drawn.findIndex((t) => t.name === 'K+1');
+  assert.equal(drawn[k].mode, 'markers');
+  assert.ok(k > drawn.findIndex((t) => t.name === 'K+1' + every));
+  const kvs = await page.evaluate(() => document.getElementById('fig-k-vs-fc').data.map((t) => ({ name: t.name, n: t.x.length })));
+  assert.deepEqual(kvs.map((t) => t.name), ['samples' + every, 'snapshots']);
+  assert.equal(kvs[0].n, rows.filter((r) => cell(r, 'K_plus_1') !== null && cell(r, 'F_c_rel') !== null).length);
 });
 
 // The spanning cluster at F_t = F_c of one network file, two ways: the analysis's labels, and
@@ -194,7 +227,9 @@ test('K+1 against F_c(rel): every point, the strain-0 one too, is drawn in a gre
   const strain = per.columns.indexOf('shear_strain');
   assert.equal(Number(per.rows[0][strain]), 0); // the snapshot at the end of compaction
   const fills = await page.$$eval('#fig-k-vs-fc .scatterlayer path.point', (points) => points.map((p) => getComputedStyle(p).fill));
-  assert.equal(fills.length, per.rows.length);
+  const snapshotPoints = await page.$$eval('#fig-k-vs-fc .scatterlayer g.trace:last-of-type path.point', (points) => points.length);
+  assert.equal(snapshotPoints, per.rows.length); // the snapshots, drawn last (over the series' samples)
+  assert.ok(fills.length > per.rows.length, `${fills.length} points: the series' samples too`);
   const background = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
   assert.equal(background, 'rgb(255, 255, 255)');
   for (const f of fills) {

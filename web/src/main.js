@@ -162,24 +162,48 @@ function drawPercolationStrain(data, ts, idx, win) {
   }
   const pk = range(p.step.length).filter((k) => inWindow(p.shear_strain[k], win));
   const x = pk.map((k) => p.shear_strain[k]);
-  const traces = [
-    { x, y: pk.map((k) => p.k_plus_1[k]), name: 'K+1', type: 'scatter', mode: 'lines+markers', yaxis: 'y',
-      line: { color: '#e6372e' }, hovertemplate: 'γ=%{x:.4g}: K+1=%{y}<extra></extra>' },
-  ];
+  // The in-run series ([analysis] every_steps): every sample as a line, the snapshots as
+  // markers on top (drawn after), so that the two can be compared.
+  const series = data.analysis_series;
+  const sk = series ? range(series.step.length).filter((k) => inWindow(series.shear_strain[k], win)) : [];
+  const withSeries = sk.length > 0;
+  const every = withSeries && series.every_steps ? ` (every ${series.every_steps} steps)` : ' (in-run series)';
+  const sx = sk.map((k) => series.shear_strain[k]);
+  const mode = withSeries ? 'markers' : 'lines+markers';
+  const traces = [];
+  if (withSeries) {
+    const seriesLine = (key, name, axis, line) => ({ x: sx, y: sk.map((k) => series[key][k]), name: `${name}${every}`,
+      type: 'scatter', mode: 'lines', yaxis: axis, line: { width: 1, ...line },
+      hovertemplate: `γ=%{x:.4g}: ${name}=%{y:.4g}<extra>${every.trim()}</extra>` });
+    traces.push(seriesLine('k_plus_1', 'K+1', 'y', { color: '#e6372e' }));
+    if (series.backbone.some((v) => v !== null)) {
+      traces.push(seriesLine('backbone', 'backbone', 'y', { color: '#e6372e', dash: 'dash' }),
+        seriesLine('chain_length', 'chain length', 'y', { color: '#e6372e', dash: 'dot' }));
+    }
+    traces.push(seriesLine('f_c_rel', 'F_c/F_max', 'y2', { color: '#3b7ddd' }));
+  }
+  // (with the series the snapshots are outlined markers; without it, as before the series)
+  const marked = (colour, symbol) => (withSeries ? { marker: { color: colour, symbol, line: { width: 1, color: '#1b1f24' } } } : {});
+  traces.push(
+    { x, y: pk.map((k) => p.k_plus_1[k]), name: 'K+1', type: 'scatter', mode, yaxis: 'y',
+      line: { color: '#e6372e' }, ...marked('#e6372e', 'circle'),
+      hovertemplate: 'γ=%{x:.4g}: K+1=%{y}<extra></extra>' },
+  );
   // Inside the K+1 cluster (analysis.md): the particles on some bottom-to-top path, and the
   // fewest on one; on K+1's axis. (Absent from analyses made before they were measured.)
   if (p.backbone && p.backbone.some((v) => v !== null)) {
     traces.push(
-      { x, y: pk.map((k) => p.backbone[k]), name: 'backbone', type: 'scatter', mode: 'lines+markers',
+      { x, y: pk.map((k) => p.backbone[k]), name: 'backbone', type: 'scatter', mode,
         yaxis: 'y', line: { color: '#e6372e', dash: 'dash' }, marker: { symbol: 'square-open' },
         hovertemplate: 'γ=%{x:.4g}: backbone=%{y}<extra></extra>' },
-      { x, y: pk.map((k) => p.chain_length[k]), name: 'chain length', type: 'scatter', mode: 'lines+markers',
+      { x, y: pk.map((k) => p.chain_length[k]), name: 'chain length', type: 'scatter', mode,
         yaxis: 'y', line: { color: '#e6372e', dash: 'dot' }, marker: { symbol: 'triangle-up-open' },
         hovertemplate: 'γ=%{x:.4g}: chain length=%{y}<extra></extra>' });
   }
   traces.push(
-    { x, y: pk.map((k) => p.f_c_rel[k]), name: 'F_c(rel) = F_c/F_max', type: 'scatter', mode: 'lines+markers',
-      yaxis: 'y2', line: { color: '#3b7ddd' }, hovertemplate: 'γ=%{x:.4g}: F_c/F_max=%{y:.4g}<extra></extra>' });
+    { x, y: pk.map((k) => p.f_c_rel[k]), name: 'F_c(rel) = F_c/F_max', type: 'scatter', mode,
+      yaxis: 'y2', line: { color: '#3b7ddd' }, ...marked('#3b7ddd', 'square'),
+      hovertemplate: 'γ=%{x:.4g}: F_c/F_max=%{y:.4g}<extra></extra>' });
   if (ts && ts.rows) {
     const tk = range(ts.rows).filter((k) => inWindow(ts.shear_strain[k], win));
     traces.push({ x: tk.map((k) => ts.shear_strain[k]), y: tk.map((k) => ts.friction[k]), name: 'friction',
@@ -192,15 +216,31 @@ function drawPercolationStrain(data, ts, idx, win) {
     yaxis: { title: { text: 'K+1, backbone, chain (particles)', font: { color: '#e6372e' } } },
     yaxis2: rightAxis({ title: { text: 'F_c / F_max' }, anchor: 'x' }),
     yaxis3: rightAxis({ title: { text: 'friction' }, position: 0.95, anchor: 'free' }),
+    // (twice the entries with the series: two rows, at the figure's foot, below the axis title)
+    ...(withSeries ? { legend: { orientation: 'h', yref: 'container', y: 0, yanchor: 'bottom' },
+      margin: { l: 64, r: 24, t: 36, b: 112 } } : {}),
   }, 'percolation-strain');
-  plot('fig-k-vs-fc', [{
+  // Every percolating sample of the series as a small point under the snapshots, one strain scale.
+  const kvs = [];
+  const allStrains = x.concat(withSeries ? sx : []);
+  const scale = { cmin: Math.min(...allStrains), cmax: Math.max(...allStrains) };
+  if (withSeries) {
+    const ok = sk.filter((k) => series.k_plus_1[k] !== null && series.f_c_rel[k] !== null);
+    kvs.push({ x: ok.map((k) => series.f_c_rel[k]), y: ok.map((k) => series.k_plus_1[k]), type: 'scatter',
+      mode: 'markers', name: `samples${every}`,
+      marker: { size: 4, color: ok.map((k) => series.shear_strain[k]), colorscale: STRAIN_GREYS, ...scale },
+      text: ok.map((k) => `γ=${fmt(series.shear_strain[k], 4)}`),
+      hovertemplate: '%{text}: F_c/F_max=%{x:.4g}, K+1=%{y}<extra>sample</extra>' });
+  }
+  kvs.push({
     x: pk.map((k) => p.f_c_rel[k]), y: pk.map((k) => p.k_plus_1[k]), type: 'scatter', mode: 'markers',
-    marker: { size: 8, color: x, colorscale: STRAIN_GREYS, showscale: true,
+    marker: { size: 8, color: x, colorscale: STRAIN_GREYS, showscale: true, ...(withSeries ? scale : {}),
       colorbar: { title: { text: 'strain' } }, line: { width: 1, color: '#1b1f24' } },
     text: x.map((v) => `γ=${fmt(v, 4)}`), name: 'snapshots',
     hovertemplate: '%{text}: F_c/F_max=%{x:.4g}, K+1=%{y}<extra></extra>',
-  }], {
-    title: { text: 'K+1 against F_c(rel)' },
+  });
+  plot('fig-k-vs-fc', kvs, {
+    title: { text: 'K+1 against F_c(rel)' }, ...(withSeries ? { showlegend: true } : {}),
     xaxis: { title: { text: 'F_c / F_max' } }, yaxis: { title: { text: 'K+1 (particles)' } },
   }, 'k-vs-fc');
   const forceTrace = (key, name, colour) => ({ x, y: pk.map((k) => p[key][k]), name, type: 'scatter',
