@@ -8,7 +8,6 @@
 
 #include <fmt/format.h>
 
-#include "analysis/analysis_series.h"
 #include "core/error.h"
 
 namespace gouge {
@@ -28,7 +27,7 @@ json count(double v) { return std::isfinite(v) ? json(std::int64_t(v)) : json(nu
 }  // namespace
 
 json analysis_series_block(const fs::path& run_dir, const TimeseriesTable* timeseries, int significant_digits) {
-  const fs::path file = run_dir / analysis::kAnalysisSeriesFile;
+  const fs::path file = run_dir / "analysis_series.csv";  // (analysis/analysis_series writes it)
   if (!fs::exists(file)) return nullptr;
   const TimeseriesTable series = read_timeseries_csv(file);  // (numbers by column name; a torn last row left out)
   for (const char* name : {"step", "shear_strain", "K_plus_1", "F_c", "F_c_rel"})
