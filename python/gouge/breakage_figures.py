@@ -7,7 +7,12 @@ beside the paper's (gouge.paper_figures) when the run has bonds:
   size_distribution   N(>=d), the number of fragments at least d across, on log-log axes at a
                       few strains (analysis/fragments/snapshot_<step>.csv), each with its fitted
                       power law N = n_tail (d / x_min)^-D above x_min
-A run without bonds (no bond columns in timeseries.csv, no analysis/fragments.csv) gets neither.
+  fracture_networks   the force network just before against just after each fracture event that
+                      split a fragment (analysis/fracture_networks.csv: F_c, F_c/F_max, K+1 of the
+                      in-run series around each event), one point per event on the line y = x,
+                      with the rises and falls and the sign test of fracture_network_change.csv;
+                      only when the run had the in-run series (analysis.every_steps)
+A run without bonds (no bond columns in timeseries.csv, no analysis/fragments.csv) gets none.
 """
 from pathlib import Path
 
@@ -133,4 +138,47 @@ def size_distribution(folder, figure, strains=None):
     ax.set_xlabel("fragment diameter d (μm)")
     ax.set_ylabel("N(≥d) (fragments)")
     ax.legend(fontsize=6)
+    return fig
+
+
+FRACTURE_NETWORK_PANELS = (("F_c", "F$_c$ (N)"), ("F_c_rel", "F$_c$/F$_{max}$"), ("K_plus_1", "K+1 (particles)"))
+
+
+def _analysis_table(folder, name):
+    path = Path(folder) / "analysis" / name
+    return pd.read_csv(path) if path.is_file() else None
+
+
+def has_fracture_networks(folder):
+    """Whether `gouge analyze` wrote analysis/fracture_networks.csv (a breakable run with the
+    in-run series)."""
+    return (Path(folder) / "analysis" / "fracture_networks.csv").is_file()
+
+
+def fracture_networks(folder, figure):
+    """After against before for F_c, F_c/F_max and K+1 at every splitting event (None without
+    analysis/fracture_networks.csv or without an event in it)."""
+    events = _analysis_table(folder, "fracture_networks.csv")
+    if events is None or events.empty:
+        return None
+    change = _analysis_table(folder, "fracture_network_change.csv")
+    fig = figure("fracture_networks")
+    axes = fig.subplots(1, len(FRACTURE_NETWORK_PANELS))
+    for ax, (metric, label) in zip(axes, FRACTURE_NETWORK_PANELS):
+        if f"{metric}_before" not in events:
+            ax.set_axis_off()
+            continue
+        before = events[f"{metric}_before"].to_numpy(dtype=float)
+        after = events[f"{metric}_after"].to_numpy(dtype=float)
+        known = np.isfinite(before) & np.isfinite(after)
+        ax.plot(before[known], after[known], "o", ms=2.5, color="C3", alpha=0.7)
+        if known.any():
+            lo = min(before[known].min(), after[known].min())
+            hi = max(before[known].max(), after[known].max())
+            ax.plot([lo, hi], [lo, hi], color="0.5", lw=0.6)  # no change
+        ax.set_xlabel(f"{label} before")
+        ax.set_ylabel(f"{label} after")
+        if change is not None and metric in set(change["metric"]):
+            row = change[change["metric"] == metric].iloc[0]
+            ax.set_title(f"{int(row['rises'])} up, {int(row['falls'])} down, p = {row['sign_test_p']:.2g}", fontsize=6)
     return fig

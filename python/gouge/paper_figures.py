@@ -25,6 +25,8 @@ Of a campaign's output folder (figs_s1_s2.csv, docs/campaign.md):
 Of a run of breakable grains also (gouge.breakage_figures; none for a run without bonds):
   breakage_vs_strain   friction, broken bonds and the fractal dimension D against strain
   size_distribution    N(>=d) of the fragments at a few strains, log-log, with the fitted power law
+  fracture_networks    F_c, F_c/F_max, K+1 just before against just after each grain split (with the
+                       in-run series, analysis.every_steps, only)
 Each is one file, one journal column wide (3.5 in, 89 mm), 8 pt text.
 """
 import argparse
@@ -50,7 +52,7 @@ from .run import Run
 COLUMN_WIDTH_IN = 3.5  # one journal column (AGU, Elsevier: 84-90 mm)
 PNG_DPI = 600
 HEIGHT_IN = {"fig4_friction": 3.2, "fig5_orientation": 3.4, "fig6a_kp1_fc_friction": 3.2,
-             "breakage_vs_strain": 3.6}  # others: DEFAULT_HEIGHT_IN
+             "breakage_vs_strain": 3.6, "fracture_networks": 1.6}  # others: DEFAULT_HEIGHT_IN
 DEFAULT_HEIGHT_IN = 2.6
 STYLE = {"font.size": 8, "axes.labelsize": 8, "legend.fontsize": 7, "xtick.labelsize": 7,
          "ytick.labelsize": 7, "lines.linewidth": 1.0, "axes.linewidth": 0.6,
@@ -518,6 +520,8 @@ def make_figures(run, strain_window=None):
             drawn["breakage_vs_strain"] = breakage_figures.breakage_vs_strain(
                 folder, _figure, lambda ax: _window_band(ax, strain_window))
             drawn["size_distribution"] = breakage_figures.size_distribution(folder, _figure)
+            if breakage_figures.has_fracture_networks(folder):
+                drawn["fracture_networks"] = breakage_figures.fracture_networks(folder, _figure)
         for name, fig in drawn.items():
             if fig is None:
                 figures.missing[name] = "no data to draw"

@@ -1,5 +1,6 @@
 #include "analysis/bond_edges.h"
 
+#include <cmath>
 #include <string>
 
 #include "analysis/particle_index.h"
@@ -35,6 +36,11 @@ BondedParticleNetwork with_bonds_as_contacts(const Snapshot& s) {
     const Vec3 branch = minimum_image(s.box, xi, p.position_m[std::size_t(j)]);
     const double length = norm(branch);
     const Vec3 f = b.force_on_i_n[k];
+    if (!std::isfinite(f.x) || !std::isfinite(f.y) || !std::isfinite(f.z))
+      throw Error("snapshot step " + std::to_string(s.step) + ": bond " + std::to_string(k) +
+                  " has no force (not a number; bonds read from another code's files carry none): "
+                  "the particle level with bonds needs the bonds' forces; --network-level fragments "
+                  "does not");
     // The axial part; a bond of zero length (never in a real aggregate) is all axial.
     const Vec3 axial = length > 0 ? dot(f, branch / length) * (branch / length) : f;
     c.id_i.push_back(b.id_i[k]);

@@ -239,7 +239,7 @@ FractureEvents group_fracture_events(const std::vector<BondBreakRecord>& breaks,
                                                           : "mixed";
     if (friction) {
       const auto [before, after] = rows_around(*friction, e.first_step, e.last_step);
-      if (before) e.friction_before = before->friction;
+      if (before) e.friction_before = before->friction, e.stage = before->stage;
       if (after) e.friction_after = after->friction;
     }
     out.events.push_back(std::move(e));
@@ -280,17 +280,17 @@ std::string fracture_events_csv(const FractureEvents& events) {
   std::string csv =
       "event,first_step,last_step,time_s,shear_strain,centre_x_m,centre_y_m,centre_z_m,extent_m,"
       "breaks,tension_breaks,shear_breaks,dominant_mode,grains,energy_released_j,splits,"
-      "largest_piece_split_off,friction_before,friction_after\n";
+      "largest_piece_split_off,friction_before,friction_after,stage\n";
   for (std::size_t k = 0; k < events.events.size(); ++k) {
     const FractureEvent& e = events.events[k];
     csv += fmt::format("{},{},{},{},{},{},{},{},{},", k, e.first_step, e.last_step, csv_cell(e.time_s),
                        csv_cell(e.shear_strain), csv_cell(e.centre_m.x), csv_cell(e.centre_m.y),
                        csv_cell(e.centre_m.z), csv_cell(e.extent_m));
-    csv += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", e.breaks, e.tension_breaks, e.shear_breaks,
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", e.breaks, e.tension_breaks, e.shear_breaks,
                        e.dominant_mode, e.grains, csv_cell(e.energy_released_j),
                        e.splits < 0 ? std::string() : std::to_string(e.splits),
                        e.splits < 0 ? std::string() : std::to_string(e.largest_piece_split_off),
-                       csv_cell(e.friction_before), csv_cell(e.friction_after));
+                       csv_cell(e.friction_before), csv_cell(e.friction_after), e.stage);
   }
   return csv;
 }

@@ -57,8 +57,10 @@ struct FractureEvent {
   // any of them split off (the smaller side: 1-2 particles is a chip, more is a split grain).
   std::int64_t splits = -1;
   std::uint32_t largest_piece_split_off = 0;
-  // Friction at the timeseries rows around the first break (NaN without timeseries.csv).
+  // Friction at the timeseries rows around the first break (NaN without timeseries.csv), and
+  // the stage of the row before it (empty without a stage column).
   double friction_before = NAN, friction_after = NAN;
+  std::string stage;
 };
 
 struct FractureEvents {

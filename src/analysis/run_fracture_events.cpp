@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/analysis_series.h"
 #include "analysis/csv_cell.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -65,6 +66,14 @@ std::optional<FractureSummary> write_fracture_events(const fs::path& run_dir,
   const fs::path dir = run_dir / "analysis";
   fs::create_directories(dir);
   write_text_atomically(dir / "fracture_events.csv", fracture_events_csv(events));
+  if (fs::exists(run_dir / kAnalysisSeriesFile)) {
+    s.has_series = true;
+    const FractureNetworks networks =
+        networks_around_splits(events, read_timeseries_csv(run_dir / kAnalysisSeriesFile));
+    s.network_changes = networks.changes;
+    write_text_atomically(dir / "fracture_networks.csv", fracture_networks_csv(networks, events));
+    write_text_atomically(dir / "fracture_network_change.csv", fracture_network_change_csv(networks));
+  }
   const EventsAgainstFriction& f = s.friction;
   write_text_atomically(
       dir / "fracture_summary.csv",

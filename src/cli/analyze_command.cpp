@@ -240,12 +240,22 @@ void print_run(const RunAnalysis& run, const AnalyzeArgs& args, const std::optio
                  "(binomial p = {})", f->friction.in_drops, f->friction.events,
                  num(f->friction.drop_share, "{:.3f}"), num(f->friction.binomial_p, "{:.2g}"));
     fmt::print("\n");
+    if (f->has_series) {
+      fmt::print("The network around each split (analysis_series.csv: the sample before -> after; sign test p):\n");
+      for (const auto& c : f->network_changes)
+        fmt::print("  {:<26} rises {:>4}  falls {:>4} of {:>4} events  p = {:<9}  mean {} -> {}\n", c.metric,
+                   c.rises, c.falls, c.events, num(c.sign_test_p, "{:.2g}"), num(c.mean_before),
+                   num(c.mean_after));
+    }
   }
   if (written)
     fmt::print("Wrote {}/analysis/ (per_snapshot.csv, snapshots.jsonl, network/, summary_table2.csv/.md, "
                "correlations.csv, friction_drops.csv{}{}{})\n", written->string(),
                bonded != run.snapshots.rend() ? ", fragments.csv, fragments/" : "",
-               run.fracture_events ? ", fracture_events.csv, fracture_summary.csv" : "",
+               !run.fracture_events             ? ""
+               : run.fracture_events->has_series ? ", fracture_events.csv, fracture_summary.csv, "
+                                                    "fracture_networks.csv, fracture_network_change.csv"
+                                                  : ", fracture_events.csv, fracture_summary.csv",
                levels > 0 ? ", network_levels.csv" : "");
   else
     fmt::print("No files written (-o DIR writes DIR/snapshots/ and DIR/analysis/).\n");

@@ -10,8 +10,10 @@
 #include <sstream>
 
 #include "analysis/fracture_events.h"
+#include "analysis/fracture_networks.h"
 #include "analysis/friction_drops.h"
 #include "core/error.h"
+#include "io/timeseries_table.h"
 #include "network_builder.h"
 
 namespace gouge::analysis {
@@ -248,7 +250,7 @@ TEST(FractureEvents, SplitsFromTheReplay) {
   EXPECT_EQ(ev.events[0].largest_piece_split_off, 1u);
   const std::string csv = fracture_events_csv(ev);
   EXPECT_NE(csv.find("\n0,1,2,"), std::string::npos);
-  EXPECT_NE(csv.find(",tension,1,0,2,1,,\n"), std::string::npos) << csv;  // no friction: empty
+  EXPECT_NE(csv.find(",tension,1,0,2,1,,,\n"), std::string::npos) << csv;  // no friction: empty
 }
 
 TEST(BinomialTest, ExactTwoSided) {
@@ -289,6 +291,54 @@ TEST(FractureEvents, AgainstFriction) {
   EXPECT_DOUBLE_EQ(r.drop_share, 0.4);  // 4 of the 10 intervals from 0 to 1000
   EXPECT_NEAR(r.binomial_p, binomial_two_sided_p(4, 5, 0.4), 1e-15);
   EXPECT_LT(r.binomial_p, 0.2);
+}
+
+TEST(FractureNetworks, SamplesAroundEachSplitAndTheSignTest) {
+  // Series every 10 steps; three splitting events and one that split nothing.
+  std::istringstream text(
+      "step,time_s,shear_strain,F_c,K_plus_1\n"
+      "0,0,0,5,100\n10,0,0,6,110\n20,0,0,4,150\n30,0,0,3,\n40,0,0,7,90\n50,0,0,8,95\n");
+  const gouge::TimeseriesTable series = gouge::read_timeseries_csv(text, "analysis_series.csv");
+  FractureEvents ev;
+  const auto event = [&](std::int64_t first, std::int64_t last, std::int64_t splits) {
+    FractureEvent e;
+    e.first_step = first;
+    e.last_step = last;
+    e.splits = splits;
+    e.breaks = 1;
+    ev.events.push_back(e);
+  };
+  event(12, 15, 1);   // 10 -> 20: F_c 6 -> 4 falls, K+1 110 -> 150 rises
+  event(20, 20, 2);   // a break at a sample's step: 10 -> 30 (both sides strictly outside)
+  event(33, 41, 1);   // 30 -> 50: F_c 3 -> 8 rises, K+1 unknown before
+  event(42, 43, 0);   // split nothing: left out
+  event(55, 56, 1);   // no sample after: left out
+  event(-5, 2, 1);    // no sample before: left out
+  const FractureNetworks n = networks_around_splits(ev, series);
+  EXPECT_EQ(n.metrics, (std::vector<std::string>{"F_c", "K_plus_1"}));
+  ASSERT_EQ(n.events.size(), 3u);
+  EXPECT_EQ(n.events[0].step_before, 10);
+  EXPECT_EQ(n.events[0].step_after, 20);
+  EXPECT_EQ(n.events[1].step_before, 10);
+  EXPECT_EQ(n.events[1].step_after, 30);
+  EXPECT_EQ(n.events[2].step_before, 30);
+  EXPECT_EQ(n.events[2].step_after, 50);
+  ASSERT_EQ(n.changes.size(), 2u);
+  const NetworkChangeAtSplits& fc = n.changes[0];
+  EXPECT_EQ(fc.events, 3u);
+  EXPECT_EQ(fc.falls, 2u);  // 6 -> 4, 6 -> 3
+  EXPECT_EQ(fc.rises, 1u);  // 3 -> 8
+  EXPECT_DOUBLE_EQ(fc.sign_test_p, sign_test_two_sided_p(1, 3));
+  EXPECT_DOUBLE_EQ(fc.mean_before, 5.0);
+  EXPECT_DOUBLE_EQ(fc.mean_after, 5.0);
+  const NetworkChangeAtSplits& k = n.changes[1];
+  EXPECT_EQ(k.events, 1u);  // 10 -> 20 only: 10 -> 30 and 30 -> 50 have an empty K+1
+  EXPECT_EQ(k.rises, 1u);
+  const std::string csv = fracture_networks_csv(n, ev);
+  EXPECT_NE(csv.find("event,first_step,last_step,stage,splits,breaks,step_before,step_after,F_c_before,"
+                     "F_c_after,K_plus_1_before,K_plus_1_after\n0,12,15,,1,1,10,20,6,4,110,150\n"),
+            std::string::npos) << csv;
+  EXPECT_NE(fracture_network_change_csv(n).find("\nK_plus_1,1,1,0,1,110,150\n"), std::string::npos);
 }
 
 }  // namespace

@@ -354,6 +354,14 @@ TEST(BondEdges, BondsWithoutForcesAreAClearError) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("bonds/force_on_i"), std::string::npos) << e.what();
   }
+  // Bonds read from another code's files: present, but their forces are NaN.
+  b.snapshot.bonds.force_on_i_n.assign(1, Vec3{NAN, NAN, NAN});
+  try {
+    with_bonds_as_contacts(b.snapshot);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("has no force"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(parse_network_level("grains"), Error);
   EXPECT_EQ(parse_network_level("fragments"), NetworkLevel::fragments);
 }

@@ -147,6 +147,14 @@ TEST(FragmentRun, FractureEventsSplitsAreTheFragmentsGained) {
     }
   ASSERT_LT(step, 2000);
   write_bond_breaks(run / "bond_breaks.h5", breaks);
+  // A time series in shear and an in-run series every 10 steps whose K+1 is its step / 10.
+  std::string timeseries = "step,stage,shear_strain,friction\n", series = "step,time_s,shear_strain,K_plus_1\n";
+  for (int k = 100; k <= 200; ++k) {
+    timeseries += fmt::format("{},shear,{},0.5\n", 10 * k, 1e-3 * k);
+    series += fmt::format("{},0,{},{}\n", 10 * k, 1e-3 * k, k);
+  }
+  std::ofstream(run / "timeseries.csv") << timeseries;
+  std::ofstream(run / "analysis_series.csv") << series;
   RunOptions options;
   options.fracture_events.max_gap_steps = 0;  // only breaks of the same step join
   const RunAnalysis result = analyze_run(run, options);
@@ -175,6 +183,25 @@ TEST(FragmentRun, FractureEventsSplitsAreTheFragmentsGained) {
   const std::size_t gained = result.snapshots[1].fragments->fragments - result.snapshots[0].fragments->fragments;
   EXPECT_GT(gained, 0u);
   EXPECT_EQ(split_sum, gained);
+  // The network around each split: every splitting event, its samples the nearest outside it.
+  ASSERT_TRUE(f.has_series);
+  const auto networks = lines_of(run / "analysis" / "fracture_networks.csv");
+  ASSERT_EQ(networks.size(), f.splitting_events + 1);
+  EXPECT_EQ(networks[0], "event,first_step,last_step,stage,splits,breaks,step_before,step_after,K_plus_1_before,K_plus_1_after");
+  for (std::size_t k = 1; k < networks.size(); ++k) {
+    std::vector<std::string> c;
+    std::stringstream line(networks[k]);
+    for (std::string x; std::getline(line, x, ',');) c.push_back(x);
+    ASSERT_EQ(c.size(), 10u);
+    const long first = std::stol(c[1]), last = std::stol(c[2]), before = std::stol(c[6]), after = std::stol(c[7]);
+    EXPECT_EQ(c[3], "shear");
+    EXPECT_EQ(before, (first - 1) / 10 * 10);  // the last sample before the first break
+    EXPECT_EQ(after, (last / 10 + 1) * 10);    // the first after the last
+    EXPECT_EQ(std::stol(c[8]), before / 10);
+    EXPECT_EQ(std::stol(c[9]), after / 10);
+  }
+  ASSERT_EQ(f.network_changes.size(), 1u);
+  EXPECT_EQ(f.network_changes[0].rises, f.splitting_events);  // K+1 grows with the step
   const auto summary = lines_of(run / "analysis" / "fracture_summary.csv");
   ASSERT_EQ(summary.size(), 2u);
   EXPECT_EQ(summary[1].substr(0, std::to_string(breaks.size()).size() + 1), std::to_string(breaks.size()) + ",");

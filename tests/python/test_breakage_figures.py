@@ -120,3 +120,31 @@ def test_gouge_figures_writes_them_for_bonds_and_says_so_without(bonded_run, tin
     assert len(said) == 1 and "breakage_vs_strain" in said[0], p.stdout
     assert not breakage_figures.has_bonds(tiny_run)
     assert "breakage_vs_strain" not in paper_figures.make_figures(tiny_run)
+
+
+def test_fracture_networks_figure_is_each_events_before_and_after(bonded_run, tmp_path):
+    folder = tmp_path / "events"
+    shutil.copytree(bonded_run[0], folder)
+    assert not breakage_figures.has_fracture_networks(folder)
+    assert "fracture_networks" not in paper_figures.make_figures(folder)  # no series: no figure
+    events = pd.DataFrame({
+        "event": [0, 3, 7], "first_step": [1200, 2500, 4100], "last_step": [1210, 2600, 4150],
+        "splits": [1, 2, 1], "breaks": [4, 9, 2], "step_before": [1000, 2000, 4000],
+        "step_after": [2000, 3000, 5000],
+        "F_c_before": [2.0, 3.0, 2.5], "F_c_after": [1.5, 3.5, 2.0],
+        "F_c_rel_before": [0.3, 0.25, np.nan], "F_c_rel_after": [0.2, 0.3, 0.4],
+        "K_plus_1_before": [100, 120, 90], "K_plus_1_after": [150, 110, 200]})
+    events.to_csv(folder / "analysis" / "fracture_networks.csv", index=False)
+    pd.DataFrame({"metric": ["F_c", "F_c_rel", "K_plus_1"], "splitting_events": [3, 2, 3],
+                  "rises": [1, 1, 2], "falls": [2, 1, 1], "sign_test_p": [1.0, 1.0, 1.0],
+                  "mean_before": [2.5, 0.275, 103.3], "mean_after": [2.33, 0.25, 153.3]}).to_csv(
+        folder / "analysis" / "fracture_network_change.csv", index=False)
+    fig = paper_figures.make_figures(folder)["fracture_networks"]
+    fc, rel, kp1 = fig.axes
+    points = [l for l in fc.get_lines() if l.get_marker() == "o"][0]
+    np.testing.assert_allclose(points.get_xdata(), events["F_c_before"])
+    np.testing.assert_allclose(points.get_ydata(), events["F_c_after"])
+    points = [l for l in rel.get_lines() if l.get_marker() == "o"][0]
+    np.testing.assert_allclose(points.get_xdata(), [0.3, 0.25])  # the event without a value left out
+    np.testing.assert_allclose(points.get_ydata(), [0.2, 0.3])
+    assert kp1.get_title().startswith("2 up, 1 down")
