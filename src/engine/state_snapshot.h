@@ -10,4 +10,9 @@ namespace gouge {
 
 Snapshot snapshot_of(const Simulation& sim, double shear_strain);
 
+// The same through gather_whole_state (what a checkpoint gathers), on any rank count; on one
+// rank of spheres snapshot_of reads the state directly instead, with the same result
+// (tests/engine/state_snapshot_test.cpp), in a fraction of the time.
+Snapshot snapshot_of_gathered(const Simulation& sim, double shear_strain);
+
 }  // namespace gouge
