@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "analysis/csv_cell.h"
 #include "analysis/snapshot_measures.h"
 #include "core/atomic_file.h"
 #include "core/crc32.h"
@@ -88,7 +89,7 @@ AnalysisSeriesWriter AnalysisSeriesWriter::resume(const fs::path& path, const Ti
 }
 
 void AnalysisSeriesWriter::append(const SnapshotAnalysis& a) {
-  std::string text = fmt::format("{},{},{}", a.step, measure_cell(a.time_s), measure_cell(a.shear_strain));
+  std::string text = fmt::format("{},{},{}", a.step, csv_cell(a.time_s), csv_cell(a.shear_strain));
   for (const auto& m : snapshot_measures(a)) text += "," + m.text;
   text += "\n";
   const std::int64_t before = m_out.size();

@@ -26,11 +26,7 @@ BondedParticleNetwork with_bonds_as_contacts(const Snapshot& s) {
   const bool points = c.contact_point_m.size() == c.size();
   const bool overlaps = c.overlap_m.size() == c.size();
   for (std::size_t k = 0; k < b.size(); ++k) {
-    const std::int64_t i = index.find(b.id_i[k]), j = index.find(b.id_j[k]);
-    if (i < 0 || j < 0)
-      throw Error("snapshot step " + std::to_string(s.step) + ": bond " + std::to_string(k) +
-                  " names particle id " + std::to_string(i < 0 ? b.id_i[k] : b.id_j[k]) +
-                  ", which the snapshot does not hold");
+    const auto [i, j] = bond_ends(index, s, k);
     if (p.role[std::size_t(i)] != Role::gouge || p.role[std::size_t(j)] != Role::gouge) continue;
     const Vec3 xi = p.position_m[std::size_t(i)];
     const Vec3 branch = minimum_image(s.box, xi, p.position_m[std::size_t(j)]);

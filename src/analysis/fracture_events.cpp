@@ -111,11 +111,7 @@ std::vector<BreakSplit> replay_breaks(const std::vector<BondBreakRecord>& breaks
   };
   const auto& b = reference.bonds;
   for (std::size_t k = 0; k < b.size(); ++k) {
-    const std::int64_t i = index.find(b.id_i[k]), j = index.find(b.id_j[k]);
-    if (i < 0 || j < 0)
-      throw Error("snapshot step " + std::to_string(reference.step) + ": bond " + std::to_string(k) +
-                  " names particle id " + std::to_string(i < 0 ? b.id_i[k] : b.id_j[k]) +
-                  ", which the snapshot does not hold");
+    const auto [i, j] = bond_ends(index, reference, k);
     intact.insert(pair_key(b.id_i[k], b.id_j[k]));
     if (gouge_pair(i, j)) join(i, j);
   }

@@ -4,11 +4,12 @@
 
 #include <fmt/format.h>
 
+#include "analysis/csv_cell.h"
+
 namespace gouge::analysis {
 
 namespace {
 
-std::string cell(double x) { return std::isfinite(x) ? fmt::format("{:.10g}", x) : std::string(); }
 
 }  // namespace
 
@@ -52,10 +53,10 @@ std::string fragment_table_csv(const FragmentSet& set, const std::vector<std::ui
     const auto& g = f.gyration_m2;
     const bool known = origins && k < origins->size() && (*origins)[k] != no_fragment;
     fmt::format_to(std::back_inserter(csv), "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k + 1,
-                   f.particles, cell(f.volume_m3), cell(f.diameter_m),
-                   cell(cumulative.mass_fraction_finer[k]), cell(f.centre_m.x), cell(f.centre_m.y),
-                   cell(f.centre_m.z), cell(g[0]), cell(g[1]), cell(g[2]),
-                   cell(std::sqrt(g[0] + g[1] + g[2])),
+                   f.particles, csv_cell(f.volume_m3), csv_cell(f.diameter_m),
+                   csv_cell(cumulative.mass_fraction_finer[k]), csv_cell(f.centre_m.x), csv_cell(f.centre_m.y),
+                   csv_cell(f.centre_m.z), csv_cell(g[0]), csv_cell(g[1]), csv_cell(g[2]),
+                   csv_cell(std::sqrt(g[0] + g[1] + g[2])),
                    f.grain >= 0 ? std::to_string(f.grain) : std::string(), f.first_id,
                    known ? std::to_string((*origins)[k] + 1) : std::string());
   }

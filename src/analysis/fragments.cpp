@@ -83,11 +83,7 @@ FragmentSet find_fragments(const Snapshot& s, const BreakGrains* breaks) {
 
   OffsetUnionFind sets{std::uint32_t(n)};
   for (std::size_t k = 0; k < b.size(); ++k) {
-    const std::int64_t i = index.find(b.id_i[k]), j = index.find(b.id_j[k]);
-    if (i < 0 || j < 0)
-      throw Error("snapshot step " + std::to_string(s.step) + ": bond " + std::to_string(k) +
-                  " names particle id " + std::to_string(i < 0 ? b.id_i[k] : b.id_j[k]) +
-                  ", which the snapshot does not hold");
+    const auto [i, j] = bond_ends(index, s, k);
     // Bonds to plate particles (bonded rough plates) join no fragment.
     if (p.role[std::size_t(i)] != Role::gouge || p.role[std::size_t(j)] != Role::gouge) continue;
     ++out.intact_bonds;

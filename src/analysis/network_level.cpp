@@ -6,6 +6,7 @@
 
 #include "analysis/analysis_json.h"
 #include "analysis/bond_edges.h"
+#include "analysis/csv_cell.h"
 #include "analysis/fragment_network.h"
 #include "core/error.h"
 
@@ -81,7 +82,6 @@ NetworkLevelAnalysis analyze_network_level(const Snapshot& s, NetworkLevel level
 
 namespace {
 
-std::string cell(double x) { return std::isfinite(x) ? fmt::format("{:.10g}", x) : std::string(); }
 
 }  // namespace
 
@@ -102,8 +102,8 @@ std::string network_level_csv_cells(const NetworkLevelAnalysis& l) {
   std::string out = fmt::format(
       "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", network_level_name(l.level),
       a.graph.n_nodes, f.n, a.graph.n_edges, a.graph.n_top, a.graph.n_bottom, l.bond_edges,
-      l.internal_contacts, cell(f.F_mean), cell(f.F_max), cell(f.F_median), cell(a.sweep.F_c),
-      cell(f.F_max > 0 ? a.sweep.F_c / f.F_max : NAN), cell(f.F_mean > 0 ? a.sweep.F_c / f.F_mean : NAN),
+      l.internal_contacts, csv_cell(f.F_mean), csv_cell(f.F_max), csv_cell(f.F_median), csv_cell(a.sweep.F_c),
+      csv_cell(f.F_max > 0 ? a.sweep.F_c / f.F_max : NAN), csv_cell(f.F_mean > 0 ? a.sweep.F_c / f.F_mean : NAN),
       p ? std::to_string(a.sweep.K_plus_1()) : "", p ? std::to_string(l.K_plus_1_particles) : "",
       a.sweep.spanning_sizes_at_F_c.size(), a.sweep.network_contacts_at_F_c);
   for (const auto& t : a.thresholds) {
@@ -116,9 +116,9 @@ std::string network_level_csv_cells(const NetworkLevelAnalysis& l) {
   }
   const ThresholdResult* k = find_threshold(a, "1Fc");
   const ClusterGeometry* g = k && !k->spanning_geometry.empty() ? &k->spanning_geometry[0] : nullptr;
-  out += fmt::format(",{},{},{},{}", cell(a.orientation.fabric_strong.angle_deg),
-                     cell(g ? g->linearity : NAN), cell(g ? g->planarity : NAN),
-                     cell(g ? g->isotropy : NAN));
+  out += fmt::format(",{},{},{},{}", csv_cell(a.orientation.fabric_strong.angle_deg),
+                     csv_cell(g ? g->linearity : NAN), csv_cell(g ? g->planarity : NAN),
+                     csv_cell(g ? g->isotropy : NAN));
   return out;
 }
 

@@ -5,9 +5,11 @@
 #include <cstdint>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
+#include "core/snapshot.h"
 
 namespace gouge::analysis {
 
@@ -46,5 +48,18 @@ class ParticleIndex {
   std::vector<std::int64_t> m_table;
   std::unordered_map<std::int64_t, std::int64_t> m_map;
 };
+
+// The indices of bond k's two particles in the snapshot. Throws gouge::Error naming the bond
+// and the id the snapshot does not hold.
+inline std::pair<std::size_t, std::size_t> bond_ends(const ParticleIndex& index, const Snapshot& s,
+                                                     std::size_t k) {
+  const auto& b = s.bonds;
+  const std::int64_t i = index.find(b.id_i[k]), j = index.find(b.id_j[k]);
+  if (i < 0 || j < 0)
+    throw Error("snapshot step " + std::to_string(s.step) + ": bond " + std::to_string(k) +
+                " names particle id " + std::to_string(i < 0 ? b.id_i[k] : b.id_j[k]) +
+                ", which the snapshot does not hold");
+  return {std::size_t(i), std::size_t(j)};
+}
 
 }  // namespace gouge::analysis

@@ -9,6 +9,7 @@
 
 #include "analysis/analysis_json.h"
 #include "analysis/axis_angle.h"
+#include "analysis/csv_cell.h"
 #include "analysis/fragment_lineage.h"
 #include "analysis/snapshot_measures.h"
 #include "core/atomic_file.h"
@@ -160,7 +161,6 @@ std::vector<CorrelationRow> correlations(const MeasureSeries& s, const std::vect
   return out;
 }
 
-std::string cell(double x) { return measure_cell(x); }
 
 }  // namespace
 
@@ -320,10 +320,10 @@ void write_run_files(const fs::path& dir, const RunAnalysis& run, const RunOptio
   for (const auto& r : run.snapshots) {
     const auto& a = r.analysis;
     const auto& ts = r.timeseries;
-    csv += fmt::format("{},{},{},{},{},{},{},{},{},{}", a.step, cell(a.time_s), cell(a.shear_strain),
-                       ts ? ts->stage : "", cell(ts ? ts->friction : NAN),
-                       cell(ts ? ts->friction_top : NAN), cell(ts ? ts->friction_bottom : NAN),
-                       cell(ts ? ts->normal_stress_pa : NAN), cell(ts ? ts->shear_stress_pa : NAN),
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{}", a.step, csv_cell(a.time_s), csv_cell(a.shear_strain),
+                       ts ? ts->stage : "", csv_cell(ts ? ts->friction : NAN),
+                       csv_cell(ts ? ts->friction_top : NAN), csv_cell(ts ? ts->friction_bottom : NAN),
+                       csv_cell(ts ? ts->normal_stress_pa : NAN), csv_cell(ts ? ts->shear_stress_pa : NAN),
                        ts ? std::to_string(ts->step) : "");
     for (const auto& m : snapshot_measures(a)) csv += "," + m.text;
     csv += "," + r.file + "\n";
@@ -340,12 +340,12 @@ void write_run_files(const fs::path& dir, const RunAnalysis& run, const RunOptio
       "Fc_rel_std,Kp1_mean,Kp1_std,chain_length_mean,chain_length_std,backbone_mean,backbone_std,"
       "dangling_mean,dangling_std,non_percolating,friction_mean,friction_std";
   const std::vector<std::string> values = {
-      t.run, std::to_string(t.snapshots), cell(t.step_increment), cell(t.F_mean), cell(t.F_max),
-      cell(t.F_max_max), cell(t.Fc_abs_mean), cell(t.Fc_abs_std), cell(t.Fc_rel_mean),
-      cell(t.Fc_rel_std), cell(t.Kp1_mean), cell(t.Kp1_std), cell(t.chain_length_mean),
-      cell(t.chain_length_std), cell(t.backbone_mean), cell(t.backbone_std), cell(t.dangling_mean),
-      cell(t.dangling_std), std::to_string(t.non_percolating), cell(t.friction_mean),
-      cell(t.friction_std)};
+      t.run, std::to_string(t.snapshots), csv_cell(t.step_increment), csv_cell(t.F_mean), csv_cell(t.F_max),
+      csv_cell(t.F_max_max), csv_cell(t.Fc_abs_mean), csv_cell(t.Fc_abs_std), csv_cell(t.Fc_rel_mean),
+      csv_cell(t.Fc_rel_std), csv_cell(t.Kp1_mean), csv_cell(t.Kp1_std), csv_cell(t.chain_length_mean),
+      csv_cell(t.chain_length_std), csv_cell(t.backbone_mean), csv_cell(t.backbone_std), csv_cell(t.dangling_mean),
+      csv_cell(t.dangling_std), std::to_string(t.non_percolating), csv_cell(t.friction_mean),
+      csv_cell(t.friction_std)};
   write_text_atomically(dir / "summary_table2.csv", header + "\n" + fmt::format("{}", fmt::join(values, ",")) + "\n");
   std::string md = "| " + fmt::format("{}", fmt::join(std::vector<std::string>{
       "run", "snaps / t_inc", "F mean (N)", "F max (N)", "Fc abs mean (N)", "Fc abs std (N)",
@@ -369,14 +369,14 @@ void write_run_files(const fs::path& dir, const RunAnalysis& run, const RunOptio
   std::string corr = "metric,versus,method,lag,n,r,p_value\n";
   for (const auto& c : run.correlations)
     corr += fmt::format("{},{},{},{},{},{},{}\n", c.metric, c.versus, c.method, c.lag, c.value.n,
-                        cell(c.value.r), cell(c.value.p_value));
+                        csv_cell(c.value.r), csv_cell(c.value.p_value));
   write_text_atomically(dir / "correlations.csv", corr);
 
   std::string drops = "metric,friction_drops,rises,falls,sign_test_p,increments_n,increments_r,increments_p_value\n";
   for (const auto& d : run.friction_drops)
     drops += fmt::format("{},{},{},{},{},{},{},{}\n", d.metric, d.drops, d.rises, d.falls,
-                         cell(d.sign_test_p), d.increments.n, cell(d.increments.r),
-                         cell(d.increments.p_value));
+                         csv_cell(d.sign_test_p), d.increments.n, csv_cell(d.increments.r),
+                         csv_cell(d.increments.p_value));
   write_text_atomically(dir / "friction_drops.csv", drops);
 
   // Force networks of breakable grains at the levels asked for (--network-level).
@@ -384,8 +384,8 @@ void write_run_files(const fs::path& dir, const RunAnalysis& run, const RunOptio
     std::string levels = "step,time_s,shear_strain," + network_level_csv_header(options.analysis) + ",file\n";
     for (const auto& r : run.snapshots)
       for (const auto& l : r.levels)
-        levels += fmt::format("{},{},{},{},{}\n", r.analysis.step, cell(r.analysis.time_s),
-                              cell(r.analysis.shear_strain), network_level_csv_cells(l), r.file);
+        levels += fmt::format("{},{},{},{},{}\n", r.analysis.step, csv_cell(r.analysis.time_s),
+                              csv_cell(r.analysis.shear_strain), network_level_csv_cells(l), r.file);
     write_text_atomically(dir / "network_levels.csv", levels);
   }
 
@@ -402,16 +402,16 @@ void write_run_files(const fs::path& dir, const RunAnalysis& run, const RunOptio
       const PowerLawFit& pl = f.fit.power_law;
       const LognormalComparison& ln = f.fit.lognormal;
       const GrainBreakage& g = f.breakage;
-      fragments += fmt::format("{},{},{},{},{},{},{},{},", r.analysis.step, cell(r.analysis.time_s),
-                               cell(r.analysis.shear_strain), f.gouge_particles, f.intact_bonds,
+      fragments += fmt::format("{},{},{},{},{},{},{},{},", r.analysis.step, csv_cell(r.analysis.time_s),
+                               csv_cell(r.analysis.shear_strain), f.gouge_particles, f.intact_bonds,
                                f.fragments, f.largest_fragment_particles,
-                               cell(f.largest_fragment_mass_fraction));
-      fragments += fmt::format("{},{},{},{},{},{},{},{},{},{},{},", cell(pl.D), cell(pl.D_error),
-                               cell(pl.x_min), pl.n_tail, cell(pl.ks_distance), cell(f.fit.D_lsq),
-                               cell(ln.mu), cell(ln.sigma), cell(ln.log_likelihood_ratio),
-                               cell(ln.vuong_z), cell(ln.p_value));
+                               csv_cell(f.largest_fragment_mass_fraction));
+      fragments += fmt::format("{},{},{},{},{},{},{},{},{},{},{},", csv_cell(pl.D), csv_cell(pl.D_error),
+                               csv_cell(pl.x_min), pl.n_tail, csv_cell(pl.ks_distance), csv_cell(f.fit.D_lsq),
+                               csv_cell(ln.mu), csv_cell(ln.sigma), csv_cell(ln.log_likelihood_ratio),
+                               csv_cell(ln.vuong_z), csv_cell(ln.p_value));
       fragments += fmt::format("{},{},{},{},{},{},{}\n", g.grains, g.broken_grains, g.splitting,
-                               g.abrasion, cell(g.splitting_share), cell(g.splitting_area_share),
+                               g.abrasion, csv_cell(g.splitting_share), csv_cell(g.splitting_area_share),
                                r.file);
     }
     write_text_atomically(dir / "fragments.csv", fragments);

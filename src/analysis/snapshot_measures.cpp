@@ -4,9 +4,10 @@
 
 #include <fmt/format.h>
 
+#include "analysis/csv_cell.h"
+
 namespace gouge::analysis {
 
-std::string measure_cell(double x) { return std::isfinite(x) ? fmt::format("{:.10g}", x) : std::string(); }
 
 std::vector<MeasureCell> snapshot_measures(const SnapshotAnalysis& a) {
   std::vector<MeasureCell> row;
@@ -20,14 +21,14 @@ std::vector<MeasureCell> snapshot_measures(const SnapshotAnalysis& a) {
   add("n_gouge_contacts", count(a.graph.n_edges));
   add("n_top_contacts", count(a.graph.n_top));
   add("n_bottom_contacts", count(a.graph.n_bottom));
-  add("F_mean", measure_cell(a.forces.F_mean));
-  add("F_max", measure_cell(a.forces.F_max));
-  add("F_median", measure_cell(a.forces.F_median));
-  add("strong_fraction", measure_cell(a.forces.strong_fraction));
-  add("strong_force_share", measure_cell(a.forces.strong_force_share));
-  add("F_c", measure_cell(a.sweep.F_c));
-  add("F_c_rel", measure_cell(a.forces.F_max > 0 ? a.sweep.F_c / a.forces.F_max : NAN));
-  add("F_c_over_F_mean", measure_cell(a.forces.F_mean > 0 ? a.sweep.F_c / a.forces.F_mean : NAN));
+  add("F_mean", csv_cell(a.forces.F_mean));
+  add("F_max", csv_cell(a.forces.F_max));
+  add("F_median", csv_cell(a.forces.F_median));
+  add("strong_fraction", csv_cell(a.forces.strong_fraction));
+  add("strong_force_share", csv_cell(a.forces.strong_force_share));
+  add("F_c", csv_cell(a.sweep.F_c));
+  add("F_c_rel", csv_cell(a.forces.F_max > 0 ? a.sweep.F_c / a.forces.F_max : NAN));
+  add("F_c_over_F_mean", csv_cell(a.forces.F_mean > 0 ? a.sweep.F_c / a.forces.F_mean : NAN));
   add("K_plus_1", p ? count(a.sweep.K_plus_1()) : std::string());
   const SpanningPaths* paths = kp1_spanning_paths(a);  // inside the K+1 cluster
   add("chain_length", paths ? count(paths->chain_length) : std::string());
@@ -43,13 +44,13 @@ std::vector<MeasureCell> snapshot_measures(const SnapshotAnalysis& a) {
   const auto& f = a.orientation.fabric_strong;
   const ThresholdResult* k = find_threshold(a, "1Fc");
   const ClusterGeometry* g = k && !k->spanning_geometry.empty() ? &k->spanning_geometry[0] : nullptr;
-  add("fabric_angle_deg", measure_cell(f.angle_deg));
-  add("fabric_angle_acute_deg", measure_cell(f.angle_acute_deg));
-  add("fabric_anisotropy", measure_cell(f.anisotropy));
-  add("kp1_linearity", measure_cell(g ? g->linearity : NAN));
-  add("kp1_planarity", measure_cell(g ? g->planarity : NAN));
-  add("kp1_isotropy", measure_cell(g ? g->isotropy : NAN));
-  add("kp1_long_axis_angle_deg", measure_cell(g ? g->long_axis_angle_deg : NAN));
+  add("fabric_angle_deg", csv_cell(f.angle_deg));
+  add("fabric_angle_acute_deg", csv_cell(f.angle_acute_deg));
+  add("fabric_anisotropy", csv_cell(f.anisotropy));
+  add("kp1_linearity", csv_cell(g ? g->linearity : NAN));
+  add("kp1_planarity", csv_cell(g ? g->planarity : NAN));
+  add("kp1_isotropy", csv_cell(g ? g->isotropy : NAN));
+  add("kp1_long_axis_angle_deg", csv_cell(g ? g->long_axis_angle_deg : NAN));
   return row;
 }
 

@@ -23,7 +23,4 @@ std::vector<MeasureCell> snapshot_measures(const SnapshotAnalysis& analysis);
 // some of the columns), before any snapshot is analysed.
 std::vector<std::string> snapshot_measure_names(const AnalysisOptions& options);
 
-// A number as every analysis table writes it: 10 significant digits, empty when not finite.
-std::string measure_cell(double x);
-
 }  // namespace gouge::analysis

@@ -19,35 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// 8^3 particles in 8 whole grains of 4^3 (every bond intact), each bond loaded with 2 N; one
-// column of contacts of 1 N from the bottom wall through particles 0, 64, ..., 448 to the top
-// wall: it crosses from the lower grain of the column into the upper one between z = 3 and 4.
-Snapshot column_snapshot(std::int64_t step) {
-  Snapshot s = testing::bonded_lattice(8, 4, 1.0);
-  s.step = step;
-  s.shear_strain = 1e-4 * double(step);
-  auto& c = s.contacts;
-  const auto add = [&](std::int64_t i, std::int64_t j) {
-    c.id_i.push_back(i);
-    c.id_j.push_back(j);
-    c.contact_point_m.push_back({});
-    c.force_normal_n.push_back({0, 0, 1});
-    c.force_tangential_n.push_back({});
-    c.branch_m.push_back({0, 0, 1});
-    c.overlap_m.push_back(1e-3);
-  };
-  add(0, wall_id::bottom);
-  for (std::int64_t z = 0; z + 1 < 8; ++z) add(z * 64, (z + 1) * 64);
-  add(7 * 64, wall_id::top);
-  s.particles.velocity_m_per_s.assign(s.particles.size(), {});
-  s.particles.angular_velocity_rad_per_s.assign(s.particles.size(), {});
-  const std::size_t nb = s.bonds.size();
-  s.bonds.force_on_i_n.assign(nb, {0, 0, 2});
-  for (auto* v : {&s.bonds.normal_force_n, &s.bonds.shear_force_n, &s.bonds.bending_moment_nm,
-                  &s.bonds.twisting_moment_nm, &s.bonds.normal_term, &s.bonds.shear_term})
-    v->assign(nb, 0.0);
-  return s;
-}
+// 8^3 particles in 8 whole grains of 4^3 (every bond intact), each bond loaded with 2 N; the
+// column of 1 N contacts from wall to wall of testing::bonded_column.
+Snapshot column_snapshot(std::int64_t step) { return testing::bonded_column(step, 1.0, 7, {0, 0, 2}); }
 
 std::vector<std::vector<std::string>> csv_rows(const fs::path& p) {
   std::ifstream in(p);
