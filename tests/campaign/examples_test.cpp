@@ -140,7 +140,9 @@ TEST(Examples, SnapshotSchedulesOfThePaper) {
     const auto c = gouge::parse_config_toml(f);
     const std::string name = f.stem().string();
     EXPECT_EQ(snapshot_count(c), expected.count(name) ? expected[name] : 10);
-    EXPECT_FALSE(c.output.snapshot_after_compaction);
+    // The breakable-grain examples are no run of the paper's: they keep the intact layer at the
+    // end of compaction, the state their fragments and breaks are measured from.
+    if (name.rfind("breakable_", 0) != 0) EXPECT_FALSE(c.output.snapshot_after_compaction);
   }
   for (const auto& e : campaign_entries(examples / "campaign.toml")) {
     if (e.paper.find('*') == std::string::npos) continue;
