@@ -63,14 +63,14 @@ FractureNetworks networks_around_splits(const FractureEvents& events, const Time
 
 std::string fracture_networks_csv(const FractureNetworks& networks, const FractureEvents& events) {
   std::string csv = "event,first_step,last_step,stage,splits,breaks,step_before,step_after";
-  for (const auto& m : networks.metrics) csv += "," + m + "_before," + m + "_after";
+  for (const auto& m : networks.metrics) csv += fmt::format(",{0}_before,{0}_after", m);
   csv += "\n";
   for (const auto& n : networks.events) {
     const FractureEvent& e = events.events[n.event];
     csv += fmt::format("{},{},{},{},{},{},{},{}", n.event, e.first_step, e.last_step, e.stage, e.splits,
                        e.breaks, n.step_before, n.step_after);
     for (std::size_t j = 0; j < networks.metrics.size(); ++j)
-      csv += "," + csv_cell(n.before[j]) + "," + csv_cell(n.after[j]);
+      csv += fmt::format(",{},{}", csv_cell(n.before[j]), csv_cell(n.after[j]));
     csv += "\n";
   }
   return csv;
