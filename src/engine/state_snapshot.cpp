@@ -12,6 +12,26 @@ namespace gouge {
 
 namespace {
 
+// A gouge particle's contacts with the two frictionless side walls (normal to y), one per wall
+// that pushes on it, as the snapshot contract describes wall contacts.
+void add_side_wall_contacts(SnapshotContacts& c, const SideWalls& walls, std::int64_t id, const Vec3& x,
+                            double radius_m, const Vec3& force_lo_n, const Vec3& force_hi_n) {
+  for (int side = 0; side < 2; ++side) {
+    const Vec3 f = side == 0 ? force_lo_n : force_hi_n;
+    if (norm2(f) == 0.0) continue;
+    const double wall_y = side == 0 ? walls.y_lo_m : walls.y_hi_m;
+    const Vec3 point{x.x, wall_y, x.z};
+    const Vec3 normal{0.0, side == 0 ? 1.0 : -1.0, 0.0};
+    c.id_i.push_back(id);
+    c.id_j.push_back(side == 0 ? wall_id::side_lo : wall_id::side_hi);
+    c.contact_point_m.push_back(point);
+    c.force_normal_n.push_back(normal * dot(f, normal));
+    c.force_tangential_n.push_back(f - normal * dot(f, normal));
+    c.branch_m.push_back((point - x) * 2.0);
+    c.overlap_m.push_back(radius_m - std::abs(x.y - wall_y));
+  }
+}
+
 int role_rank(Role r) { return r == Role::gouge ? 0 : r == Role::bottom ? 1 : 2; }
 
 // One rank, spheres: the snapshot snapshot_of makes through gather_whole_state,
@@ -87,21 +107,8 @@ Snapshot snapshot_on_one_rank(const Simulation& sim, double shear_strain) {
   if (walls.present && !walls.force_lo_n.empty()) {
     for (std::size_t q = 0; q < n && out.role[q] == Role::gouge; ++q) {
       const std::size_t p = order[q];
-      for (int side = 0; side < 2; ++side) {
-        const Vec3 f = side == 0 ? walls.force_lo_n[p] : walls.force_hi_n[p];
-        if (norm2(f) == 0.0) continue;
-        const Vec3 x = out.position_m[q];
-        const double wall_y = side == 0 ? walls.y_lo_m : walls.y_hi_m;
-        const Vec3 point{x.x, wall_y, x.z};
-        const Vec3 normal{0.0, side == 0 ? 1.0 : -1.0, 0.0};
-        c.id_i.push_back(out.id[q]);
-        c.id_j.push_back(side == 0 ? wall_id::side_lo : wall_id::side_hi);
-        c.contact_point_m.push_back(point);
-        c.force_normal_n.push_back(normal * dot(f, normal));
-        c.force_tangential_n.push_back(f - normal * dot(f, normal));
-        c.branch_m.push_back((point - x) * 2.0);
-        c.overlap_m.push_back(out.radius_m[q] - std::abs(x.y - wall_y));
-      }
+      add_side_wall_contacts(c, walls, out.id[q], out.position_m[q], out.radius_m[q],
+                             walls.force_lo_n[p], walls.force_hi_n[p]);
     }
   }
   return s;
@@ -171,21 +178,8 @@ Snapshot snapshot_of_gathered(const Simulation& sim, double shear_strain) {
   }
   if (sim.walls().present && !whole.walls.force_lo_n.empty()) {
     for (std::size_t p = 0; p < whole.cell.gouge_count; ++p) {
-      for (int side = 0; side < 2; ++side) {
-        const Vec3 f = side == 0 ? whole.walls.force_lo_n[p] : whole.walls.force_hi_n[p];
-        if (norm2(f) == 0.0) continue;
-        const Vec3 x = ps.position_m[p];
-        const double wall_y = side == 0 ? sim.walls().y_lo_m : sim.walls().y_hi_m;
-        const Vec3 point{x.x, wall_y, x.z};
-        const Vec3 n{0.0, side == 0 ? 1.0 : -1.0, 0.0};
-        c.id_i.push_back(ps.id[p]);
-        c.id_j.push_back(side == 0 ? wall_id::side_lo : wall_id::side_hi);
-        c.contact_point_m.push_back(point);
-        c.force_normal_n.push_back(n * dot(f, n));
-        c.force_tangential_n.push_back(f - n * dot(f, n));
-        c.branch_m.push_back((point - x) * 2.0);
-        c.overlap_m.push_back(ps.radius_m[p] - std::abs(x.y - wall_y));
-      }
+      add_side_wall_contacts(c, sim.walls(), ps.id[p], ps.position_m[p], ps.radius_m[p],
+                             whole.walls.force_lo_n[p], whole.walls.force_hi_n[p]);
     }
   }
   return s;
